@@ -21,7 +21,7 @@ namespace {
 
 struct SimArguments {
   std::string task;
-  std::uint64_t seed = 0;
+  std::string seed;
   std::string perturb = "fixed";
   std::string out;
   std::string joints;
@@ -29,7 +29,8 @@ struct SimArguments {
   ConfigOptions config;
 
   sim::TwinOptions twin_options(const core::Config& resolved) const {
-    return sim::twin_options_from_config(resolved, task, sim::parse_layout_level(perturb), seed);
+    return sim::twin_options_from_config(resolved, task, sim::parse_layout_level(perturb),
+                                         sim::parse_seed(seed));
   }
 };
 

@@ -20,8 +20,6 @@ std::shared_ptr<Twin> twin_of(const hw::Backend& backend) {
   return camera == nullptr ? nullptr : camera->twin();
 }
 
-namespace {
-
 std::uint64_t parse_seed(const std::string& text) {
   const bool digits =
       !text.empty() && text.size() <= 19 &&
@@ -29,8 +27,6 @@ std::uint64_t parse_seed(const std::string& text) {
   core::require_input(digits, "--seed " + text + ": expected a non-negative integer");
   return std::stoull(text);
 }
-
-}  // namespace
 
 void register_backend() {
   hw::register_backend("sim", [](const hw::BackendOptions& options) {

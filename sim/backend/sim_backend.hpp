@@ -3,7 +3,9 @@
 // and the "sim" backend factory. The pipeline sees only these interfaces; the twin behind
 // them (for the task check) is reachable through twin_of().
 
+#include <cstdint>
 #include <memory>
+#include <string>
 
 #include "hardware/backend.hpp"
 #include "sim/twin/twin.hpp"
@@ -64,6 +66,10 @@ hw::Backend make_sim_backend(std::shared_ptr<Twin> twin);
 
 /// The twin behind a backend made by make_sim_backend (nullptr for other backends).
 std::shared_ptr<Twin> twin_of(const hw::Backend& backend);
+
+/// A scene seed given as text: a non-negative integer below 10^19. Throws core::InputError
+/// ("--seed <text>: expected a non-negative integer").
+std::uint64_t parse_seed(const std::string& text);
 
 /// Registers "sim" with hw::register_backend. Options: "task" (required), "seed" (unsigned,
 /// default 0), "perturb" (fixed | mild | moderate, default fixed); the twin is configured

@@ -27,7 +27,7 @@ struct PhysicsOptions {
 struct CameraMount {
   Eigen::Vector3d position_m{0.78, -0.34, 0.48};  ///< base frame
   Eigen::Vector3d target_m{0.38, 0.0, 0.07};      ///< point on the optical axis
-  double fovy_deg = 42.93;                        ///< vertical field of view
+  double fovy_deg = 42.91;                        ///< vertical field of view
 };
 
 struct SceneMjcfOptions {

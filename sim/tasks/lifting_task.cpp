@@ -34,9 +34,8 @@ class LiftingTask : public Task {
     ObjectBuilder pot("pot", {pot_at.x, pot_at.y, 0.0}, pot_at.yaw, pot_texture.name);
     pot.density(2500);
     const double outer = G::kPotInnerRadius + G::kPotWall;
-    // Walls stand on the table, the floor disk floats 1 mm above it (see pouring_task.cpp).
-    pot.cylinder("body", G::kPotInnerRadius, 0.002, {0, 0, 0.003});
-    pot.wall_ring("body", 16, G::kPotInnerRadius, G::kPotWall, 0.0, G::kPotHeight - 0.006);
+    const double floor = pot.container_floor("body", outer, 0.004);
+    pot.wall_ring("body", 16, G::kPotInnerRadius, G::kPotWall, floor, G::kPotHeight - 0.006);
     pot.wall_ring("rim", 16, G::kPotInnerRadius, G::kPotWall, G::kPotHeight - 0.006, G::kPotHeight);
     pot.box("handles", {0.012, 0.02, 0.006}, {0, outer + 0.012, G::kPotHeight - 0.02});
     pot.box("handles", {0.012, 0.02, 0.006}, {0, -outer - 0.012, G::kPotHeight - 0.02});

@@ -85,6 +85,14 @@ XmlNode& ObjectBuilder::sphere(const std::string& part, double radius,
   return geom;
 }
 
+double ObjectBuilder::container_floor(const std::string& part, double outer_radius,
+                                      double thickness) {
+  const double half = outer_radius / std::sqrt(2.0);
+  box(part, {half, half, kContainerFootHeightM / 2.0}, {0, 0, kContainerFootHeightM / 2.0});
+  cylinder(part, outer_radius, thickness / 2.0, {0, 0, kContainerFootHeightM + thickness / 2.0});
+  return kContainerFootHeightM + thickness;
+}
+
 void ObjectBuilder::wall_ring(const std::string& part, int sides, double inner_radius,
                               double thickness, double z_bottom, double z_top) {
   const double outer = inner_radius + thickness;

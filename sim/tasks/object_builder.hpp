@@ -15,6 +15,8 @@ inline constexpr int kSceneGeomGroup = 0;   ///< table, floor, target zones
 inline constexpr int kObjectGeomGroup = 1;  ///< task objects
 /// Objects are created this much above their nominal position and settle onto the table.
 inline constexpr double kSpawnClearanceM = 0.001;
+/// Height of the square foot under round containers (see ObjectBuilder::container_floor).
+inline constexpr double kContainerFootHeightM = 0.002;
 
 struct PartGeoms {
   std::string part;
@@ -61,6 +63,13 @@ class ObjectBuilder {
   /// lie at `inner_radius`; closed (the outer corners of neighbouring boxes touch).
   void wall_ring(const std::string& part, int sides, double inner_radius, double thickness,
                  double z_bottom, double z_top);
+
+  /// Floor of a round container standing on the table: a square foot (half side
+  /// outer_radius / sqrt 2, height kContainerFootHeightM) carries the object on the table
+  /// and a disk of `outer_radius` above it closes the floor; returns the height of the floor's
+  /// top face. (MuJoCo 2.2.2's plane-cylinder contacts lose a flat-lying cylinder every few
+  /// hundred steps when the noslip solver is on; plane-box contacts are robust.)
+  double container_floor(const std::string& part, double outer_radius, double thickness);
 
   const XmlNode& body() const { return body_; }
   const SceneObject& object() const { return object_; }

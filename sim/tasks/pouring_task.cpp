@@ -36,10 +36,8 @@ class PouringTask : public Task {
     const double outer = G::kCupInnerRadius + G::kCupWall;
     ObjectBuilder cup("cup", {cup_at.x, cup_at.y, 0.0}, cup_at.yaw, cup_texture.name);
     cup.density(1100).contact(grasp_material());
-    // The walls stand on the table (box-box contacts rest stably; MuJoCo 2.2.2 gives a flat
-    // cylinder on a box a single contact point); the floor disk floats 1 mm above the table.
-    cup.cylinder("body", G::kCupInnerRadius, 0.0015, {0, 0, 0.0025});
-    cup.wall_ring("body", 12, G::kCupInnerRadius, G::kCupWall, 0.0, G::kCupHeight - 0.006);
+    const double cup_floor = cup.container_floor("body", outer, 0.003);
+    cup.wall_ring("body", 12, G::kCupInnerRadius, G::kCupWall, cup_floor, G::kCupHeight - 0.006);
     cup.wall_ring("rim", 12, G::kCupInnerRadius, G::kCupWall, G::kCupHeight - 0.006, G::kCupHeight);
     // The handle points along the cup's +x axis.
     cup.box("handle", {0.012, 0.004, 0.004}, {outer + 0.010, 0, 0.068});
@@ -55,7 +53,7 @@ class PouringTask : public Task {
       const double angle = M_PI / 2.0 * (i % 4) + (layer % 2) * M_PI / 4.0 + cup_at.yaw;
       const double r = 0.012;
       const Eigen::Vector3d p(cup_at.x + r * std::cos(angle), cup_at.y + r * std::sin(angle),
-                              0.004 + G::kSphereRadius + 0.0005 + layer * 0.0155);
+                              0.005 + G::kSphereRadius + 0.0005 + layer * 0.0155);
       const std::string name = "sphere_" + std::string(i < 10 ? "0" : "") + std::to_string(i);
       ObjectBuilder sphere(name, p, 0.0, "");
       sphere.density(2500).contact({{0.4, 0.005, 0.0001}, 3});
@@ -68,8 +66,9 @@ class PouringTask : public Task {
 
     ObjectBuilder bowl("bowl", {bowl_at.x, bowl_at.y, 0.0}, bowl_at.yaw, bowl_texture.name);
     bowl.density(1500);
-    bowl.cylinder("body", G::kBowlInnerRadius, 0.0015, {0, 0, 0.0025});
-    bowl.wall_ring("body", 16, G::kBowlInnerRadius, G::kBowlWall, 0.0, G::kBowlHeight);
+    const double bowl_floor =
+        bowl.container_floor("body", G::kBowlInnerRadius + G::kBowlWall, 0.004);
+    bowl.wall_ring("body", 16, G::kBowlInnerRadius, G::kBowlWall, bowl_floor, G::kBowlHeight);
     scene_.bodies.push_back(bowl.body());
     scene_.objects.push_back(bowl.object());
   }

@@ -354,6 +354,20 @@ void Twin::set_object_pose(const std::string& object, const core::Pose& T_base_o
   mj_forward(model_.get(), data_.get());
 }
 
+void Twin::set_object_mass(const std::string& object, double mass_kg) {
+  const int body = object_body(object);
+  core::require_input(std::isfinite(mass_kg) && mass_kg > 0.0,
+                      "object '" + object + "': mass must be positive");
+  mjModel* m = model_.get();
+  const double scale = mass_kg / m->body_mass[body];
+  const double added = mass_kg - m->body_mass[body];
+  m->body_mass[body] = mass_kg;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= scale;
+  // Objects are children of the world: their subtree and the world's change.
+  m->body_subtreemass[body] += added;
+  m->body_subtreemass[0] += added;
+}
+
 core::Intrinsics Twin::intrinsics() const {
   return mujoco_camera_intrinsics(model_->cam_fovy[camera_], options_.image_width,
                                   options_.image_height);

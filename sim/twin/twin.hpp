@@ -102,6 +102,10 @@ class Twin {
   /// hypothetical motions. Throws core::InputError for unknown names.
   void set_object_pose(const std::string& object, const core::Pose& T_base_object);
 
+  /// Changes an object's mass (its inertia scales with it), e.g. to test payloads. Throws
+  /// core::InputError for unknown names or a mass that is not positive.
+  void set_object_mass(const std::string& object, double mass_kg);
+
   // ---- camera ----
   core::Intrinsics intrinsics() const;
   core::Pose T_base_camera_true() const;

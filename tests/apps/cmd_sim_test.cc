@@ -1,0 +1,115 @@
+// `genvid2robot sim snapshot|replay` from the command line: outputs, exit codes, messages.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/videoio.hpp>
+#include <string>
+
+#include "core/io/json_file.hpp"
+#include "core/io/scene_bundle.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+// Small images and no display: the suite must run headless and fast.
+CliRun run(const std::string& arguments) {
+  const std::string command = "env -u DISPLAY " + std::string(GV2R_CLI_PATH) + " " + arguments +
+                              " --set sim.image_width=160 --set sim.image_height=120 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  return dir;
+}
+
+TEST(CmdSim, SnapshotWritesABundleTheCoreReads) {
+  const fs::path out = fresh("sim_snapshot");
+  const CliRun r =
+      run("sim snapshot --task lifting --seed 4 --perturb moderate --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const gv2r::core::SceneBundle bundle = gv2r::core::read_scene_bundle(out);
+  EXPECT_EQ(bundle.task, "lifting");
+  EXPECT_EQ(bundle.rgb.cols, 160);
+  ASSERT_FALSE(bundle.parts.empty());
+  EXPECT_EQ(bundle.parts[0].name, "lid");
+  EXPECT_TRUE(fs::exists(out / "config.yaml"));
+}
+
+TEST(CmdSim, ReplayWritesTheResultAndAVideoAndSaysTheTaskWasNotAchieved) {
+  const fs::path out = fresh("sim_replay");
+  fs::create_directories(out);
+  std::ofstream(out / "joints.json") << R"({"points": [{"t": 0, "q": [0, 0.05, 0, 1.4, 0, 1.7, 0]},
+                        {"t": 1, "q": [0.3, 0.05, 0, 1.4, 0, 1.7, 0], "gripper": "close"}]})";
+  const CliRun r = run("sim replay --task sweeping --seed 1 --joints " +
+                       (out / "joints.json").string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 3) << r.output;  // a valid run; the block is not in the zone
+  const auto result = gv2r::core::read_json_file(out / "result.json");
+  EXPECT_EQ(result["success"], false);
+  EXPECT_EQ(result["task"], "sweeping");
+  EXPECT_EQ(result["video"], "replay.mp4");
+  cv::VideoCapture video((out / "replay.mp4").string());
+  ASSERT_TRUE(video.isOpened());
+  EXPECT_EQ(static_cast<int>(video.get(cv::CAP_PROP_FRAME_COUNT)),
+            result["video_frames"].get<int>());
+  EXPECT_GT(result["video_frames"].get<int>(), 20);
+}
+
+TEST(CmdSim, BadInputIsExitTwoWithOneLine) {
+  const fs::path out = fresh("sim_bad");
+  struct Case {
+    std::string arguments, message;
+  };
+  for (const Case& c : {
+           Case{"sim snapshot --task juggling --seed 1 --out " + out.string(),
+                "genvid2robot: error: --task juggling: unknown task (pouring, lifting, delivery, "
+                "sweeping)"},
+           Case{"sim snapshot --task pouring --seed 1 --perturb wild --out " + out.string(),
+                "genvid2robot: error: --perturb wild: unknown perturbation level (fixed, mild, "
+                "moderate)"},
+           Case{"sim replay --task pouring --seed 1 --joints /nonexistent.json --out " +
+                    out.string(),
+                "genvid2robot: error: /nonexistent.json"},
+           Case{"sim snapshot --task pouring --out " + out.string(), "--seed is required"},
+           Case{"sim snapshot --task pouring --seed -1 --out " + out.string(),
+                "genvid2robot: error: --seed -1: expected a non-negative integer"},
+           Case{"sim snapshot --task pouring --seed 1 --out " + out.string() +
+                    " --set sim.timestep_s=-1",
+                "genvid2robot: error: config: key 'sim.timestep_s' must be positive"},
+       }) {
+    const CliRun r = run(c.arguments);
+    EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+  }
+  // A trajectory file with a bad field names it.
+  fs::create_directories(out);
+  std::ofstream(out / "bad.json") << R"({"points": [{"t": 0, "q": [0, 0, 0]}]})";
+  const CliRun r = run("sim replay --task pouring --seed 1 --joints " +
+                       (out / "bad.json").string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bad.json: points[0].q: expected an array of 7 joint values (rad)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,46 @@
+#include "sim/twin/twin_options.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/common/error.hpp"
+
+namespace gv2r::sim {
+namespace {
+
+TEST(TwinOptions, ReadsTheDefaultConfig) {
+  core::Config config;
+  const TwinOptions o = twin_options_from_config(config, "lifting", LayoutLevel::kMild, 9);
+  EXPECT_EQ(o.image_width, 640);
+  EXPECT_EQ(o.image_height, 480);
+  EXPECT_NEAR(o.camera.fovy_deg, 42.91, 0.01);
+  EXPECT_EQ(o.arm.kp_nm_per_rad.size(), 7u);
+  EXPECT_EQ(o.task_params.seed, 9u);
+  EXPECT_EQ(o.task_params.level, LayoutLevel::kMild);
+  EXPECT_NEAR(o.task_params.layout.moderate.position_m, 0.05, 1e-12);
+  EXPECT_TRUE(o.depth_noise.noise);
+  EXPECT_TRUE(o.calibration.enabled);
+  EXPECT_EQ(o.task_params.success.pouring_spheres, 12);
+}
+
+TEST(TwinOptions, RejectsBadValuesNamingTheKey) {
+  auto error = [](const std::string& assignment) {
+    core::Config config;
+    config.set(assignment);
+    try {
+      twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 0);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("sim.arm.kp_nm_per_rad=[1, 2]").find("sim.arm.kp_nm_per_rad' needs 7 numbers"),
+            std::string::npos);
+  EXPECT_NE(error("sim.timestep_s=0").find("sim.timestep_s"), std::string::npos);
+  EXPECT_NE(error("sim.image_width=4").find("sim.image_width"), std::string::npos);
+  EXPECT_NE(error("sensor.hole_probability=2").find("sensor.hole_probability"), std::string::npos);
+  EXPECT_NE(error("sim.camera_target_m=[0.78, -0.34, 0.0]").find("sim.camera_target_m"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace gv2r::sim
