@@ -16,22 +16,34 @@ anchors:
 
 tracking:
   tracker: lk                 # lk (drift-free template LK) | dis (chained DIS flow) | external (npy)
-  window_px: 21               # LK window side
-  pyramid_levels: 3
-  max_iterations: 30
+  window_px: 21               # LK window side, also the side of each anchor's template (odd)
+  pyramid_levels: 3           # coarse pyramid levels above full resolution (OpenCV maxLevel)
+  max_iterations: 30          # LK iterations per pyramid level
+  epsilon_px: 0.03            # LK stops when an update moves the point less than this
   fb_max_error_px: 2.0        # forward-backward error at which confidence reaches 0
-  min_confidence: 0.5         # below this an anchor is invisible in that frame
+  min_template_ncc: 0.5       # lk: correlation with the O0 template at which confidence reaches 0
+  full_template_ncc: 0.8      # lk: correlation at or above which the appearance term is 1
+  min_texture: 0.1           # lk: least structure-tensor eigenvalue (gray^2/px^2, window mean) to track
+  reacquire_neighbours: 6     # lk: tracked anchors nearest in O0 that predict where a lost one is
+  min_confidence: 0.5         # below this an anchor is invisible in that frame (alpha set to 0)
+  dis_preset: fast            # dis: ultrafast | fast | medium (cv::DISOpticalFlow presets)
   fit_mode: none              # none | resize | crop: what to do when the video aspect differs
+  aspect_tolerance: 0.005     # relative aspect difference up to which a video is simply resized
 
 verify:
   filter: true                # false: the "w/o filter" ablation (accept every candidate)
   ransac_threshold_px: 8.0
-  ransac_iterations: 200
+  ransac_iterations: 100      # OpenCV's default (the paper does not state it)
   ransac_confidence: 0.99
+  warm_start: true            # first hypothesis = previous frame's pose (RANSAC only if it fails)
+  warm_start_min_inlier_ratio: 0.9  # consensus the warm start must reach to skip full RANSAC
   min_anchors: 4
   min_confidence: 0.5         # anchors below this alpha are dropped before PnP
   degeneracy_min_sigma_m: 0.005  # 2nd principal std-dev of valid 3D anchors below -> degenerate
-  min_inlier_ratio: 0.5       # a frame whose RANSAC keeps fewer is invalid
+  min_inlier_ratio: 0.5       # a frame whose RANSAC keeps fewer of its visible anchors is invalid
+  min_anchor_survival: 0.5    # ... or fewer than this fraction of ALL anchors (not in the paper:
+                              # its "poorly distributed" rule made concrete, so a consensus on a
+                              # remnant of the anchor set cannot verify the object's motion)
   eps_mean_px: 5.0            # epsilon_mean
   eps_max_px: 12.0            # epsilon_max
   eta_valid: 0.8              # eta_v, minimum fraction of valid frames
@@ -41,6 +53,106 @@ verify:
   lambda_smooth: 1.0
   smooth_window: 9            # Savitzky-Golay window (odd, frames) for the selected motion
   smooth_order: 2
+
+ik:                           # damped least-squares IK on the RM75 URDF (core/kinematics)
+  backcheck_position_m: 0.01  # FK back-check: a frame is feasible within this position error (paper)
+  backcheck_rotation_rad: 0.40  # ... and this orientation error, radians (paper)
+  max_iterations: 100         # DLS iterations per solve
+  damping: 0.02               # lambda, in metres of weighted task error
+  convergence_position_m: 1.0e-6  # a solve stops once both errors are below these
+  convergence_rotation_rad: 1.0e-5
+  max_step_rad: 0.3           # largest joint change per iteration, radians
+  nullspace_gain: 0.05        # pull of the redundant DoF towards mid-range, fraction per iteration
+  rotation_weight_m: 0.3      # metres of position error that weigh as much as one radian
+  restarts: 8                 # random restarts of a cold solve (grasp pose, `robot ik` without seed)
+  seed: 0                     # seed of those restarts
+  home_joints_rad: [0.0, 0.6, 0.0, 1.4, 0.0, 1.1, 0.0]  # first seed of a cold solve, radians
+
+trajectory:                   # joint trajectory of the induced TCP motion (core/trajectory)
+  frame_period_s: 0.1         # nominal time between motion frames before velocity limiting, s
+  velocity_scale: 0.5         # safety scale on the URDF joint velocity limits, (0, 1]
+  output_period_s: 0.02       # sample period of the smoothed joint trajectory, s
+  smooth_window: 15           # Savitzky-Golay window over those samples (odd)
+  smooth_order: 3             # Savitzky-Golay polynomial order
+  max_retime_iterations: 5    # timing stretches when smoothing overshoots the velocity limit
+
+depth_compensation:           # Phase 5 bounded depth correction along the camera depth axis
+  gain: 0.4                   # lambda_d (paper: 0.3-0.5)
+  max_correction_m: 0.008     # d_max, metres (paper: 0.005-0.01)
+  min_valid_pixels: 20        # fewer valid depth pixels in the region: no measurement, no correction
+
+grasp:                        # Phase 4a grasp candidates and selection (core/grasp)
+  samples: 120                # surface points drawn from the object mask by the antipodal sampler
+  seed: 0                     # seed of every random choice in grasping
+  closing_angles: 8           # closing-axis directions tried per approach, over 180 degrees
+  insertion_depths_m: [0.015, 0.03]  # how far the fingertips pass the sampled surface point, m
+  finger_clearance_m: 0.01    # free space each side of the object when the fingers open, m
+  min_width_m: 0.005          # thinner object slices are not grasped, m
+  contact_band_m: 0.004       # points this close to an extreme of the closing region are contacts, m
+  min_contact_points: 3       # per side
+  min_region_points: 10       # object points between the fingers
+  friction_coefficient: 0.5   # mu: the antipodal test uses friction cones of half-angle atan(mu)
+  silhouette_normal_slack_deg: 30.0  # a silhouette contact bounds a hidden face whose normal may
+                              # turn this far away from the camera, degrees (single-view uncertainty)
+  max_approach_elevation_deg: 10.0  # approach may point at most this far above horizontal, degrees
+  table_clearance_m: 0.005    # every gripper shape stays this far above the table plane, m
+  probe_spacing_m: 0.008      # spacing of the collision probes on the gripper shapes, m
+  max_candidates: 40          # candidates kept after non-maximum suppression
+  nms_distance_m: 0.01        # non-maximum suppression radius, m
+  nms_angle_deg: 15.0         # ... and angle, degrees
+  normal_radius_m: 0.005      # radius of the local plane fit giving depth normals, m
+  max_depth_jump_m: 0.01      # neighbours farther apart in depth lie across an edge, m
+  silhouette_band_px: 3       # mask pixels this close to the mask edge take the silhouette normal
+  surface_tolerance_m: 0.004  # occupancy: a point this close to the measured depth is on the surface, m
+  obstacle_thickness_m: 0.03  # occluded space behind non-object surfaces still counted solid, m
+  object_max_depth_m: 0.3     # occluded space behind the object counted solid (single-view hull), m
+  max_object_points: 3000     # the object surface is subsampled to at most this many points
+  table_inlier_m: 0.006       # RANSAC inlier distance of the table plane, m
+  table_max_tilt_deg: 25.0    # the table normal is within this angle of base +z, degrees
+  lambda_mask: 1.0            # lambda_m, weight of the mask inconsistency E_m
+  lambda_reach: 0.5           # lambda_r, weight of the reachability / singularity penalty E_r
+  lambda_collision: 2.0       # lambda_c, weight of the collision penalty E_c
+  mask_min_fraction: 0.8      # a grasp is kept when this fraction of its contact region is in the mask
+  mask_min_points: 10         # ... and that region holds at least this many scene points
+  manipulability_ref: 0.02    # E_r = max(0, 1 - w / w_ref) for a reachable grasp, 1 when unreachable
+  pregrasp_distance_m: 0.08   # pre-grasp pose: this far back along the approach, m
+  ik_restarts: 4              # random restarts of the grasp-pose IK (after ik.home_joints_rad)
+  trajectory_aware: true      # beyond the paper: prefer grasps whose whole induced trajectory is
+                              # IK-feasible; false = the paper's argmax of S_j
+  trajectory_aware_top_k: 10  # candidates (best S_j first) whose trajectories are checked
+
+realman:
+  # The real RM75 backend (hardware/realman/, docs/real-robot.md). Units: metres, radians,
+  # seconds; the client converts to the wire's 0.001 deg / 0.001 mm / 0.001 rad integers.
+  host: 192.168.1.18          # controller address (the RealMan factory default)
+  port: 8080                  # controller JSON/TCP port
+  connect_timeout_s: 3.0      # time to connect to the controller
+  reply_timeout_s: 1.0        # a reply later than this is a fault: set_arm_stop, the run fails
+  stop_timeout_s: 1.0         # after a fault: time to (re)connect for set_arm_stop and for its reply
+  motion_timeout_s: 30.0      # longest blocking movej, until its trajectory-state message
+  stream_period_s: 0.02       # movej_canfd period; 0.02 s is the fastest on Gen 2 Ethernet/WiFi
+  stream_replies: true        # Gen 2 answers each movej_canfd with joint_state; false on Gen 3
+  stream_follow: false        # movej_canfd "follow" field
+  blend_radius_percent: 0     # movej "r" (blend radius percentage, 0..100)
+  max_joint_speed_rad_s: 0.5  # joint-speed cap of every joint (URDF limit 3.14 rad/s)
+  max_step_rad: 0.1745        # per-period step cap of streamed targets, at most 10 deg = 0.1745 rad
+  joint_limit_margin_rad: 0.02  # usable joint range = URDF limits shrunk by this on both sides
+  urdf: ""                    # arm model giving the joint limits; empty = assets/rm75/rm75.urdf
+  workspace_min_m: [-0.75, -0.75, 0.02]  # TCP box in the base frame, lower corner (x, y, z)
+  workspace_max_m: [0.75, 0.75, 0.95]    # upper corner; measure your cell before a first run
+  log_sent_commands: false    # also log every command sent in execute mode
+  gripper:
+    stroke_m: 0.08            # opening at position 1000 (the URDF models 2 x 0.04 m)
+    force_full_scale_n: 19.6  # newtons at force 1000 (about 2 kg); wire force = 1000 F / this, clamped to 50..1000
+    speed: 500                # gripper speed, 1..1000
+    continuous_pick: true     # close with set_gripper_pick_on (keeps the force) rather than set_gripper_pick
+    motion_timeout_s: 5.0     # longest blocking gripper move
+
+experiments:                  # the experiment runner and its tables (experiments/, `genvid2robot experiment`)
+  gnuplot: gnuplot            # program that draws success_rates.png (gnuplot-nox); "" = no chart
+  chart_width_px: 960         # size of the success-rate chart
+  chart_height_px: 540
+  keep_shared_dirs: false     # keep each trial's shared folder (e.g. its generated candidates) after its last variant ran
 
 sim:                          # the MuJoCo twin (sim/); base frame = table frame, z up, table top z = 0
   image_width: 640            # px, rendered RGB-D size (the field of view stays the D435's)

@@ -47,5 +47,16 @@ TEST(Config, ResolvedYamlRoundTrips) {
   EXPECT_EQ(copy.get<int>("anchors.clusters_per_part"), 7);
 }
 
+TEST(Config, CopiesAreIndependent) {
+  Config original;
+  Config copy = original;
+  copy.set("verify.eps_mean_px=1.5");
+  EXPECT_DOUBLE_EQ(original.get<double>("verify.eps_mean_px"), 5.0);
+  Config assigned;
+  assigned = copy;
+  copy.set("verify.eps_mean_px=2.5");
+  EXPECT_DOUBLE_EQ(assigned.get<double>("verify.eps_mean_px"), 1.5);
+}
+
 }  // namespace
 }  // namespace gv2r::core
