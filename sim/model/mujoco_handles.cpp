@@ -1,6 +1,7 @@
 #include "sim/model/mujoco_handles.hpp"
 
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 
 namespace gv2r::sim {
@@ -25,7 +26,13 @@ ModelPtr load_model_from_xml(const std::string& mjcf_text) {
   const int index = mj_findFileVFS(vfs.get(), kName);
   std::memcpy(vfs->filedata[index], mjcf_text.data(), mjcf_text.size());
   char error[1024] = "";
-  mjModel* model = mj_loadXML(kName, vfs.get(), error, sizeof(error));
+  // The XML parser and compiler are not documented as thread-safe in 2.2.2: serialise them.
+  static std::mutex mutex;
+  mjModel* model = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    model = mj_loadXML(kName, vfs.get(), error, sizeof(error));
+  }
   if (model == nullptr)
     throw std::runtime_error(std::string("MuJoCo: model does not compile: ") + error);
   return ModelPtr(model);

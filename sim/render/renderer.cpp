@@ -1,5 +1,6 @@
 #include "sim/render/renderer.hpp"
 
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -7,6 +8,17 @@
 #include "sim/model/robot_mjcf.hpp"
 
 namespace gv2r::sim {
+namespace {
+
+// MuJoCo's OpenGL function loading and context bookkeeping are process-wide: creating and
+// freeing render contexts is serialised so that twins may live in several threads (each
+// renderer has its own OSMesa context; rendering itself runs in parallel).
+std::mutex& gl_setup_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+}  // namespace
 
 void Renderer::SceneDeleter::operator()(mjvScene* scene) const noexcept {
   mjv_freeScene(scene);
@@ -38,7 +50,10 @@ Renderer::Renderer(const mjModel* model, const std::string& camera_name, int wid
 
   context_.reset(new mjrContext);
   mjr_defaultContext(context_.get());
-  mjr_makeContext(model, context_.get(), mjFONTSCALE_100);
+  {
+    const std::lock_guard<std::mutex> lock(gl_setup_mutex());
+    mjr_makeContext(model, context_.get(), mjFONTSCALE_100);
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, context_.get());
   if (context_->currentBuffer != mjFB_OFFSCREEN)
     throw std::runtime_error("renderer: the offscreen framebuffer is not available");
@@ -52,6 +67,7 @@ Renderer::~Renderer() {
     gl_.make_current();
   } catch (...) {
   }
+  const std::lock_guard<std::mutex> lock(gl_setup_mutex());
   context_.reset();
   scene_.reset();
 }

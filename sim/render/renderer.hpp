@@ -1,6 +1,7 @@
 #pragma once
 // Offscreen RGB-D + segmentation rendering of a MuJoCo camera through OSMesa. One renderer
 // owns one OpenGL context and can render any number of frames of any mjData of its model.
+// A renderer is used by one thread at a time; renderers in different threads are fine.
 
 #include <mujoco/mujoco.h>
 

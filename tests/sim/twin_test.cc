@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "core/common/error.hpp"
 #include "sim/model/mujoco_state.hpp"
@@ -214,6 +215,28 @@ TEST(Twin, CaptureIsTheRenderWithSensorDegradation) {
 
   Twin exact(testing::noiseless(test_options("lifting", LayoutLevel::kFixed, 1, 320, 240)));
   EXPECT_EQ(cv::norm(exact.capture().depth_m, exact.render().depth_m, cv::NORM_INF), 0.0);
+}
+
+// The experiment runner runs trials in threads: twins (each with its own model, data and
+// OSMesa context) built, stepped and rendered concurrently give the same results as alone.
+TEST(Twin, TwinsInParallelThreadsBehaveAsAlone) {
+  auto trial = [](std::uint64_t seed) {
+    Twin twin(test_options("delivery", LayoutLevel::kModerate, seed));
+    Eigen::VectorXd target = twin.arm_position();
+    target(0) += 0.1;
+    for (int i = 0; i < 20; ++i) twin.stream_arm_target(target);
+    return std::make_pair(twin.render().rgb, twin.arm_position());
+  };
+  const auto alone = trial(3);
+  std::pair<cv::Mat, Eigen::VectorXd> first, second;
+  std::thread a([&] { first = trial(3); });
+  std::thread b([&] { second = trial(3); });
+  a.join();
+  b.join();
+  for (const auto* result : {&first, &second}) {
+    EXPECT_EQ(cv::norm(result->first, alone.first, cv::NORM_INF), 0.0);
+    EXPECT_EQ((result->second - alone.second).cwiseAbs().maxCoeff(), 0.0);
+  }
 }
 
 TEST(Twin, RejectsAnUnknownTask) { EXPECT_THROW(Twin(test_options("juggling")), core::InputError); }
