@@ -44,8 +44,8 @@ void print_summary(const core::Plan& plan, const std::string& out) {
   }
   std::printf("plan: %s%s%s\n", plan.feasible ? "feasible" : "NOT feasible",
               plan.failure ? " -- " : "", plan.failure ? plan.failure->c_str() : "");
-  std::printf("timings: grasp %.3f s, ik+smoothing %.3f s, total %.3f s\n", plan.timings.grasp_s,
-              plan.timings.ik_s, plan.timings.total_s);
+  std::printf("timings: grasp %.1f ms, ik+smoothing %.1f ms, total %.1f ms\n",
+              1e3 * plan.timings.grasp_s, 1e3 * plan.timings.ik_s, 1e3 * plan.timings.total_s);
   std::printf("wrote %s/plan.json\n", out.c_str());
 }
 

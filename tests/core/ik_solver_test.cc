@@ -78,6 +78,28 @@ TEST_F(IkSolver, NeverLeavesTheJointLimits) {
   EXPECT_TRUE(chain.within_limits(result.q));
 }
 
+TEST_F(IkSolver, NullSpacePullKeepsTheRedundantDofNearMidRange) {
+  // Same targets and seeds with and without the pull: with it, solutions sit closer to
+  // mid-range (limit-normalised) on average, and the task is still met exactly.
+  IkOptions no_pull = options;
+  no_pull.nullspace_gain = 0.0;
+  const Eigen::ArrayXd half_range = 0.5 * (chain.upper_limits() - chain.lower_limits()).array();
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> nudge(-0.4, 0.4);
+  double with = 0.0, without = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::VectorXd q_true = random_joints(rng);
+    Eigen::VectorXd seed = q_true;
+    for (int i = 0; i < 7; ++i) seed[i] += nudge(rng);
+    const IkResult a = solve_ik(chain, chain.fk(q_true), seed, options, workspace);
+    const IkResult b = solve_ik(chain, chain.fk(q_true), seed, no_pull, workspace);
+    if (!a.converged || !b.converged) continue;
+    with += ((a.q - chain.mid_range()).array() / half_range).matrix().squaredNorm();
+    without += ((b.q - chain.mid_range()).array() / half_range).matrix().squaredNorm();
+  }
+  EXPECT_LT(with, without);
+}
+
 TEST_F(IkSolver, UnreachablePosesAreInfeasible) {
   const Pose far = make_pose(Eigen::Vector3d(1.5, 0.0, 0.3), Eigen::Quaterniond::Identity());
   Eigen::VectorXd home = Eigen::VectorXd::Zero(7);
