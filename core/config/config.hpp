@@ -15,6 +15,15 @@ class Config {
  public:
   /// The compiled-in defaults.
   Config();
+  /// Copies are deep: a YAML::Node copy would share the tree, so set() on a copy would change
+  /// the original.
+  Config(const Config& other) : root_(YAML::Clone(other.root_)) {}
+  Config& operator=(const Config& other) {
+    if (this != &other) root_ = YAML::Clone(other.root_);
+    return *this;
+  }
+  Config(Config&&) = default;
+  Config& operator=(Config&&) = default;
 
   /// Merges a YAML file over the current values. Throws InputError naming the file and key.
   void merge_file(const std::filesystem::path& path);

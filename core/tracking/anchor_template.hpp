@@ -23,8 +23,11 @@ struct AffineWarp {
 
 struct TemplateAlignOptions {
   int max_iterations = 30;          ///< per pyramid level
-  double epsilon_px = 0.01;         ///< stop when no window corner moves more than this (level px)
+  double epsilon_px = 0.03;         ///< stop when no window corner moves more than this (level px)
   double min_valid_fraction = 0.5;  ///< template pixels that must fall inside the frame
+  /// Largest change of the linear part A during one alignment (Frobenius norm): a patch that
+  /// must be sheared or scaled that much to match is a false match, not a motion.
+  double max_deformation_change = 0.5;
 };
 
 struct TemplateAlignResult {
@@ -38,7 +41,7 @@ class AnchorTemplate {
  public:
   /// Per-call scratch buffers, so that aligning allocates nothing after the first call.
   struct Workspace {
-    std::vector<float> warped;
+    Eigen::VectorXf warped, error;
     std::vector<unsigned char> valid;
   };
 
@@ -51,8 +54,9 @@ class AnchorTemplate {
 
   /// Refines `warp` (level-0, in/out) so that the frame under it matches the template, from
   /// level `coarsest_level` down to level 0 (0 = full resolution only; needs a close start).
-  /// Brightness gain and offset between I0 and the frame are compensated. `warp` is left
-  /// unchanged when alignment fails.
+  /// Brightness gain and offset between I0 and the frame are compensated. Fails (converged
+  /// false, `warp` unchanged) when the iterations diverge, under half of the window stays in
+  /// the frame, or A would change by more than options.max_deformation_change.
   TemplateAlignResult align(const FramePyramid& frame, AffineWarp& warp, int coarsest_level,
                             const TemplateAlignOptions& options, Workspace& workspace) const;
 
@@ -66,19 +70,23 @@ class AnchorTemplate {
 
  private:
   struct Level {
-    std::vector<float> intensity;  // n values, row-major over the window
-    std::vector<float> steepest;   // n x 6: dT/dp at p = 0
+    Eigen::VectorXf intensity;  // n values, row-major over the window
+    Eigen::VectorXf centered;   // intensity - mean
+    // n x 6: dT/dp at p = 0, minus its mean and its component along `centered` (the error
+    // is normalised for gain and offset, so its Jacobian must be too)
+    Eigen::Matrix<float, Eigen::Dynamic, 6> steepest;
     Eigen::Matrix<double, 6, 6> hessian;
-    double mean = 0, stddev = 0;
+    float mean = 0, stddev = 0;
     bool usable = false;
   };
-  // Samples the frame under the warp at `level`; returns the number of in-image pixels.
+  // Samples the level image under the warp (level pixels); returns the in-image pixel count.
   int sample(const cv::Mat& image, const Eigen::Matrix2d& A, const Eigen::Vector2d& b,
              Workspace& workspace) const;
+  // Gauss-Newton at one level; `ncc` gets the correlation of the last sampled patch.
   bool align_level(const cv::Mat& image, int level, Eigen::Matrix2d& A, Eigen::Vector2d& b,
-                   const TemplateAlignOptions& options, Workspace& workspace,
-                   int& iterations) const;
-  double correlation_at(int level, const Workspace& workspace) const;
+                   const TemplateAlignOptions& options, Workspace& workspace, int& iterations,
+                   double& ncc) const;
+  double correlation_at(int level, int valid, const Workspace& workspace) const;
 
   Eigen::Vector2d uv_;
   int window_px_ = 0;
