@@ -114,6 +114,40 @@ std::string Config::to_yaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
+namespace {
+
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      nlohmann::json j = nlohmann::json::object();
+      for (const auto& item : node) j[item.first.as<std::string>()] = yaml_to_json(item.second);
+      return j;
+    }
+    case YAML::NodeType::Sequence: {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& item : node) j.push_back(yaml_to_json(item));
+      return j;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string text = node.Scalar();
+      if (node.Tag() == "!") return text;  // quoted in the YAML: a string
+      bool flag = false;
+      if (YAML::convert<bool>::decode(node, flag)) return flag;
+      long long integer = 0;
+      if (YAML::convert<long long>::decode(node, integer)) return integer;
+      double number = 0.0;
+      if (YAML::convert<double>::decode(node, number)) return number;
+      return text;
+    }
+    default:
+      return nullptr;
+  }
+}
+
+}  // namespace
+
+nlohmann::json Config::to_json() const { return yaml_to_json(root_); }
+
 void Config::write_resolved(const std::filesystem::path& dir) const {
   std::filesystem::create_directories(dir);
   std::ofstream out(dir / "config.yaml");

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ class Config {
 
   /// The whole resolved tree as YAML text (written next to outputs as config.yaml).
   std::string to_yaml() const;
+  /// The same tree as JSON (scalars become booleans, integers, numbers or strings), e.g. for
+  /// the "config" field of trial.json.
+  nlohmann::json to_json() const;
   /// Writes `config.yaml` into `dir`.
   void write_resolved(const std::filesystem::path& dir) const;
   const YAML::Node& root() const { return root_; }

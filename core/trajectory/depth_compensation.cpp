@@ -17,6 +17,7 @@ DepthCompensationParams DepthCompensationParams::from_config(const Config& confi
   DepthCompensationParams p;
   p.gain = config.get<double>("depth_compensation.gain");
   p.max_correction_m = config.get<double>("depth_compensation.max_correction_m");
+  p.oppose_measured_error = config.get<bool>("depth_compensation.oppose_measured_error");
   require_input(p.gain >= 0.0, "config: depth_compensation.gain must be >= 0");
   require_input(p.max_correction_m >= 0.0,
                 "config: depth_compensation.max_correction_m must be >= 0");
@@ -34,8 +35,9 @@ DepthCorrection compensate_depth(const Pose& T_base_tcp_nominal,
   out.T_base_cmd = T_base_tcp_nominal;
   if (!valid_depth(measured_depth_m) || !std::isfinite(expected_depth_m)) return out;
   out.depth_error_m = *measured_depth_m - expected_depth_m;
-  out.correction_m = std::clamp(params.gain * out.depth_error_m, -params.max_correction_m,
-                                params.max_correction_m);
+  const double sign = params.oppose_measured_error ? -1.0 : 1.0;
+  out.correction_m = sign * std::clamp(params.gain * out.depth_error_m, -params.max_correction_m,
+                                       params.max_correction_m);
   const Eigen::Vector3d r_base = T_base_camera.linear() * Eigen::Vector3d::UnitZ();
   out.T_base_cmd.translation() += out.correction_m * r_base;
   out.applied = true;

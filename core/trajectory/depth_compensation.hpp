@@ -2,10 +2,16 @@
 // Phase 5: bounded single-axis depth compensation around the nominal TCP trajectory.
 //   e_d    = d_rs - d_exp                       (measured minus expected depth, metres)
 //   r_base = R_base_camera [0 0 1]^T            (camera depth axis in the base frame)
-//   p_cmd  = p_nominal + clip(lambda_d e_d, -d_max, d_max) r_base
-// The orientation is never changed; without a valid depth measurement the correction is zero.
-// d_exp is the camera-frame depth of the nominal TCP position, d_rs the median valid depth of
-// the object mask or grasp-neighbourhood region.
+//   p_cmd  = p_nominal + s clip(lambda_d e_d, -d_max, d_max) r_base
+// with s = +1 as the paper writes it, which is right when d_rs is read on a region that does
+// not move with the TCP (e.g. the object before it is grasped: the TCP goes to the measured
+// depth). When d_rs is read on the HELD object it moves with the TCP, and "+" would push the
+// TCP further along the error (positive feedback: a steady bias b settles at b / (1 - lambda_d)
+// instead of b / (1 + lambda_d), and only d_max bounds it for lambda_d >= 1); there s = -1, the
+// correction opposes the measured excess (`oppose_measured_error`, default true, as the
+// executor measures the held object). The orientation is never changed; without a valid depth
+// measurement the correction is zero. d_exp is the camera-frame depth of the nominal TCP position,
+// d_rs the median valid depth of the object mask or grasp-neighbourhood region.
 
 #include <opencv2/core.hpp>
 #include <optional>
@@ -18,6 +24,8 @@ namespace gv2r::core {
 struct DepthCompensationParams {
   double gain = 0.4;                ///< lambda_d (paper: 0.3-0.5)
   double max_correction_m = 0.008;  ///< d_max (paper: 0.005-0.01 m)
+  /// s = -1 (true: d_rs measured on the held object) or +1 (false: the paper's literal sign).
+  bool oppose_measured_error = true;
   /// Reads the `depth_compensation` section. Throws InputError when gain < 0 or d_max < 0.
   static DepthCompensationParams from_config(const Config& config);
 };
@@ -25,7 +33,7 @@ struct DepthCompensationParams {
 struct DepthCorrection {
   Pose T_base_cmd = Pose::Identity();  ///< commanded TCP pose (nominal orientation)
   double depth_error_m = 0.0;          ///< e_d (0 when no measurement)
-  double correction_m = 0.0;           ///< the clipped step along r_base
+  double correction_m = 0.0;           ///< the signed step along r_base (s clip(...))
   bool applied = false;                ///< false when there was no valid measurement
 };
 

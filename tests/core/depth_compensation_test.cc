@@ -15,7 +15,8 @@ Pose camera_looking_along_base_x() {
   return pose_from_row_major(values, "test");
 }
 
-const DepthCompensationParams kParams{0.4, 0.008};
+// The paper's literal law (s = +1); the held-object sign is tested below.
+const DepthCompensationParams kParams{0.4, 0.008, false};
 
 TEST(DepthCompensation, CorrectsAlongTheCameraDepthAxisWithTheGain) {
   const Pose T_base_camera = camera_looking_along_base_x();
@@ -47,7 +48,8 @@ TEST(DepthCompensation, HonoursTheClipBounds) {
   EXPECT_NEAR(compensate_depth(nominal, 1.22, 1.2, T_base_camera, kParams).correction_m, 0.008,
               1e-12);
   // d_max = 0 disables the correction.
-  EXPECT_EQ(compensate_depth(nominal, 1.3, 1.2, T_base_camera, {0.4, 0.0}).correction_m, 0.0);
+  EXPECT_EQ(compensate_depth(nominal, 1.3, 1.2, T_base_camera, {0.4, 0.0, false}).correction_m,
+            0.0);
 }
 
 TEST(DepthCompensation, NoValidDepthMeansNoCorrection) {
@@ -118,11 +120,36 @@ TEST(DepthCompensation, ParametersComeFromTheConfig) {
   const DepthCompensationParams p = DepthCompensationParams::from_config(Config());
   EXPECT_DOUBLE_EQ(p.gain, 0.4);
   EXPECT_DOUBLE_EQ(p.max_correction_m, 0.008);
+  EXPECT_TRUE(p.oppose_measured_error);
   EXPECT_GE(p.gain, 0.3);
   EXPECT_LE(p.gain, 0.5);
   Config bad;
   bad.set("depth_compensation.gain=-1");
   EXPECT_THROW(DepthCompensationParams::from_config(bad), InputError);
+}
+
+// Closed loop on a held object: the measured depth moves with the commanded correction.
+// With s = -1 a constant depth bias b settles at b / (1 + lambda); with the literal "+" it is
+// amplified to b / (1 - lambda) (and, for lambda >= 1 or a large bias, only the clip d_max
+// bounds it).
+TEST(DepthCompensation, OpposingTheHeldObjectErrorReducesItAndTheLiteralSignAmplifiesIt) {
+  const Pose T_base_camera = Pose::Identity();
+  Pose nominal = Pose::Identity();
+  nominal.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);
+  const double bias = 0.004;
+  for (const bool oppose : {true, false}) {
+    DepthCompensationParams params{0.4, 0.008, oppose};
+    double correction = 0.0;
+    for (int step = 0; step < 50; ++step) {
+      const double measured = 0.6 + bias + correction;  // the object moves with the TCP
+      correction = compensate_depth(nominal, measured, 0.6, T_base_camera, params).correction_m;
+    }
+    const double residual = bias + correction;
+    if (oppose)
+      EXPECT_NEAR(residual, bias / 1.4, 1e-9);
+    else
+      EXPECT_NEAR(residual, bias / 0.6, 1e-9);
+  }
 }
 
 }  // namespace
