@@ -77,9 +77,29 @@ trajectory:                   # joint trajectory of the induced TCP motion (core
   max_retime_iterations: 5    # timing stretches when smoothing overshoots the velocity limit
 
 depth_compensation:           # Phase 5 bounded depth correction along the camera depth axis
+  enabled: true               # apply the correction (the error is measured and logged either way)
+  measure_period_s: 0.1       # camera reads during execution (also the execution video's frame period), s
+  window_radius_px: 2         # held-object depth: (2r+1)^2 pixels around each projected anchor
+  gate_m: 0.02                # anchors whose measured depth differs more see another surface: skipped, m
+  min_anchors: 3              # fewer usable anchors: no measurement, no correction
   gain: 0.4                   # lambda_d (paper: 0.3-0.5)
   max_correction_m: 0.008     # d_max, metres (paper: 0.005-0.01)
-  min_valid_pixels: 20        # fewer valid depth pixels in the region: no measurement, no correction
+  oppose_measured_error: true # d_rs is read on the HELD object (moves with the TCP): the step opposes
+                              # e_d; false = the paper's literal "+" (d_rs on a region that stays put)
+
+run:                          # one trial of the whole pipeline (`genvid2robot run`, hardware/execution)
+  candidates_per_batch: 5     # candidates generated at a time (the paper: Kling 1.6, five per task)
+  candidate_budget: 15        # at most this many drawn until one is accepted; then the trial fails
+  write_overlays: false       # verification overlay videos of every candidate (slow; for inspection)
+  semantic_screen: oracle     # sim: oracle (over the stand-in's ground truth; videogen.oracle.*) | none
+
+execution:                    # approach, grasp and follow over the hardware interface (hardware/execution)
+  approach_speed_fraction: 0.3  # blocking joint move to the pre-grasp, fraction of the joint speed limits
+  descent_duration_s: 1.5     # pre-grasp -> grasp
+  grip_force_n: 15.0          # per finger
+  settle_s: 1.0               # hold after the last trajectory sample, s
+  release_tasks: [delivery]   # tasks that end by placing: open and retreat after the hold
+  retreat_duration_s: 1.0     # retreat back along the approach axis after a release, s
 
 grasp:                        # Phase 4a grasp candidates and selection (core/grasp)
   samples: 120                # surface points drawn from the object mask by the antipodal sampler

@@ -1,0 +1,241 @@
+#include "hardware/execution/executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/common/error.hpp"
+
+namespace gv2r::hw {
+namespace {
+
+double smoothstep(double s) { return s * s * (3.0 - 2.0 * s); }
+
+// Joint position of a timed trajectory at time t (linear between samples, clamped at the ends).
+Eigen::VectorXd sample_at(const core::JointTrajectory& trajectory, double t) {
+  const auto& times = trajectory.time_s;
+  if (t <= times.front()) return trajectory.q.front();
+  if (t >= times.back()) return trajectory.q.back();
+  const size_t upper =
+      static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+  const size_t lower = upper - 1;
+  const double s = (t - times[lower]) / (times[upper] - times[lower]);
+  return (1.0 - s) * trajectory.q[lower] + s * trajectory.q[upper];
+}
+
+// Streams targets at the arm's period and reads the camera every measure period (the
+// execution video and, in the follow phase, the depth measurement).
+class Streamer {
+ public:
+  Streamer(Backend& backend, const ExecutionOptions& options, ExecutionObserver* observer)
+      : backend_(backend),
+        options_(options),
+        observer_(observer),
+        period_s_(backend.arm->stream_period_s()) {
+    last_ = backend.arm->joint_state().position_rad;
+  }
+
+  double period_s() const { return period_s_; }
+  const Eigen::VectorXd& last() const { return last_; }
+
+  void stream(const Eigen::VectorXd& q) {
+    backend_.arm->stream_joint_target(q);
+    last_ = q;
+    clock_s_ += period_s_;
+  }
+
+  void stream_linear_to(const Eigen::VectorXd& target, double duration_s) {
+    const Eigen::VectorXd start = last_;
+    const int steps = std::max(1, static_cast<int>(std::ceil(duration_s / period_s_)));
+    for (int i = 1; i <= steps; ++i) {
+      stream(start + smoothstep(static_cast<double>(i) / steps) * (target - start));
+      maybe_capture();
+    }
+  }
+
+  void hold(double duration_s) {
+    const Eigen::VectorXd q = last_;
+    const int steps = std::max(1, static_cast<int>(std::ceil(duration_s / period_s_)));
+    for (int i = 0; i < steps; ++i) {
+      stream(q);
+      maybe_capture();
+    }
+  }
+
+  /// Reads the camera when a measure period has passed; returns the frame then.
+  std::optional<RgbdFrame> maybe_capture() {
+    if (clock_s_ + 1e-9 < next_capture_s_) return std::nullopt;
+    next_capture_s_ = clock_s_ + options_.measure_period_s;
+    RgbdFrame frame = backend_.camera->capture();
+    if (observer_) observer_->on_frame(frame);
+    return frame;
+  }
+
+ private:
+  Backend& backend_;
+  const ExecutionOptions& options_;
+  ExecutionObserver* observer_;
+  double period_s_;
+  Eigen::VectorXd last_;
+  double clock_s_ = 0.0, next_capture_s_ = 0.0;
+};
+
+}  // namespace
+
+ExecutionOptions ExecutionOptions::from_config(const core::Config& config,
+                                               const std::string& task) {
+  ExecutionOptions o;
+  o.approach_speed_fraction = config.get<double>("execution.approach_speed_fraction");
+  o.descent_duration_s = config.get<double>("execution.descent_duration_s");
+  o.grip_force_n = config.get<double>("execution.grip_force_n");
+  o.settle_s = config.get<double>("execution.settle_s");
+  o.retreat_duration_s = config.get<double>("execution.retreat_duration_s");
+  const auto release = config.get<std::vector<std::string>>("execution.release_tasks");
+  o.release_at_end = std::find(release.begin(), release.end(), task) != release.end();
+  o.depth_compensation = config.get<bool>("depth_compensation.enabled");
+  o.depth = core::DepthCompensationParams::from_config(config);
+  o.measure_period_s = config.get<double>("depth_compensation.measure_period_s");
+  o.measurement.window_radius_px = config.get<int>("depth_compensation.window_radius_px");
+  o.measurement.gate_m = config.get<double>("depth_compensation.gate_m");
+  o.measurement.min_anchors = config.get<int>("depth_compensation.min_anchors");
+  o.ik = core::IkOptions::from_config(config);
+  using core::require_input;
+  require_input(o.approach_speed_fraction > 0 && o.approach_speed_fraction <= 1,
+                "config: execution.approach_speed_fraction must be in (0, 1]");
+  require_input(o.descent_duration_s > 0, "config: execution.descent_duration_s must be > 0");
+  require_input(o.grip_force_n > 0, "config: execution.grip_force_n must be > 0");
+  require_input(o.settle_s >= 0, "config: execution.settle_s must be >= 0");
+  require_input(o.retreat_duration_s > 0, "config: execution.retreat_duration_s must be > 0");
+  require_input(o.measure_period_s > 0, "config: depth_compensation.measure_period_s must be > 0");
+  require_input(o.measurement.window_radius_px >= 0,
+                "config: depth_compensation.window_radius_px must be >= 0");
+  require_input(o.measurement.gate_m > 0, "config: depth_compensation.gate_m must be > 0");
+  require_input(o.measurement.min_anchors >= 1,
+                "config: depth_compensation.min_anchors must be >= 1");
+  return o;
+}
+
+ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain,
+                             const core::Plan& plan, const core::AnchorSet& anchors,
+                             const ExecutionOptions& options, ExecutionObserver* observer) {
+  const core::ScoredGrasp* grasp = plan.grasps.best();
+  core::require_input(
+      plan.feasible && grasp != nullptr && !plan.trajectory.smoothed.trajectory.q.empty(),
+      "execute: the plan is not feasible; only a verified, IK-feasible plan runs");
+  core::require_input(backend.arm && backend.gripper && backend.camera,
+                      "execute: the backend lacks an arm, a gripper or a camera");
+  const core::JointTrajectory& trajectory = plan.trajectory.smoothed.trajectory;
+
+  ExecutionResult result;
+  core::IkWorkspace workspace(chain);
+  const core::Pose T_base_camera = backend.camera->T_base_camera();
+  const core::Pose T_camera_base = T_base_camera.inverse();
+  const core::Intrinsics K = backend.camera->intrinsics();
+  std::vector<Eigen::Vector3d> p_base_anchors;  // first-frame anchors in the base frame
+  for (const core::Anchor& a : anchors) p_base_anchors.push_back(T_base_camera * a.p_camera);
+
+  try {
+    // 1-3: approach, descent, grasp.
+    backend.gripper->open();
+    backend.arm->move_to_joints(grasp->q_pregrasp, options.approach_speed_fraction);
+    Streamer streamer(backend, options, observer);
+    streamer.stream_linear_to(grasp->q_grasp, options.descent_duration_s);
+    streamer.hold(0.2);
+    backend.gripper->close(options.grip_force_n);
+    if (!backend.gripper->holding_object()) {
+      result.failure = "grasp_failure";
+      result.failure_detail = "the gripper closed on nothing";
+      backend.arm->stop();
+      return result;
+    }
+
+    // 4: follow the trajectory with the bounded depth correction.
+    streamer.stream_linear_to(trajectory.q.front(), 0.2);
+    const core::Pose T_base_tcp_start = chain.fk(trajectory.q.front());
+    const core::Pose T_start_inverse = T_base_tcp_start.inverse();
+    const Eigen::Vector3d r_base = T_base_camera.linear() * Eigen::Vector3d::UnitZ();
+    const double duration = trajectory.time_s.back();
+    result.follow_duration_s = duration;
+    double correction_m = 0.0;
+    Eigen::VectorXd q_cmd = trajectory.q.front();
+    double sum_squares = 0.0;
+    std::vector<Eigen::Vector3d> expected(p_base_anchors.size());
+    const int steps = static_cast<int>(std::ceil(duration / streamer.period_s()));
+    for (int i = 0; i <= steps; ++i) {
+      const double t = std::min(duration, i * streamer.period_s());
+      const Eigen::VectorXd q_nominal = sample_at(trajectory, t);
+      const core::Pose T_base_tcp_nominal = chain.fk(q_nominal);
+      if (auto frame = streamer.maybe_capture()) {
+        ExecutionSample sample;
+        sample.t_s = t;
+        sample.T_base_tcp_nominal = T_base_tcp_nominal;
+        // Where the held anchors should be if the object follows the nominal TCP rigidly.
+        const core::Pose motion_base = T_base_tcp_nominal * T_start_inverse;
+        for (size_t k = 0; k < p_base_anchors.size(); ++k)
+          expected[k] = T_camera_base * (motion_base * p_base_anchors[k]);
+        if (auto depth =
+                measure_held_object_depth(frame->depth_m, K, expected, options.measurement)) {
+          sample.measured = true;
+          sample.depth_error_m = depth->depth_error_m;
+          sample.anchors_used = depth->anchors_used;
+          ++result.measured_samples;
+          sum_squares += depth->depth_error_m * depth->depth_error_m;
+          // The law on (d_rs, d_exp) = (d_exp + e_d, d_exp); only the correction is used.
+          const double d_exp =
+              core::expected_depth(T_base_camera, T_base_tcp_nominal.translation());
+          if (options.depth_compensation)
+            correction_m = core::compensate_depth(T_base_tcp_nominal, d_exp + depth->depth_error_m,
+                                                  d_exp, T_base_camera, options.depth)
+                               .correction_m;
+        } else if (options.depth_compensation) {
+          correction_m = 0.0;  // no reliable measurement: no correction (paper)
+        }
+        sample.correction_m = correction_m;
+        sample.T_base_tcp_cmd = T_base_tcp_nominal;
+        sample.T_base_tcp_cmd.translation() += correction_m * r_base;
+        result.max_correction_m = std::max(result.max_correction_m, std::fabs(correction_m));
+        if (observer) observer->on_sample(sample);
+        result.samples.push_back(sample);
+      }
+      if (correction_m != 0.0) {
+        core::Pose T_cmd = T_base_tcp_nominal;
+        T_cmd.translation() += correction_m * r_base;
+        const core::IkResult ik = core::solve_ik(chain, T_cmd, q_cmd, options.ik, workspace);
+        q_cmd = ik.feasible ? ik.q : q_nominal;
+      } else {
+        q_cmd = q_nominal;
+      }
+      streamer.stream(q_cmd);
+    }
+    if (result.measured_samples > 0)
+      result.depth_error_rms_m = std::sqrt(sum_squares / result.measured_samples);
+    if (!backend.gripper->holding_object()) {
+      result.failure = "grasp_failure";
+      result.failure_detail = "the object was lost during the follow phase";
+      backend.arm->stop();
+      return result;
+    }
+
+    // 5: hold, and for placing tasks release and retreat along the approach axis.
+    streamer.hold(options.settle_s);
+    if (options.release_at_end) {
+      backend.gripper->open();
+      core::Pose T_retreat = chain.fk(streamer.last());
+      const double back =
+          (grasp->T_base_pregrasp.translation() - grasp->candidate.T_base_tcp.translation()).norm();
+      T_retreat.translation() -= back * T_retreat.linear().col(2);
+      const core::IkResult ik =
+          core::solve_ik(chain, T_retreat, streamer.last(), options.ik, workspace);
+      if (ik.feasible) streamer.stream_linear_to(ik.q, options.retreat_duration_s);
+      streamer.hold(options.settle_s);
+    }
+    result.completed = true;
+  } catch (const std::runtime_error& fault) {
+    backend.arm->stop();
+    result.failure = "backend_fault";
+    result.failure_detail = fault.what();
+  }
+  return result;
+}
+
+}  // namespace gv2r::hw

@@ -1,0 +1,50 @@
+#include "hardware/execution/held_object_depth.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gv2r::hw {
+namespace {
+
+double median_of(std::vector<double>& values) {
+  const size_t middle = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(middle), values.end());
+  double median = values[middle];
+  if (values.size() % 2 == 0)
+    median = 0.5 * (median +
+                    *std::max_element(values.begin(), values.begin() + static_cast<long>(middle)));
+  return median;
+}
+
+}  // namespace
+
+std::optional<HeldObjectDepth> measure_held_object_depth(
+    const cv::Mat& depth_m, const core::Intrinsics& K,
+    const std::vector<Eigen::Vector3d>& expected_p_camera, const HeldObjectDepthOptions& options) {
+  CV_Assert(depth_m.type() == CV_32F);
+  std::vector<double> differences, window;
+  const int r = options.window_radius_px;
+  for (const Eigen::Vector3d& p : expected_p_camera) {
+    if (!(p.z() > 0.0)) continue;
+    const Eigen::Vector2d uv = K.project(p);
+    const int u0 = static_cast<int>(std::lround(uv.x())),
+              v0 = static_cast<int>(std::lround(uv.y()));
+    if (u0 - r < 0 || v0 - r < 0 || u0 + r >= depth_m.cols || v0 + r >= depth_m.rows) continue;
+    window.clear();
+    for (int v = v0 - r; v <= v0 + r; ++v)
+      for (int u = u0 - r; u <= u0 + r; ++u) {
+        const float d = depth_m.at<float>(v, u);
+        if (std::isfinite(d) && d > 0.0f) window.push_back(d);
+      }
+    if (window.empty()) continue;
+    const double difference = median_of(window) - p.z();
+    if (std::fabs(difference) <= options.gate_m) differences.push_back(difference);
+  }
+  if (static_cast<int>(differences.size()) < std::max(1, options.min_anchors)) return std::nullopt;
+  HeldObjectDepth out;
+  out.anchors_used = static_cast<int>(differences.size());
+  out.depth_error_m = median_of(differences);
+  return out;
+}
+
+}  // namespace gv2r::hw
