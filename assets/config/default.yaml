@@ -33,8 +33,11 @@ tracking:
 verify:
   filter: true                # false: the "w/o filter" ablation (accept every candidate)
   ransac_threshold_px: 8.0
-  ransac_iterations: 100      # OpenCV's default (the paper does not state it)
-  ransac_confidence: 0.99
+  ransac_iterations: 100      # at most per frame; OpenCV's default (the paper does not state it)
+  ransac_confidence: 0.99     # p3p stops once an all-inlier set was drawn with this probability
+  ransac_solver: p3p          # p3p (own seeded P3P RANSAC) | opencv_epnp (cv::solvePnPRansac)
+  ransac_seed: 0              # seed of the p3p sampling (the same per frame: deterministic)
+  ransac_early_exit: true     # p3p: stop once a consensus passing the frame rules is ruled out
   warm_start: true            # first hypothesis = previous frame's pose (RANSAC only if it fails)
   warm_start_min_inlier_ratio: 0.9  # consensus the warm start must reach to skip full RANSAC
   min_anchors: 4
@@ -53,6 +56,8 @@ verify:
   lambda_smooth: 1.0
   smooth_window: 9            # Savitzky-Golay window (odd, frames) for the selected motion
   smooth_order: 2
+  early_reject: false         # true: stop a candidate once it cannot enter A (statistics then
+                              # cover the frames seen; reject_reason says so)
 
 ik:                           # damped least-squares IK on the RM75 URDF (core/kinematics)
   backcheck_position_m: 0.01  # FK back-check: a frame is feasible within this position error (paper)

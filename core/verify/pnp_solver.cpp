@@ -5,6 +5,8 @@
 #include <limits>
 #include <opencv2/calib3d.hpp>
 
+#include "core/verify/ransac_pnp.hpp"
+
 namespace gv2r::core {
 namespace {
 
@@ -55,7 +57,40 @@ bool better(const PnpSolution& a, const PnpSolution& b) {
   if (!b.ok) return a.ok;
   if (!a.ok) return false;
   if (a.inliers.size() != b.inliers.size()) return a.inliers.size() > b.inliers.size();
-  return a.mean_inlier_error_px < b.mean_inlier_error_px;
+  // Both refined to the same optimum differ by rounding only: keep the earlier (warm start).
+  return a.mean_inlier_error_px < b.mean_inlier_error_px - 1e-9;
+}
+
+// cv::solvePnPRansac with EPnP minimal sets; false when it finds nothing or throws.
+bool opencv_ransac(const Intrinsics& K, const std::vector<Eigen::Vector3d>& points,
+                   const std::vector<Eigen::Vector2d>& pixels, const PnpOptions& options, Pose& T,
+                   std::vector<int>& inliers) {
+  std::vector<cv::Point3d> object_points;
+  std::vector<cv::Point2d> image_points;
+  object_points.reserve(points.size());
+  image_points.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    object_points.emplace_back(points[i].x(), points[i].y(), points[i].z());
+    image_points.emplace_back(pixels[i].x(), pixels[i].y());
+  }
+  cv::Mat rvec, tvec;
+  try {
+    if (!cv::solvePnPRansac(object_points, image_points, K.K_cv(), cv::noArray(), rvec, tvec, false,
+                            options.ransac_iterations,
+                            static_cast<float>(options.inlier_threshold_px),
+                            options.ransac_confidence, inliers, cv::SOLVEPNP_EPNP))
+      return false;
+  } catch (const cv::Exception&) {
+    return false;  // degenerate minimal sets can make EPnP throw; the frame is then invalid
+  }
+  cv::Matx33d R;
+  cv::Rodrigues(rvec, R);
+  T = Pose::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R(r, c);
+    T.translation()(r) = tvec.at<double>(r);
+  }
+  return true;
 }
 
 }  // namespace
@@ -145,33 +180,26 @@ PnpSolution solve_pnp(const Intrinsics& K, const std::vector<Eigen::Vector3d>& p
     best = refine_and_score(K, *prior, points, pixels, inliers, options);
     if (best.ok && best.inliers.size() >= options.warm_start_min_inlier_ratio * n) return best;
   }
-  std::vector<cv::Point3d> object_points;
-  std::vector<cv::Point2d> image_points;
-  object_points.reserve(n);
-  image_points.reserve(n);
-  for (size_t i = 0; i < n; ++i) {
-    object_points.emplace_back(points[i].x(), points[i].y(), points[i].z());
-    image_points.emplace_back(pixels[i].x(), pixels[i].y());
-  }
-  cv::Mat rvec, tvec;
   std::vector<int> ransac_inliers;
+  Pose T = Pose::Identity();
   bool found = false;
-  try {
-    found = cv::solvePnPRansac(object_points, image_points, K.K_cv(), cv::noArray(), rvec, tvec,
-                               false, options.ransac_iterations,
-                               static_cast<float>(options.inlier_threshold_px),
-                               options.ransac_confidence, ransac_inliers, cv::SOLVEPNP_EPNP);
-  } catch (const cv::Exception&) {
-    found = false;  // degenerate minimal sets can make EPnP throw; the frame is then invalid
+  if (options.solver == RansacSolver::p3p) {
+    RansacPnpOptions ransac_options;
+    ransac_options.inlier_threshold_px = options.inlier_threshold_px;
+    ransac_options.max_iterations = options.ransac_iterations;
+    ransac_options.confidence = options.ransac_confidence;
+    ransac_options.min_useful_inliers = options.min_useful_inliers;
+    ransac_options.seed = options.seed;
+    // A refined warm start that fell short is still the first hypothesis to beat.
+    RansacPnpResult ransac =
+        ransac_pnp(K, points, pixels, ransac_options, best.ok ? &best.dT_camera : nullptr);
+    found = ransac.found;
+    T = ransac.dT_camera;
+    ransac_inliers = std::move(ransac.inliers);
+  } else {
+    found = opencv_ransac(K, points, pixels, options, T, ransac_inliers);
   }
   if (found) {
-    cv::Matx33d R;
-    cv::Rodrigues(rvec, R);
-    Pose T = Pose::Identity();
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) T.linear()(r, c) = R(r, c);
-      T.translation()(r) = tvec.at<double>(r);
-    }
     PnpSolution ransac = refine_and_score(K, T, points, pixels, ransac_inliers, options);
     ransac.used_ransac = true;
     if (better(ransac, best)) best = ransac;

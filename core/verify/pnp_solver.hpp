@@ -1,9 +1,11 @@
 #pragma once
-// Per-frame relative pose of the first-frame anchor set from tracked pixels: RANSAC PnP
-// (OpenCV solvePnPRansac, EPnP minimal sets) with an optional warm start from the previous
-// frame's pose, then Levenberg-Marquardt refinement on the inliers.
+// Per-frame relative pose of the first-frame anchor set from tracked pixels: RANSAC PnP (our
+// P3P RANSAC, ransac_pnp.hpp, or OpenCV's solvePnPRansac with EPnP minimal sets) with an
+// optional warm start from the previous frame's pose, then Levenberg-Marquardt refinement on
+// the inliers.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "core/geometry/camera.hpp"
@@ -11,10 +13,21 @@
 
 namespace gv2r::core {
 
+/// Which RANSAC draws the hypotheses.
+enum class RansacSolver {
+  p3p,          ///< ransac_pnp: P3P minimal sets, adaptive iteration count, seeded
+  opencv_epnp,  ///< cv::solvePnPRansac with SOLVEPNP_EPNP (the straightforward way)
+};
+
 struct PnpOptions {
   double inlier_threshold_px = 8.0;
-  int ransac_iterations = 200;
+  int ransac_iterations = 200;  ///< at most (p3p stops earlier, see ransac_pnp.hpp)
   double ransac_confidence = 0.99;
+  RansacSolver solver = RansacSolver::p3p;
+  uint64_t seed = 0;  ///< of the p3p sampling
+  /// Consensus size below which the caller rejects the frame anyway (0 = none); lets the p3p
+  /// RANSAC stop once such a consensus has been ruled out with ransac_confidence.
+  int min_useful_inliers = 0;
   /// When a prior pose is given and, after refinement, it explains at least this fraction of
   /// the points within the threshold, RANSAC is skipped (the common case in a smooth video).
   double warm_start_min_inlier_ratio = 0.9;

@@ -1,6 +1,9 @@
 #include "core/verify/rigid_verifier.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "core/verify/candidate_statistics.hpp"
 #include "core/verify/pnp_solver.hpp"
@@ -31,6 +34,13 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
   options.ransac_iterations = params.ransac_iterations;
   options.ransac_confidence = params.ransac_confidence;
   options.warm_start_min_inlier_ratio = params.warm_start_min_inlier_ratio;
+  options.solver = params.ransac_solver;
+  options.seed = params.ransac_seed;
+  // A frame needs this many inliers to be valid whatever its visible count (the rules below).
+  const int survival_inliers =
+      std::max(4, static_cast<int>(std::ceil(params.min_anchor_survival * tracks.anchors)));
+  int invalid_frames = 0, invalid_run = 0;
+  std::optional<std::string> stopped;
 
   std::vector<Eigen::Vector3d> anchor_points;
   for (const auto& a : anchors) anchor_points.push_back(a.p_camera);
@@ -55,6 +65,12 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
     } else if (nearly_collinear(points, params.degeneracy_min_sigma_m)) {
       frame.invalid_reason = "anchors nearly collinear";
     } else {
+      options.min_useful_inliers =
+          params.ransac_early_exit
+              ? std::max(survival_inliers,
+                         static_cast<int>(std::ceil(params.min_inlier_ratio *
+                                                    static_cast<double>(points.size()))))
+              : 0;
       const PnpSolution solution =
           solve_pnp(K, points, pixels, have_prior ? &prior : nullptr, options);
       if (!solution.ok) {
@@ -74,7 +90,18 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
         have_prior = params.warm_start;
       }
     }
+    invalid_frames += frame.valid ? 0 : 1;
+    invalid_run = frame.valid ? 0 : invalid_run + 1;
+    const bool hopeless =
+        invalid_run >= params.max_invalid_run ||
+        static_cast<double>(tracks.frames - invalid_frames) <= params.eta_valid * tracks.frames ||
+        (frame.valid && frame.reprojection_error_px >= params.eps_max_px);
     result.frames.push_back(frame);
+    if (params.early_reject && params.filter && hopeless && t + 1 < tracks.frames) {
+      stopped = "stopped early after frame " + std::to_string(t + 1) + " of " +
+                std::to_string(tracks.frames) + " (statistics over those frames)";
+      break;
+    }
   }
 
   const CandidateStatistics stats = compute_statistics(result.frames);
@@ -86,6 +113,7 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
   result.score = candidate_score(stats, result.smoothness, params);
   if (params.filter) {
     result.reject_reason = acceptance_failure(stats, params);
+    if (stopped) result.reject_reason = *stopped + ": " + result.reject_reason.value_or("");
   } else if (stats.valid_frames < 2) {
     result.reject_reason = "fewer than 2 valid frames: no motion to transfer";
   }

@@ -4,12 +4,25 @@
 
 namespace gv2r::core {
 
+RansacSolver parse_ransac_solver(const std::string& text) {
+  if (text == "p3p") return RansacSolver::p3p;
+  if (text == "opencv_epnp") return RansacSolver::opencv_epnp;
+  throw InputError("verify.ransac_solver: '" + text + "' is not a solver (p3p | opencv_epnp)");
+}
+
 VerifyParams VerifyParams::from_config(const Config& config) {
   VerifyParams p;
   p.filter = config.get<bool>("verify.filter");
   p.ransac_threshold_px = config.get<double>("verify.ransac_threshold_px");
   p.ransac_iterations = config.get<int>("verify.ransac_iterations");
   p.ransac_confidence = config.get<double>("verify.ransac_confidence");
+  p.ransac_solver = parse_ransac_solver(config.get<std::string>("verify.ransac_solver"));
+  {
+    const int seed = config.get<int>("verify.ransac_seed");
+    require_input(seed >= 0, "verify.ransac_seed: must not be negative");
+    p.ransac_seed = static_cast<uint64_t>(seed);
+  }
+  p.ransac_early_exit = config.get<bool>("verify.ransac_early_exit");
   p.warm_start = config.get<bool>("verify.warm_start");
   p.warm_start_min_inlier_ratio = config.get<double>("verify.warm_start_min_inlier_ratio");
   p.min_anchors = config.get<int>("verify.min_anchors");
@@ -26,6 +39,7 @@ VerifyParams VerifyParams::from_config(const Config& config) {
   p.lambda_smooth = config.get<double>("verify.lambda_smooth");
   p.smooth_window = config.get<int>("verify.smooth_window");
   p.smooth_order = config.get<int>("verify.smooth_order");
+  p.early_reject = config.get<bool>("verify.early_reject");
   require_input(p.ransac_threshold_px > 0, "verify.ransac_threshold_px: must be positive");
   require_input(p.ransac_iterations > 0, "verify.ransac_iterations: must be positive");
   require_input(p.min_anchors >= 4, "verify.min_anchors: PnP needs at least 4");

@@ -1,15 +1,27 @@
 #pragma once
 // Parameters of Phase 3 (config section `verify`), with the paper's values as defaults.
 
+#include <cstdint>
+#include <string>
+
 #include "core/config/config.hpp"
+#include "core/verify/pnp_solver.hpp"
 
 namespace gv2r::core {
+
+/// "p3p" | "opencv_epnp"; throws InputError naming verify.ransac_solver otherwise.
+RansacSolver parse_ransac_solver(const std::string& text);
 
 struct VerifyParams {
   bool filter = true;                ///< false: "w/o filter" ablation, no rigid rejection
   double ransac_threshold_px = 8.0;  ///< RANSAC inlier threshold
-  int ransac_iterations = 100;
+  int ransac_iterations = 100;       ///< at most per frame (p3p adapts below it)
   double ransac_confidence = 0.99;
+  RansacSolver ransac_solver = RansacSolver::p3p;
+  uint64_t ransac_seed = 0;  ///< seed of the p3p sampling (each frame starts from it)
+  /// p3p: stop a frame's RANSAC once a consensus large enough for the validity rules has been
+  /// ruled out with ransac_confidence (false: adaptive RANSAC on the best consensus only).
+  bool ransac_early_exit = true;
   bool warm_start = true;                    ///< try the previous frame's pose as first hypothesis
   double warm_start_min_inlier_ratio = 0.9;  ///< consensus a warm start must reach to skip RANSAC
   int min_anchors = 4;                       ///< PnP needs at least this many valid anchors
@@ -26,6 +38,10 @@ struct VerifyParams {
   double lambda_smooth = 1.0;        ///< C_n weight of E_smooth
   int smooth_window = 9;             ///< Savitzky-Golay window (odd) for the selected motion
   int smooth_order = 2;
+  /// Stop a candidate's frames once it can no longer enter A (L_invalid >= L_max or too many
+  /// invalid frames for eta_v); its statistics then cover the frames seen and reject_reason
+  /// says so. Off by default: the paper reports e_mean of rejected candidates too.
+  bool early_reject = false;
 
   /// Reads and checks the `verify` section; throws InputError naming the key.
   static VerifyParams from_config(const Config& config);

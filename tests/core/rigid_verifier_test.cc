@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/common/error.hpp"
 #include "core/config/config.hpp"
 #include "core/verify/motion_smoothing.hpp"
 
@@ -196,6 +197,84 @@ TEST(RigidVerifier, FilterOffAcceptsWhatTheFilterRejects) {
   EXPECT_FALSE(filtered.accepted);
   EXPECT_TRUE(clean_on.accepted);
   EXPECT_EQ(select_candidate({filtered, clean_on}, params), 1);
+}
+
+TEST(RigidVerifier, P3pAndOpenCvRansacGiveTheSameVerdicts) {
+  // The same rules on a rigid candidate with noise and outliers, a non-rigid one and an
+  // occluded one: p3p and opencv_epnp agree on every frame's validity and inlier count; the
+  // candidates' e_mean agree within 0.01 px (stated tolerance: both refine the same inliers).
+  const auto anchors = object_anchors(11);
+  Tracks noisy = project(anchors, trajectory(40, 1.0, {0.1, 0.05, 0.2}));
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int t = 0; t < noisy.frames; ++t) {
+    for (int k = 0; k < noisy.anchors; ++k)
+      noisy.at(t, k) += Eigen::Vector2d(noise(rng), noise(rng));
+    for (int k : {2, 9, 15}) noisy.at(t, k) += Eigen::Vector2d(30.0 + t, -40.0);
+  }
+  Tracks occluded = project(anchors, trajectory(40, 0.5, {0.05, 0, 0}));
+  for (int t = 10; t < 25; ++t)
+    for (int k = 3; k < 18; ++k) occluded.alpha(t, k) = 0.0;
+  auto p3p = defaults();
+  auto epnp = defaults();
+  epnp.ransac_solver = RansacSolver::opencv_epnp;
+  for (const Tracks* tracks : {&noisy, &occluded}) {
+    const auto a = verify_candidate("a", anchors, *tracks, camera(), p3p);
+    const auto b = verify_candidate("b", anchors, *tracks, camera(), epnp);
+    EXPECT_EQ(a.accepted, b.accepted);
+    EXPECT_NEAR(a.e_mean, b.e_mean, 0.01);
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    for (size_t t = 0; t < a.frames.size(); ++t) {
+      EXPECT_EQ(a.frames[t].valid, b.frames[t].valid) << t;
+      EXPECT_EQ(a.frames[t].inliers, b.frames[t].inliers) << t;
+    }
+  }
+  const auto nonrigid = three_part_tracks(object_anchors(3));
+  const auto a = verify_candidate("a", object_anchors(3), nonrigid, camera(), p3p);
+  const auto b = verify_candidate("b", object_anchors(3), nonrigid, camera(), epnp);
+  EXPECT_FALSE(a.accepted);
+  EXPECT_FALSE(b.accepted);
+  EXPECT_NEAR(a.r_valid, b.r_valid, 0.051);  // at most 2 of 40 frames decided otherwise
+}
+
+TEST(RigidVerifier, EarlyRejectStopsAHopelessCandidateAndSaysSo) {
+  const auto anchors = object_anchors(5);
+  Tracks tracks = project(anchors, trajectory(60, 0.5, {0.05, 0, 0}));
+  for (int t = 20; t < 35; ++t)
+    for (int k = 3; k < 18; ++k) tracks.alpha(t, k) = 0.0;
+  auto params = defaults();
+  const auto full = verify_candidate("occluded", anchors, tracks, camera(), params);
+  params.early_reject = true;
+  const auto early = verify_candidate("occluded", anchors, tracks, camera(), params);
+  EXPECT_FALSE(full.accepted);
+  EXPECT_EQ(full.frames.size(), 60u);
+  EXPECT_FALSE(early.accepted);
+  // L_max = 10 invalid frames in a row from frame 20 on: stopped after frame 30.
+  EXPECT_EQ(early.frames.size(), 30u);
+  ASSERT_TRUE(early.reject_reason.has_value());
+  EXPECT_EQ(early.reject_reason->rfind("stopped early after frame 30 of 60", 0), 0u)
+      << *early.reject_reason;
+  EXPECT_NE(early.reject_reason->find("L_invalid 10 >= L_max 10"), std::string::npos);
+  EXPECT_NEAR(early.e_mean, full.e_mean, 1e-6);  // noise-free: both ~0 over their valid frames
+  // An acceptable candidate runs to its end.
+  const auto clean = verify_candidate(
+      "clean", anchors, project(anchors, trajectory(60, 0.5, {0.05, 0, 0})), camera(), params);
+  EXPECT_TRUE(clean.accepted);
+  EXPECT_EQ(clean.frames.size(), 60u);
+}
+
+TEST(RigidVerifier, RansacSolverComesFromTheConfig) {
+  Config config;
+  EXPECT_EQ(VerifyParams::from_config(config).ransac_solver, RansacSolver::p3p);
+  config.set("verify.ransac_solver=opencv_epnp");
+  EXPECT_EQ(VerifyParams::from_config(config).ransac_solver, RansacSolver::opencv_epnp);
+  config.set("verify.ransac_solver=lmeds");
+  try {
+    VerifyParams::from_config(config);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("verify.ransac_solver"), std::string::npos);
+  }
 }
 
 TEST(RigidVerifier, CollinearAnchorsAreDegenerate) {

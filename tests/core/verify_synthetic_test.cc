@@ -9,6 +9,8 @@
 #include "core/io/scene_bundle.hpp"
 #include "core/pipeline/verify_run.hpp"
 #include "core/synthetic/synthetic_candidates.hpp"
+#include "core/tracking/track_candidate.hpp"
+#include "core/verify/rigid_verifier.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -88,6 +90,48 @@ TEST_F(VerifySynthetic, LongOcclusionIsRejectedByLInvalid) {
   ASSERT_TRUE(occluded.reject_reason.has_value());
   EXPECT_NE(occluded.reject_reason->find("L_invalid"), std::string::npos)
       << *occluded.reject_reason;
+}
+
+TEST_F(VerifySynthetic, RansacShortcutsNeverChangeAVerdict) {
+  // The same tracked frames of all three candidates (two corrupted: there the warm start fails
+  // and RANSAC runs on most frames) verified four ways: the default (p3p, warm start, early
+  // exit once a valid frame is ruled out), p3p without the early exit, p3p with neither
+  // shortcut (full adaptive RANSAC on every frame), and cv::solvePnPRansac. Every candidate's
+  // verdict is the same, every frame's validity too (stated tolerance: none), and an accepted
+  // candidate's e_mean within 0.01 px (the same inliers refined the same way).
+  const SceneBundle scene = read_scene_bundle(case_.scene_dir);
+  const Config config;
+  const VerifyParams defaults = VerifyParams::from_config(config);
+  VerifyParams no_exit = defaults;
+  no_exit.ransac_early_exit = false;
+  VerifyParams full = no_exit;
+  full.warm_start = false;
+  VerifyParams opencv = defaults;
+  opencv.ransac_solver = RansacSolver::opencv_epnp;
+  int corrupted_invalid_frames = 0;
+  for (const auto& c : list_candidates(case_.candidates_dir)) {
+    VideoSource video(c, {scene.rgb.cols, scene.rgb.rows}, FitMode::none);
+    const Tracks tracks =
+        track_candidate(scene.rgb, run_.result.anchors, video, tracking_params_from_config(config));
+    const auto reference =
+        verify_candidate(c.name, run_.result.anchors, tracks, scene.intrinsics, defaults);
+    EXPECT_EQ(reference.accepted, candidate(c.name).accepted) << c.name;  // as run_verify
+    if (c.name != "rigid")
+      for (const auto& f : reference.frames) corrupted_invalid_frames += f.valid ? 0 : 1;
+    for (const VerifyParams* other : {&no_exit, &full, &opencv}) {
+      const auto result =
+          verify_candidate(c.name, run_.result.anchors, tracks, scene.intrinsics, *other);
+      EXPECT_EQ(result.accepted, reference.accepted) << c.name;
+      // (A corrupted candidate's consensus may fall on another part: e_mean is not compared.)
+      if (reference.accepted) {
+        EXPECT_NEAR(result.e_mean, reference.e_mean, 0.01) << c.name;
+      }
+      ASSERT_EQ(result.frames.size(), reference.frames.size()) << c.name;
+      for (size_t t = 0; t < result.frames.size(); ++t)
+        EXPECT_EQ(result.frames[t].valid, reference.frames[t].valid) << c.name << " t=" << t;
+    }
+  }
+  EXPECT_GT(corrupted_invalid_frames, 10);  // the shortcuts were exercised on failing frames
 }
 
 TEST_F(VerifySynthetic, OutputsAreWritten) {
