@@ -1,11 +1,15 @@
 // Phase 2-3 runtime in the paper's setting (Table "Runtime profiling"): 5 candidates of 153
-// frames at 640x480 with 18 anchors. Compares our PnP stage with a plain per-frame default
-// cv::solvePnPRansac loop, and the whole verify with merely decoding the five videos.
+// frames at 640x480 with 18 anchors (2 rigid, 2 non-rigid, 1 occluded). Compares our PnP stage
+// (seeded P3P RANSAC, verify.ransac_solver=p3p) with the plain OpenCV way (cv::solvePnPRansac
+// per frame: a default loop, and the whole verify with verify.ransac_solver=opencv_epnp), and
+// the whole verify with merely decoding the five videos; prints the ratios at the end.
 //
-//   ./build/bench/verify_bench --benchmark_min_time=2
+//   ./build/bench/verify_bench --benchmark_min_time=1 --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <opencv2/calib3d.hpp>
 
 #include "core/anchors/anchor_sampler.hpp"
@@ -14,6 +18,7 @@
 #include "core/io/video_source.hpp"
 #include "core/pipeline/verify_run.hpp"
 #include "core/synthetic/synthetic_candidates.hpp"
+#include "core/tracking/frame_pyramid.hpp"
 #include "core/tracking/track_candidate.hpp"
 #include "core/verify/rigid_verifier.hpp"
 
@@ -27,6 +32,7 @@ struct Fixture {
   Config config;
   AnchorSet anchors;
   Tracks rigid_tracks;
+  Tracks nonrigid_tracks;  // a corrupted candidate: the warm start fails on most frames
   Fixture() {
     const fs::path root = fs::temp_directory_path() / "gv2r_verify_bench";
     SyntheticCaseOptions options;  // 640x480
@@ -51,6 +57,9 @@ struct Fixture {
     anchors = sample_anchors(scene, AnchorParams::from_config(config));
     VideoSource video(candidates / "c0.mp4", {scene.rgb.cols, scene.rgb.rows}, FitMode::none);
     rigid_tracks = track_candidate(scene.rgb, anchors, video, tracking_params_from_config(config));
+    VideoSource corrupted(candidates / "c1.mp4", {scene.rgb.cols, scene.rgb.rows}, FitMode::none);
+    nonrigid_tracks =
+        track_candidate(scene.rgb, anchors, corrupted, tracking_params_from_config(config));
   }
 };
 
@@ -69,7 +78,7 @@ void BM_DecodeFiveVideos(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_DecodeFiveVideos)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecodeFiveVideos)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_TrackFiveVideos(benchmark::State& state) {
   auto& f = fixture();
@@ -82,22 +91,90 @@ void BM_TrackFiveVideos(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_TrackFiveVideos)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackFiveVideos)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
-void BM_PnpOneCandidate_Ours(benchmark::State& state) {
-  auto& f = fixture();
-  const auto params = VerifyParams::from_config(f.config);
-  for (auto _ : state)
-    benchmark::DoNotOptimize(
-        verify_candidate("c0", f.anchors, f.rigid_tracks, f.scene.intrinsics, params));
+// The five videos' frames decoded once (about 700 MB), to time what follows decoding alone.
+const std::vector<std::vector<cv::Mat>>& decoded_frames() {
+  static const std::vector<std::vector<cv::Mat>> frames = [] {
+    auto& f = fixture();
+    std::vector<std::vector<cv::Mat>> all;
+    for (const auto& c : list_candidates(f.candidates)) {
+      VideoSource video(c, {f.scene.rgb.cols, f.scene.rgb.rows}, FitMode::none);
+      all.emplace_back();
+      cv::Mat frame;
+      while (video.read(frame)) all.back().push_back(frame.clone());
+    }
+    return all;
+  }();
+  return frames;
 }
-BENCHMARK(BM_PnpOneCandidate_Ours)->Unit(benchmark::kMillisecond);
+
+// Tracking alone: the same tracker on the frames already in memory (no decoding).
+void BM_TrackFiveVideos_PreDecoded(benchmark::State& state) {
+  auto& f = fixture();
+  const auto params = tracking_params_from_config(f.config);
+  const auto& all = decoded_frames();
+  for (auto _ : state) {
+    for (size_t i = 0; i < all.size(); ++i) {
+      VideoSource video(all[i], "in-memory candidate", {f.scene.rgb.cols, f.scene.rgb.rows},
+                        FitMode::none);
+      benchmark::DoNotOptimize(track_candidate(f.scene.rgb, f.anchors, video, params));
+    }
+  }
+}
+BENCHMARK(BM_TrackFiveVideos_PreDecoded)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+// The part of tracking every frame pays whatever the anchors do: BGR -> gray and the pyramid.
+void BM_GrayPyramidFiveVideos_PreDecoded(benchmark::State& state) {
+  auto& f = fixture();
+  const auto params = tracking_params_from_config(f.config);
+  const auto& all = decoded_frames();
+  FramePyramid pyramid;
+  for (auto _ : state)
+    for (const auto& frames : all)
+      for (const auto& frame : frames) {
+        pyramid.build(frame, params.window_px, params.pyramid_levels);
+        benchmark::DoNotOptimize(pyramid.level(pyramid.max_level()).data);
+      }
+}
+BENCHMARK(BM_GrayPyramidFiveVideos_PreDecoded)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+
+const Tracks& tracks_of(const benchmark::State& state) {
+  return state.range(0) == 0 ? fixture().rigid_tracks : fixture().nonrigid_tracks;
+}
+
+// Our PnP stage on one candidate (arg 0: rigid c0, 1: non-rigid c1) with the given solver.
+void pnp_one_candidate(benchmark::State& state, const char* solver) {
+  auto& f = fixture();
+  Config config = f.config;
+  config.set(std::string("verify.ransac_solver=") + solver);
+  const auto params = VerifyParams::from_config(config);
+  const Tracks& tracks = tracks_of(state);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(verify_candidate("c", f.anchors, tracks, f.scene.intrinsics, params));
+}
+void BM_PnpOneCandidate_Ours(benchmark::State& state) { pnp_one_candidate(state, "p3p"); }
+BENCHMARK(BM_PnpOneCandidate_Ours)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+void BM_PnpOneCandidate_OursWithOpenCvRansac(benchmark::State& state) {
+  pnp_one_candidate(state, "opencv_epnp");
+}
+BENCHMARK(BM_PnpOneCandidate_OursWithOpenCvRansac)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 // Baseline: what a straightforward implementation does -- one default solvePnPRansac per frame
 // (default iterations 100, reprojection threshold 8 px, SOLVEPNP_ITERATIVE) on visible anchors.
 void BM_PnpOneCandidate_DefaultSolvePnPRansacLoop(benchmark::State& state) {
   auto& f = fixture();
-  const auto& tracks = f.rigid_tracks;
+  const Tracks& tracks = tracks_of(state);
   for (auto _ : state) {
     for (int t = 0; t < tracks.frames; ++t) {
       std::vector<cv::Point3d> object;
@@ -117,16 +194,92 @@ void BM_PnpOneCandidate_DefaultSolvePnPRansacLoop(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_PnpOneCandidate_DefaultSolvePnPRansacLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PnpOneCandidate_DefaultSolvePnPRansacLoop)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
-void BM_VerifyFiveVideos(benchmark::State& state) {
+// The whole verify (anchors, decoding, tracking, PnP, statistics, selection; no output files).
+void verify_five_videos(benchmark::State& state, const char* solver) {
   auto& f = fixture();
+  Config config = f.config;
+  config.set(std::string("verify.ransac_solver=") + solver);
   VerifyRunOptions options;  // no output files: the pure pipeline
-  for (auto _ : state)
-    benchmark::DoNotOptimize(run_verify(f.scene, f.candidates, f.config, options));
+  VerifyTimings timings;
+  for (auto _ : state) {
+    const VerifyRun run = run_verify(f.scene, f.candidates, config, options);
+    timings = run.timings;
+    benchmark::DoNotOptimize(run.result.selected);
+  }
+  state.counters["tracking_ms"] = timings.tracking_s * 1e3;
+  state.counters["pnp_ms"] = timings.pnp_s * 1e3;
 }
-BENCHMARK(BM_VerifyFiveVideos)->Unit(benchmark::kMillisecond);
+void BM_VerifyFiveVideos(benchmark::State& state) { verify_five_videos(state, "p3p"); }
+BENCHMARK(BM_VerifyFiveVideos)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+void BM_VerifyFiveVideos_OpenCvRansac(benchmark::State& state) {
+  verify_five_videos(state, "opencv_epnp");
+}
+BENCHMARK(BM_VerifyFiveVideos_OpenCvRansac)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+// The console output plus the target ratios at the end, from the fastest repetition of each
+// benchmark (the least disturbed by other load): wall time and process CPU time (all threads,
+// so the decoder's own threads count too).
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& run : runs) {
+      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
+      const std::string name = run.benchmark_name();
+      const double wall = run.GetAdjustedRealTime(), cpu = run.GetAdjustedCPUTime();  // ms
+      if (!wall_ms_.count(name) || wall < wall_ms_[name]) wall_ms_[name] = wall;
+      if (!cpu_ms_.count(name) || cpu < cpu_ms_[name]) cpu_ms_[name] = cpu;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    for (auto* times : {&wall_ms_, &cpu_ms_}) {
+      auto& t = *times;
+      auto ratio = [&](const std::string& what, const std::string& a, const std::string& b) {
+        if (t.count(a) && t.count(b))
+          std::printf("%-64s %7.2f  (%.2f ms / %.2f ms)\n", what.c_str(), t[a] / t[b], t[a], t[b]);
+      };
+      std::printf("\nRatios (%s, fastest repetition):\n",
+                  times == &wall_ms_ ? "wall time" : "process CPU time");
+      ratio("decode + tracking / decode", "BM_TrackFiveVideos", "BM_DecodeFiveVideos");
+      ratio("tracking alone (pre-decoded) / decode", "BM_TrackFiveVideos_PreDecoded",
+            "BM_DecodeFiveVideos");
+      ratio("gray + pyramid alone (pre-decoded) / decode", "BM_GrayPyramidFiveVideos_PreDecoded",
+            "BM_DecodeFiveVideos");
+      ratio("whole verify (ours) / decode  [target <= 2]", "BM_VerifyFiveVideos",
+            "BM_DecodeFiveVideos");
+      ratio("whole verify (OpenCV RANSAC) / decode", "BM_VerifyFiveVideos_OpenCvRansac",
+            "BM_DecodeFiveVideos");
+      for (const std::string arg : {"/0", "/1"}) {
+        const std::string which = arg == "/0" ? "rigid c0" : "non-rigid c1";
+        const std::string ours = "BM_PnpOneCandidate_Ours" + arg;
+        ratio("PnP one candidate, solvePnPRansac loop / ours, " + which,
+              "BM_PnpOneCandidate_DefaultSolvePnPRansacLoop" + arg, ours);
+        if (t.count(ours))
+          std::printf("%-64s %7.1f  (204 ms / %.2f ms)\n",
+                      ("PnP one candidate, paper's 0.204 s / ours, " + which).c_str(),
+                      204.0 / t[ours], t[ours]);
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, double> wall_ms_, cpu_ms_;
+};
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
