@@ -212,6 +212,7 @@ void verify_five_videos(benchmark::State& state, const char* solver) {
     timings = run.timings;
     benchmark::DoNotOptimize(run.result.selected);
   }
+  state.counters["anchors_ms"] = timings.anchors_s * 1e3;
   state.counters["tracking_ms"] = timings.tracking_s * 1e3;
   state.counters["pnp_ms"] = timings.pnp_s * 1e3;
 }
@@ -230,7 +231,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      const std::string name = run.benchmark_name();
+      std::string name = run.benchmark_name();
+      const std::string suffix = "/process_time";
+      if (name.size() > suffix.size() && name.ends_with(suffix))
+        name.resize(name.size() - suffix.size());
       const double wall = run.GetAdjustedRealTime(), cpu = run.GetAdjustedCPUTime();  // ms
       if (!wall_ms_.count(name) || wall < wall_ms_[name]) wall_ms_[name] = wall;
       if (!cpu_ms_.count(name) || cpu < cpu_ms_[name]) cpu_ms_[name] = cpu;
