@@ -216,3 +216,24 @@ sensor:                       # RealSense D435-like degradation of the twin's ca
   calibration_translation_m: 0.003  # size of the translation error
   calibration_rotation_rad: 0.005   # size of the rotation error (0.29 deg)
   seed: 0                     # mixed with the scene seed for noise and residual directions
+
+baselines:                    # reproduced-style baselines (experiments/baselines/): Stage 1-2 only, they share grasp, IK and execution
+  mono_depth_png_scale: 0.0001  # estimated-depth units per value of a candidate's mono_depth PNG (as the twin's videogen.mono_depth.png_scale); the per-video affine map stays unknown
+  rigvid:                     # RIGVid-style: one affine depth alignment, per-frame rigid fit of lifted tracked anchors
+    align_window_px: 21       # side (odd, pixels) of the window at the mask median for the ONE fit alpha d + beta; 0 = whole mask (a more robust variant, not RIGVid's)
+    min_align_pixels: 20      # pixels with valid real and estimated depth the alignment needs
+    min_points: 4             # lifted anchors a frame needs for its least-squares pose (FoundationPose stand-in)
+    min_valid_fraction: 0.5   # a candidate is selected when at least this fraction of its frames got a pose (no reprojection gate)
+    smooth_window: 9          # Savitzky-Golay window (odd, frames) of the object trajectory ("smoothing is crucial")
+    smooth_order: 2
+  novaflow:                   # NovaFlow-style: dense DIS object flow, median-scale depth, frame-to-first Kabsch
+    grid_stride_px: 4         # object-mask pixels tracked: every this many pixels in u and v
+    boundary_margin_px: 4.0   # mask pixels closer than this to the mask edge are not tracked (as anchors.boundary_margin_px; chained flow drifts off edges)
+    dis_preset: medium        # DIS preset of the dense flow (ultrafast | fast | medium); medium drifts ~4x less than fast on the 320x240 box test
+    min_points: 20            # lifted flow points a frame needs for its Kabsch pose
+    min_valid_fraction: 0.5   # a candidate is selected when at least this fraction of its frames got a pose (no reprojection gate)
+    smooth_window: 1          # Savitzky-Golay window (odd, frames); 1 = none (NovaFlow optimises the trajectory later)
+    smooth_order: 0
+  rekep:                      # ReKep-style: keypoints, subgoal poses solved by least squares over all visible keypoints (no consensus gate), interpolated
+    intermediate_subgoals: 1  # subgoal frames between the start and the final frame, evenly spaced in time (0..2)
+    min_keypoints: 4          # visible keypoints a subgoal frame needs
