@@ -2,7 +2,7 @@
 # Nothing in the interface mentions MuJoCo or a vendor SDK.
 file(GLOB GV2R_HW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/realman/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/fake/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/fake/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/netcam/*.cpp)
 add_library(gv2r_hw STATIC ${GV2R_HW_SOURCES})
 target_link_libraries(gv2r_hw PUBLIC gv2r_core)
 

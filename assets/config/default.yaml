@@ -148,6 +148,11 @@ realman:
     continuous_pick: true     # close with set_gripper_pick_on (keeps the force) rather than set_gripper_pick
     motion_timeout_s: 5.0     # longest blocking gripper move
 
+netcam:                       # camera=sim of the real backend: RGB-D frames over TCP (hardware/netcam/)
+  port_offset: 1              # default camera port = robot port + this (serve-rm serves frames there)
+  connect_timeout_s: 3.0      # time to connect to the frame server
+  reply_timeout_s: 10.0       # longest wait for one reply (a frame; the twin's first render sets up GL)
+
 experiments:                  # the experiment runner and its tables (experiments/, `genvid2robot experiment`)
   gnuplot: gnuplot            # program that draws success_rates.png (gnuplot-nox); "" = no chart
   chart_width_px: 960         # size of the success-rate chart

@@ -4,6 +4,7 @@
 
 #include "core/common/error.hpp"
 #include "hardware/camera_calibration.hpp"
+#include "hardware/netcam/netcam_camera.hpp"
 #include "hardware/realman/realman_arm.hpp"
 #include "hardware/realman/realman_error.hpp"
 #include "hardware/realman/realman_gripper.hpp"
@@ -15,6 +16,30 @@
 
 namespace gv2r::hw::realman {
 namespace {
+
+int parse_port(const std::string& value, const std::string& option);
+
+// camera=sim: the twin's camera behind `genvid2robot sim serve-rm`, over the netcam protocol
+// (hardware/netcam/), by default on the robot host at robot_port + netcam.port_offset.
+std::unique_ptr<RgbdCamera> make_netcam_camera(const BackendOptions& options) {
+  netcam::NetcamClientOptions client;
+  client.host = options.get(
+      "camera_host", options.get("robot_host", options.config.get<std::string>("realman.host")));
+  const std::string robot_port = options.get("robot_port");
+  const int base_port = robot_port.empty() ? options.config.get<int>("realman.port")
+                                           : parse_port(robot_port, "robot-port");
+  const std::string camera_port = options.get("camera_port");
+  client.port = camera_port.empty() ? base_port + options.config.get<int>("netcam.port_offset")
+                                    : parse_port(camera_port, "camera-port");
+  client.connect_timeout_s = options.config.get<double>("netcam.connect_timeout_s");
+  client.reply_timeout_s = options.config.get<double>("netcam.reply_timeout_s");
+  try {
+    return std::make_unique<netcam::NetcamCamera>(client);
+  } catch (const netcam::NetcamError& e) {
+    throw core::InputError("--camera sim (" + client.host + ":" + std::to_string(client.port) +
+                           "): " + e.what());
+  }
+}
 
 std::map<std::string, RealCameraFactory>& camera_factories() {
   static std::map<std::string, RealCameraFactory> factories = [] {
@@ -29,6 +54,7 @@ std::map<std::string, RealCameraFactory>& camera_factories() {
       if (!calibration.empty()) replay_options.calibration = read_camera_calibration(calibration);
       return std::make_unique<replay::ReplayCamera>(source, replay_options);
     };
+    built_in["sim"] = make_netcam_camera;
 #ifdef GV2R_WITH_REALSENSE
     built_in["realsense"] = [](const BackendOptions& options) -> std::unique_ptr<RgbdCamera> {
       const std::string calibration = options.get("calibration");
@@ -45,7 +71,7 @@ std::map<std::string, RealCameraFactory>& camera_factories() {
   return factories;
 }
 
-int parse_port(const std::string& value) {
+int parse_port(const std::string& value, const std::string& option) {
   std::size_t used = 0;
   int port = 0;
   try {
@@ -54,7 +80,7 @@ int parse_port(const std::string& value) {
     used = 0;
   }
   core::require_input(used == value.size() && port > 0 && port <= 65535,
-                      "--robot-port " + value + ": must be an integer in 1..65535");
+                      "--" + option + " " + value + ": must be an integer in 1..65535");
   return port;
 }
 
@@ -80,7 +106,7 @@ Backend make_real_backend(const BackendOptions& options, const RealBackendHooks&
   RealmanSettings settings = realman_settings(options.config);
   if (const auto host = options.get("robot_host"); !host.empty()) settings.session.host = host;
   if (const auto port = options.get("robot_port"); !port.empty())
-    settings.session.port = parse_port(port);
+    settings.session.port = parse_port(port, "robot-port");
   settings.session.execute = parse_flag(options.get("execute", "false"), "execute");
   settings.session.log = hooks.log;
   core::require_input(!settings.session.execute || static_cast<bool>(hooks.fk_base_tcp),

@@ -10,14 +10,18 @@
 //   robot_port   controller port               (default: config realman.port)
 //   execute      "true"/"false"; only "true" lets motion commands reach the arm (default false:
 //                dry run, every motion command is logged and none is sent)
-//   camera       "replay" (default) | "realsense" (when built with GV2R_WITH_REALSENSE) |
-//                any name added with register_real_camera (e.g. "sim" by the twin)
+//   camera       "replay" (default) | "sim" (the twin's camera behind `genvid2robot sim
+//                serve-rm`, over hardware/netcam/) | "realsense" (when built with
+//                GV2R_WITH_REALSENSE) | any name added with register_real_camera
+//   camera_host  camera=sim: netcam server address (default: robot_host)
+//   camera_port  camera=sim: netcam server port (default: robot_port + netcam.port_offset)
 //   replay       replay camera source: a scene bundle or a folder of bundles (falls back to
 //                the "scene" option)
 //   calibration  hand-eye calibration file (hardware/camera_calibration.hpp): required for
 //                realsense, overrides the bundles' T_base_camera for replay
 //   realsense_serial  which RealSense to open (default: the first found)
-// The resolved configuration's `realman` section gives the timeouts, caps and workspace box.
+// The resolved configuration's `realman` section gives the timeouts, caps and workspace box;
+// `netcam` the camera=sim timeouts and port offset.
 
 #include <functional>
 #include <memory>
