@@ -1,19 +1,32 @@
-// `genvid2robot sim snapshot|replay`: the MuJoCo twin from the command line.
+// `genvid2robot sim snapshot|replay|serve-rm`: the MuJoCo twin from the command line.
 //   sim snapshot --task T --seed N [--perturb LEVEL] --out DIR
 //       writes the first observation as a scene bundle (rgb, depth, camera.json, masks/,
 //       task.json) plus config.yaml.
 //   sim replay --task T --seed N [--perturb LEVEL] --joints FILE --out DIR [--no-video]
 //       executes a joint trajectory (format: sim/replay/joint_trajectory.hpp) and writes
 //       result.json, replay.mp4 and config.yaml; exit 0 when the task succeeded, 3 when not.
+//   sim serve-rm --task T [--seed N] [--perturb LEVEL] --port P [--camera-port C]
+//       [--timeout S]
+//       serves the twin as a RealMan controller on 127.0.0.1:P (sim/serve/twin_rm_server.hpp)
+//       and its camera on 127.0.0.1:C (default P + netcam.port_offset; hardware/netcam/) until
+//       SIGINT / SIGTERM or S wall-clock seconds; prints one "serve-rm: ready ..." line first.
+//       --port 0 picks a free pair of ports (printed).
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "apps/genvid2robot/command_registry.hpp"
+#include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
 #include "core/io/scene_bundle.hpp"
+#include "hardware/realman/realman_settings.hpp"
 #include "sim/backend/sim_backend.hpp"
 #include "sim/replay/replay.hpp"
+#include "sim/serve/twin_rm_server.hpp"
 #include "sim/twin/twin.hpp"
 
 namespace gv2r::app {
@@ -21,11 +34,14 @@ namespace {
 
 struct SimArguments {
   std::string task;
-  std::string seed;
+  std::string seed = "0";
   std::string perturb = "fixed";
   std::string out;
   std::string joints;
   bool no_video = false;
+  int port = -1;
+  int camera_port = -1;
+  double timeout_s = 0.0;
   ConfigOptions config;
 
   sim::TwinOptions twin_options(const core::Config& resolved) const {
@@ -73,10 +89,66 @@ int run_replay(const SimArguments& args) {
   return result.outcome.success ? 0 : 3;
 }
 
+std::atomic<bool> g_stop_serving{false};
+
+extern "C" void request_stop(int) { g_stop_serving = true; }
+
+int run_serve_rm(const SimArguments& args) {
+  const core::Config config = args.config.resolve();
+  core::require_input(args.port >= 0 && args.port <= 65535,
+                      "--port " + std::to_string(args.port) + ": must be in 0..65535");
+  core::require_input(
+      args.camera_port >= -1 && args.camera_port <= 65535,
+      "--camera-port " + std::to_string(args.camera_port) + ": must be in 0..65535");
+  core::require_input(args.timeout_s >= 0.0, "--timeout: must be >= 0 seconds");
+  const hw::realman::RealmanSettings realman = hw::realman::realman_settings(config);
+  sim::TwinOptions twin_options = args.twin_options(config);
+  // One movej_canfd of the client advances the twin by one client period.
+  twin_options.arm.stream_period_s = realman.arm.stream_period_s;
+  auto twin = std::make_shared<sim::Twin>(twin_options);
+
+  sim::TwinRmServerOptions options;
+  options.rm_port = args.port;
+  options.camera_port = args.camera_port;
+  options.camera_port_offset = config.get<int>("netcam.port_offset");
+  options.emulator.gripper_stroke_m = realman.gripper.stroke_m;
+  options.emulator.gripper_force_full_scale_n = realman.gripper.force_full_scale_n;
+  options.emulator.reply_to_canfd = realman.arm.stream_replies;
+  std::unique_ptr<sim::TwinRmServer> server;
+  try {
+    server = std::make_unique<sim::TwinRmServer>(twin, options);
+  } catch (const hw::realman::ConnectionError& e) {
+    throw core::InputError("--port " + std::to_string(args.port) + ": " + e.what());
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  std::cout << "serve-rm: ready: " << args.task << " seed " << args.seed << " (" << args.perturb
+            << "), RealMan JSON on 127.0.0.1:" << server->rm_port()
+            << ", camera frames and get_task_outcome on 127.0.0.1:" << server->camera_port()
+            << std::endl;
+  const auto start = std::chrono::steady_clock::now();
+  while (!g_stop_serving) {
+    if (args.timeout_s > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            args.timeout_s)
+      break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  server->shutdown();
+  const std::string outcome = server->with_twin([](sim::Twin& t) {
+    const sim::TaskOutcome o = t.task_outcome();
+    return std::string(o.success ? "success" : "task not achieved") + " (" + o.summary + ")";
+  });
+  std::cout << "serve-rm: stopped after " << server->emulator().received().size()
+            << " RealMan commands; task: " << outcome << std::endl;
+  return 0;
+}
+
 const bool kRegistered = register_command(
     {"sim", [](CLI::App& app) -> std::function<int()> {
        sim::register_backend();
-       auto* sim_cmd = app.add_subcommand("sim", "The MuJoCo digital twin: snapshot, replay");
+       auto* sim_cmd =
+           app.add_subcommand("sim", "The MuJoCo digital twin: snapshot, replay, serve-rm");
        sim_cmd->require_subcommand(1);
        auto args = std::make_shared<SimArguments>();
        auto* snapshot = sim_cmd->add_subcommand(
@@ -87,9 +159,27 @@ const bool kRegistered = register_command(
        add_scene_options(*replay, *args);
        replay->add_option("--joints", args->joints, "Joint trajectory JSON")->required();
        replay->add_flag("--no-video", args->no_video, "Do not render replay.mp4");
-       return [args, snapshot, replay]() -> int {
+       auto* serve = sim_cmd->add_subcommand(
+           "serve-rm",
+           "Serve the twin as a RealMan RM75 controller (JSON/TCP) and its camera, on "
+           "127.0.0.1 only");
+       serve->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")
+           ->required();
+       serve->add_option("--seed", args->seed, "Scene seed (default 0)");
+       serve->add_option("--perturb", args->perturb,
+                         "Layout perturbation: fixed | mild | moderate");
+       serve->add_option("--port", args->port, "RealMan JSON port on 127.0.0.1 (0: a free one)")
+           ->required();
+       serve->add_option("--camera-port", args->camera_port,
+                         "Camera frame port (default: --port + netcam.port_offset)");
+       serve->add_option(
+           "--timeout", args->timeout_s,
+           "Stop after this many wall-clock seconds (default 0: until SIGINT/SIGTERM)");
+       args->config.add_to(*serve);
+       return [args, snapshot, replay, serve]() -> int {
          if (snapshot->parsed()) return run_snapshot(*args);
          if (replay->parsed()) return run_replay(*args);
+         if (serve->parsed()) return run_serve_rm(*args);
          return 2;
        };
      }});
