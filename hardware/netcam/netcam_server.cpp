@@ -31,11 +31,26 @@ std::vector<std::string> NetcamServer::received_names() const {
 void NetcamServer::run() {
   while (!stopping_) {
     auto connection = listener_.accept(0.05);
-    if (connection) serve(*connection);
+    if (connection) {
+      auto done = std::make_shared<std::atomic<bool>>(false);
+      connection_threads_.push_back(
+          {std::thread([this, done, c = std::move(*connection)]() mutable {
+             serve(std::move(c));
+             *done = true;
+           }),
+           done});
+    }
+    // Reap the threads of closed connections.
+    std::erase_if(connection_threads_, [](ConnectionThread& t) {
+      if (!*t.done) return false;
+      t.thread.join();
+      return true;
+    });
   }
+  for (auto& t : connection_threads_) t.thread.join();
 }
 
-void NetcamServer::serve(realman::TcpConnection& connection) {
+void NetcamServer::serve(realman::TcpConnection connection) {
   realman::JsonFramer framer;
   while (!stopping_ && connection.is_open()) {
     auto received = connection.receive_some(0.05);
@@ -82,6 +97,7 @@ std::string NetcamServer::answer(const std::string& text) {
     received_.push_back(name.empty() ? "<malformed>" : name);
   }
   if (name.empty()) return frame_line(error_reply("", "request without a string 'command'"));
+  std::lock_guard calls(calls_mutex_);
   try {
     if (name == kGetCameraInfo)
       return frame_line(camera_info_reply(camera_.intrinsics(), camera_.T_base_camera()));

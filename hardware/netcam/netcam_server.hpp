@@ -1,15 +1,18 @@
 #pragma once
 // Serves any hw::RgbdCamera over the netcam protocol (hardware/netcam/netcam_protocol.hpp)
 // on 127.0.0.1 only, plus extra JSON queries registered by name (e.g. the twin's
-// "get_task_outcome" for evaluation). One client connection at a time, requests answered in
-// order by one server thread; after a client closes, the next one is accepted.
+// "get_task_outcome" for evaluation). Several clients at once (the real backend's camera keeps
+// its connection open while an evaluator queries), each on its own thread, requests of one
+// client answered in order; the camera and the handlers are called one at a time.
 //
-// The camera and the query handlers are called from the server thread: when other threads
-// use the same resources (the RM emulator driving the same twin), they must lock.
+// The camera and the query handlers are called from the connection threads (never two at
+// once): when other threads use the same resources (the RM emulator driving the same twin),
+// they must lock.
 
 #include <atomic>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -50,7 +53,7 @@ class NetcamServer {
 
  private:
   void run();
-  void serve(realman::TcpConnection& connection);
+  void serve(realman::TcpConnection connection);
   /// The reply bytes (header line and payload) for one request text.
   std::string answer(const std::string& text);
 
@@ -61,7 +64,13 @@ class NetcamServer {
   std::atomic<bool> stopping_{false};
   mutable std::mutex mutex_;  // guards received_
   std::vector<std::string> received_;
-  std::thread thread_;
+  std::mutex calls_mutex_;  // one camera / handler call at a time
+  std::thread thread_;      // accepts, starts and reaps the connection threads
+  struct ConnectionThread {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> done;
+  };
+  std::vector<ConnectionThread> connection_threads_;
 };
 
 }  // namespace gv2r::hw::netcam
