@@ -22,8 +22,9 @@
 // until the fingers stop (Twin::open_gripper / close_gripper); state queries and frames
 // advance nothing. Between commands the twin is frozen.
 //
-// Threads: the emulator and the frame server each have a thread; every access to the twin
-// goes through one mutex, so a frame is rendered between two commands, never during one.
+// Threads: the emulator has a thread, the frame server one per client connection (the
+// backend's camera and an evaluator's queries may be connected at once); every access to the
+// twin goes through one mutex, so a frame is rendered between two commands, never during one.
 
 #include <memory>
 #include <mutex>
