@@ -216,3 +216,37 @@ sensor:                       # RealSense D435-like degradation of the twin's ca
   calibration_translation_m: 0.003  # size of the translation error
   calibration_rotation_rad: 0.005   # size of the rotation error (0.29 deg)
   seed: 0                     # mixed with the scene seed for noise and residual directions
+
+videogen:                     # the generated-video stand-in in the twin (sim/videogen); ground truth only for evaluation
+  frames: 60                  # frames per candidate video (T)
+  fps: 10.0                   # frame rate written into the mp4 (frames per second)
+  seed: 0                     # mixed with the scene seed; candidate i uses its own derived stream
+  clean_fraction: 0.3         # fraction of candidates drawn without any artifact
+  max_artifacts: 2            # a corrupted candidate gets 1..max_artifacts artifacts
+  severity_min: 0.2           # artifact severity drawn uniformly in [severity_min, severity_max], 0..1
+  severity_max: 1.0
+  artifact_weights:           # relative chance of each artifact kind in a corrupted candidate
+    drift: 1.0                # parts slide against each other / texture swims
+    nonrigid: 1.0             # elastic image-space warp of the object region, growing over time
+    occlusion: 1.0            # a floating "hand" blob covers the object for a run of frames
+    scale: 1.0                # object image grows / shrinks inconsistently with its motion
+    shake: 1.0                # global image jitter
+    wrong_semantics: 1.0      # the object moves the wrong way (reversed or mirrored)
+  mono_depth:                 # simulated monocular depth: a d + b + noise with per-video unknown a, b
+    scale_min: 0.5            # a (dimensionless)
+    scale_max: 2.0
+    offset_min_m: -0.2        # b, metres
+    offset_max_m: 0.3
+    noise_rel: 0.02           # Gaussian noise, fraction of the true depth (RMS)
+    png_scale: 0.0002         # PNG value * png_scale = the (affine) depth; 16 bit (up to 13.1), 0 = no depth
+  script:                     # the task motion scripts (sim/videogen/motion_script.hpp)
+    timing_jitter: 0.25       # each phase's duration weight scaled by 1 +- this
+    path_jitter_m: 0.01       # way points shifted by up to +- this, m
+    pouring_lift_m: [0.10, 0.15]     # cup lifted this far before the carry, m
+    pouring_tilt_deg: [100.0, 125.0] # cup tilt over the bowl, degrees
+    lifting_margin_m: [0.03, 0.05]   # lid raised this far beyond sim.success.lifting_height_m, m
+    delivery_lift_m: [0.08, 0.12]    # spatula carried this high, m
+    sweeping_overshoot_m: [0.02, 0.04]  # brush swept this far past the zone centre, m
+  oracle:                     # the semantic screen ORACLE over ground_truth/ (stands in for a VLM)
+    error_rate: 0.0           # probability that its verdict is flipped (seeded)
+    seed: 0

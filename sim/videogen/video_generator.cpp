@@ -1,0 +1,249 @@
+#include "sim/videogen/video_generator.hpp"
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/common/error.hpp"
+#include "core/io/json_file.hpp"
+#include "sim/twin/twin.hpp"
+
+namespace gv2r::sim {
+namespace {
+
+nlohmann::json pose_json(const core::Pose& T) { return core::pose_to_row_major(T); }
+
+/// Objects that ride along with the manipulated one in the video (the cup's content).
+std::vector<std::string> companions(const Twin& twin, const std::string& object) {
+  std::vector<std::string> out;
+  if (object != "cup") return out;
+  for (const auto& name : twin.object_names())
+    if (name.rfind("sphere_", 0) == 0) out.push_back(name);
+  return out;
+}
+
+void write_mono_depth(const cv::Mat& depth_m, double a, double b, const MonoDepthOptions& o,
+                      cv::RNG& rng, const std::filesystem::path& path) {
+  cv::Mat noise(depth_m.size(), CV_32F);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat png(depth_m.size(), CV_16U, cv::Scalar(0));
+  for (int v = 0; v < depth_m.rows; ++v)
+    for (int u = 0; u < depth_m.cols; ++u) {
+      const double d = depth_m.at<float>(v, u);
+      if (d <= 0) continue;
+      const double value = a * d + b + o.noise_rel * d * noise.at<float>(v, u);
+      png.at<uint16_t>(v, u) =
+          static_cast<uint16_t>(std::clamp(std::lround(value / o.png_scale), 1L, 65535L));
+    }
+  if (!cv::imwrite(path.string(), png))
+    throw core::InputError(path.string() + ": cannot write the mono depth frame");
+}
+
+std::vector<double> range_of(const core::Config& config, const std::string& key) {
+  return {config.get<double>(key + "_min"), config.get<double>(key + "_max")};
+}
+
+}  // namespace
+
+VideoGenOptions VideoGenOptions::from_config(const core::Config& config) {
+  VideoGenOptions o;
+  o.script = MotionScriptOptions::from_config(config);
+  o.fps = config.get<double>("videogen.fps");
+  o.seed = config.get<std::uint64_t>("videogen.seed");
+  o.artifacts.clean_fraction = config.get<double>("videogen.clean_fraction");
+  o.artifacts.max_artifacts = config.get<int>("videogen.max_artifacts");
+  o.artifacts.severity_min = config.get<double>("videogen.severity_min");
+  o.artifacts.severity_max = config.get<double>("videogen.severity_max");
+  o.artifacts.weights.clear();
+  for (const ArtifactKind kind : artifact_kinds()) {
+    const std::string key = "videogen.artifact_weights." + artifact_kind_name(kind);
+    const double w = config.get<double>(key);
+    core::require_input(w >= 0, "config " + key + ": must be >= 0");
+    o.artifacts.weights.push_back(w);
+  }
+  const auto scale = range_of(config, "videogen.mono_depth.scale");
+  const std::vector<double> offset = {config.get<double>("videogen.mono_depth.offset_min_m"),
+                                      config.get<double>("videogen.mono_depth.offset_max_m")};
+  o.mono_depth.scale_min = scale[0], o.mono_depth.scale_max = scale[1];
+  o.mono_depth.offset_min_m = offset[0], o.mono_depth.offset_max_m = offset[1];
+  o.mono_depth.noise_rel = config.get<double>("videogen.mono_depth.noise_rel");
+  o.mono_depth.png_scale = config.get<double>("videogen.mono_depth.png_scale");
+  core::require_input(o.fps > 0, "config videogen.fps: must be positive");
+  core::require_input(o.artifacts.clean_fraction >= 0 && o.artifacts.clean_fraction <= 1,
+                      "config videogen.clean_fraction: must be in [0, 1]");
+  core::require_input(o.artifacts.max_artifacts >= 1 && o.artifacts.max_artifacts <= 6,
+                      "config videogen.max_artifacts: must be in 1..6");
+  core::require_input(0 <= o.artifacts.severity_min &&
+                          o.artifacts.severity_min <= o.artifacts.severity_max &&
+                          o.artifacts.severity_max <= 1,
+                      "config videogen.severity_min/max: need 0 <= min <= max <= 1");
+  core::require_input(
+      0 < o.mono_depth.scale_min && o.mono_depth.scale_min <= o.mono_depth.scale_max,
+      "config videogen.mono_depth.scale_min/max: need 0 < min <= max");
+  core::require_input(o.mono_depth.offset_min_m <= o.mono_depth.offset_max_m,
+                      "config videogen.mono_depth.offset_min_m/max_m: need min <= max");
+  core::require_input(o.mono_depth.noise_rel >= 0,
+                      "config videogen.mono_depth.noise_rel: must be >= 0");
+  core::require_input(o.mono_depth.png_scale > 0,
+                      "config videogen.mono_depth.png_scale: must be positive");
+  return o;
+}
+
+SimVideoGenerator::SimVideoGenerator(std::shared_ptr<Twin> twin, VideoGenOptions options,
+                                     std::filesystem::path out_dir)
+    : twin_(std::move(twin)), options_(std::move(options)), out_(std::move(out_dir)) {
+  core::require_input(twin_ != nullptr, "videogen: no twin");
+  std::error_code error;
+  for (const auto& dir : {candidates_dir(), ground_truth_dir(), mono_depth_dir()}) {
+    std::filesystem::create_directories(dir, error);
+    if (error)
+      throw core::InputError(dir.string() + ": cannot create directory (" + error.message() + ")");
+  }
+}
+
+std::string SimVideoGenerator::describe() const {
+  return "sim videogen (stand-in: scripted " + twin_->task().name() +
+         " motion rendered in the twin with seeded artifacts), seed " +
+         std::to_string(options_.seed);
+}
+
+std::vector<core::CandidateVideo> SimVideoGenerator::draw(std::size_t count) {
+  std::vector<core::CandidateVideo> out;
+  for (std::size_t k = 0; k < count; ++k) out.push_back(render_candidate(drawn_++));
+  return out;
+}
+
+core::CandidateVideo SimVideoGenerator::render_candidate(std::size_t index) {
+  Twin& twin = *twin_;
+  std::string name = "c";
+  name += std::to_string(index);
+  const std::uint64_t candidate_seed =
+      Random::derive(Random::derive(options_.seed, twin.options().task_params.seed), index);
+  Random random(candidate_seed);
+  const int frames = options_.script.frames;
+
+  const MotionScript script = make_motion_script(twin, options_.script, candidate_seed);
+  std::vector<Artifact> artifacts;
+  if (options_.forced_artifacts) {
+    for (const Artifact& request : *options_.forced_artifacts)
+      artifacts.push_back(make_artifact(request, frames, random));
+  } else {
+    artifacts = sample_artifacts(options_.artifacts, frames, random);
+  }
+  std::vector<core::Pose> T_base_object = script.T_base_object;
+  bool wrong_semantics = false;
+  for (const Artifact& a : artifacts) {
+    T_base_object = apply_script_artifact(a, T_base_object);
+    wrong_semantics |= a.kind == ArtifactKind::kWrongSemantics;
+  }
+  const double a_depth =
+      random.uniform(options_.mono_depth.scale_min, options_.mono_depth.scale_max);
+  const double b_depth =
+      random.uniform(options_.mono_depth.offset_min_m, options_.mono_depth.offset_max_m);
+  cv::RNG depth_rng(candidate_seed);
+
+  const core::CandidateVideo video{name, candidates_dir() / (name + ".mp4"),
+                                   mono_depth_dir() / name};
+  std::filesystem::create_directories(video.mono_depth);
+  const core::Intrinsics K = twin.intrinsics();
+  cv::VideoWriter writer(video.video.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                         options_.fps, cv::Size(K.width, K.height));
+  if (!writer.isOpened())
+    throw core::InputError(video.video.string() + ": cannot open the video writer");
+
+  const core::Pose T_base_camera = twin.T_base_camera_true();
+  const std::vector<std::string> riders = companions(twin, script.object);
+  std::vector<core::Pose> T_base_rider0;
+  for (const auto& rider : riders) T_base_rider0.push_back(twin.object_pose(rider));
+
+  const TwinState saved = twin.save_state();
+  RenderOptions with_depth;
+  with_depth.show_robot = false;
+  RenderOptions rgb_only = with_depth;
+  rgb_only.depth = false;
+  rgb_only.segmentation = false;
+  nlohmann::json motion = nlohmann::json::array();
+  const core::Pose T0_inverse = T_base_object.front().inverse();
+  auto place = [&](const core::Pose& dT_base, bool hidden) {
+    core::Pose away = core::Pose::Identity();
+    away.translation() = Eigen::Vector3d(0, 0, -5.0);
+    twin.set_object_pose(script.object, hidden ? away : dT_base * T_base_object.front());
+    for (size_t r = 0; r < riders.size(); ++r)
+      twin.set_object_pose(riders[r], hidden
+                                          ? away * core::Pose(Eigen::Translation3d(0.02 * r, 0, 0))
+                                          : dT_base * T_base_rider0[r]);
+  };
+  try {
+    for (int t = 0; t < frames; ++t) {
+      const core::Pose dT_base = T_base_object[t] * T0_inverse;
+      place(dT_base, false);
+      RenderedFrame frame = twin.render(with_depth);
+      const ObjectRegion region = object_region(twin.part_masks(frame, script.object));
+      cv::Mat background;
+      for (const Artifact& a : artifacts)
+        if (needs_background(a, t) && background.empty()) {
+          place(dT_base, true);
+          background = twin.render(rgb_only).rgb;
+          place(dT_base, false);
+        }
+      // Shake last: it moves the whole image, artifacts of the object first.
+      for (const Artifact& a : artifacts)
+        if (a.kind != ArtifactKind::kShake)
+          apply_image_artifact(a, t, frames, region, background, frame.rgb);
+      for (const Artifact& a : artifacts)
+        if (a.kind == ArtifactKind::kShake)
+          apply_image_artifact(a, t, frames, region, background, frame.rgb);
+      writer.write(frame.rgb);
+      char file[32];
+      std::snprintf(file, sizeof(file), "%04d.png", t);
+      write_mono_depth(frame.depth_m, a_depth, b_depth, options_.mono_depth, depth_rng,
+                       video.mono_depth / file);
+      const core::Pose dT_camera = T_base_camera.inverse() * dT_base * T_base_camera;
+      motion.push_back({{"t", t},
+                        {"T_base_object", pose_json(T_base_object[t])},
+                        {"dT_base", pose_json(dT_base)},
+                        {"dT_camera", pose_json(dT_camera)}});
+    }
+  } catch (...) {
+    twin.restore_state(saved);
+    throw;
+  }
+  twin.restore_state(saved);
+  writer.release();
+
+  nlohmann::json artifacts_json = nlohmann::json::array();
+  for (const Artifact& a : artifacts) artifacts_json.push_back(to_json(a));
+  const nlohmann::json gt = {
+      {"name", name},
+      {"task", script.task},
+      {"object", script.object},
+      {"instruction", twin.task().scene().instruction},
+      {"seed", candidate_seed},
+      {"generator_seed", options_.seed},
+      {"scene_seed", twin.options().task_params.seed},
+      {"frames", frames},
+      {"fps", options_.fps},
+      {"width", K.width},
+      {"height", K.height},
+      {"T_base_camera", pose_json(T_base_camera)},
+      {"script", script.parameters},
+      {"clean", artifacts.empty()},
+      {"wrong_semantics", wrong_semantics},
+      {"artifacts", artifacts_json},
+      {"mono_depth",
+       {{"a", a_depth},
+        {"b_m", b_depth},
+        {"noise_rel", options_.mono_depth.noise_rel},
+        {"png_scale", options_.mono_depth.png_scale},
+        {"model", "png * png_scale = a * depth_m + b_m + noise_rel * depth_m * N(0,1)"}}},
+      {"motion", motion}};
+  core::write_json_file(ground_truth_dir() / (name + ".json"), gt);
+  return video;
+}
+
+nlohmann::json read_ground_truth(const std::filesystem::path& ground_truth_dir,
+                                 const std::string& name) {
+  return core::read_json_file(ground_truth_dir / (name + ".json"));
+}
+
+}  // namespace gv2r::sim

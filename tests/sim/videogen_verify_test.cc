@@ -1,0 +1,70 @@
+// The rigid-geometric verification on the stand-in's videos (issue 4's required test): a
+// candidate with strong non-rigid deformation is rejected while a clean one of the same scene
+// and motion is accepted and selected; with the filter off the corrupted one is accepted too.
+// The pipeline side sees only the observation bundle and the mp4 files.
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "core/io/scene_bundle.hpp"
+#include "core/pipeline/verify_run.hpp"
+#include "sim/twin/twin.hpp"
+#include "sim/videogen/video_generator.hpp"
+#include "tests/sim/twin_fixture.hpp"
+#include "tests/sim/videogen_test_support.hpp"
+
+namespace gv2r::sim {
+namespace {
+namespace fs = std::filesystem;
+
+const core::CandidateResult& find(const core::VerificationResult& result, const std::string& name) {
+  for (const auto& c : result.candidates)
+    if (c.name == name) return c;
+  throw std::runtime_error("no candidate " + name);
+}
+
+TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccepted) {
+  core::Config config;
+  config.set("sim.image_width=320");
+  config.set("sim.image_height=240");
+  config.set("videogen.frames=24");
+  auto twin =
+      std::make_shared<Twin>(twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1));
+  const fs::path out = testing::fresh_output_dir("videogen_verify");
+  const core::SceneBundle observation = twin->observation();
+  const VideoGenOptions base = VideoGenOptions::from_config(config);
+  // The same generator seed: the same motion script, with and without the artifact.
+  const fs::path candidates = out / "candidates";
+  fs::create_directories(candidates);
+  for (const bool corrupt : {false, true}) {
+    VideoGenOptions options = base;
+    options.forced_artifacts = std::vector<Artifact>{};
+    if (corrupt)
+      options.forced_artifacts->push_back(testing::artifact(ArtifactKind::kNonRigid, 1.0, 1, 23));
+    SimVideoGenerator generator(twin, options, out / (corrupt ? "nonrigid" : "clean"));
+    fs::copy_file(generator.draw(1).front().video,
+                  candidates / (corrupt ? "nonrigid.mp4" : "clean.mp4"));
+  }
+  core::VerifyRunOptions run_options;
+  run_options.write_overlays = false;
+  const core::VerifyRun run = core::run_verify(observation, candidates, config, run_options);
+  const auto& clean = find(run.result, "clean");
+  const auto& nonrigid = find(run.result, "nonrigid");
+  std::cout << "[videogen verify] clean: e_mean " << clean.e_mean << " px, e_max " << clean.e_max
+            << " px, r_valid " << clean.r_valid << "; nonrigid: e_mean " << nonrigid.e_mean
+            << " px, e_max " << nonrigid.e_max << " px, r_valid " << nonrigid.r_valid << " ("
+            << nonrigid.reject_reason.value_or("accepted") << ")\n";
+  EXPECT_TRUE(clean.accepted) << clean.reject_reason.value_or("");
+  EXPECT_FALSE(nonrigid.accepted);
+  ASSERT_TRUE(run.result.selected.has_value());
+  EXPECT_EQ(*run.result.selected, "clean");
+
+  core::Config unfiltered = config;
+  unfiltered.set("verify.filter=false");
+  const core::VerifyRun off = core::run_verify(observation, candidates, unfiltered, run_options);
+  EXPECT_TRUE(find(off.result, "nonrigid").accepted);
+}
+
+}  // namespace
+}  // namespace gv2r::sim
