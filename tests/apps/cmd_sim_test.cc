@@ -1,4 +1,4 @@
-// `genvid2robot sim snapshot|replay` from the command line: outputs, exit codes, messages.
+// `genvid2robot sim snapshot|replay|videogen` from the command line: outputs, exit codes, messages.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -74,6 +74,28 @@ TEST(CmdSim, ReplayWritesTheResultAndAVideoAndSaysTheTaskWasNotAchieved) {
   EXPECT_GT(result["video_frames"].get<int>(), 20);
 }
 
+TEST(CmdSim, VideogenWritesCandidatesGroundTruthMonoDepthAndTheObservation) {
+  const fs::path out = fresh("sim_videogen");
+  const CliRun r = run("sim videogen --task sweeping --seed 2 --perturb mild --count 2 --out " +
+                       out.string() + " --set videogen.frames=8");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const gv2r::core::SceneBundle bundle = gv2r::core::read_scene_bundle(out / "observation");
+  EXPECT_EQ(bundle.task, "sweeping");
+  EXPECT_EQ(bundle.rgb.cols, 160);
+  for (const std::string name : {"c0", "c1"}) {
+    cv::VideoCapture video((out / "candidates" / (name + ".mp4")).string());
+    ASSERT_TRUE(video.isOpened()) << name;
+    EXPECT_EQ(static_cast<int>(video.get(cv::CAP_PROP_FRAME_COUNT)), 8);
+    EXPECT_EQ(static_cast<int>(video.get(cv::CAP_PROP_FRAME_WIDTH)), 160);
+    const auto gt = gv2r::core::read_json_file(out / "ground_truth" / (name + ".json"));
+    EXPECT_EQ(gt["object"], "brush");
+    EXPECT_EQ(gt["motion"].size(), 8u);
+    EXPECT_TRUE(fs::exists(out / "mono_depth" / name / "0007.png"));
+  }
+  EXPECT_FALSE(fs::exists(out / "candidates" / "c2.mp4"));
+  EXPECT_TRUE(fs::exists(out / "config.yaml"));
+}
+
 TEST(CmdSim, BadInputIsExitTwoWithOneLine) {
   const fs::path out = fresh("sim_bad");
   struct Case {
@@ -92,6 +114,14 @@ TEST(CmdSim, BadInputIsExitTwoWithOneLine) {
            Case{"sim snapshot --task pouring --out " + out.string(), "--seed is required"},
            Case{"sim snapshot --task pouring --seed -1 --out " + out.string(),
                 "genvid2robot: error: --seed -1: expected a non-negative integer"},
+           Case{"sim videogen --task pouring --count 0 --out " + out.string(),
+                "genvid2robot: error: --count: must be at least 1 (got 0)"},
+           Case{"sim videogen --task pouring --count 1 --out " + out.string() +
+                    " --set videogen.frames=2",
+                "genvid2robot: error: config videogen.frames: must be at least 8"},
+           Case{"sim videogen --task juggling --count 1 --out " + out.string(),
+                "genvid2robot: error: --task juggling: unknown task"},
+           Case{"sim videogen --task pouring --out " + out.string(), "--count is required"},
            Case{"sim snapshot --task pouring --seed 1 --out " + out.string() +
                     " --set sim.timestep_s=-1",
                 "genvid2robot: error: config: key 'sim.timestep_s' must be positive"},
