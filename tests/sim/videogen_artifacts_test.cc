@@ -1,8 +1,10 @@
 // Each artifact kind of the generated-video stand-in changes the video in its own way: a
 // clean and a corrupted candidate of the same scene and seed (same motion) are decoded and
-// compared frame by frame.
+// compared frame by frame. (ctest runs each test in its own process: the fixture's output
+// directories carry the process id.)
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <iostream>
@@ -33,8 +35,9 @@ class VideoGenArtifacts : public ::testing::Test {
     auto render = [&](const std::string& label, std::vector<Artifact> artifacts) {
       VideoGenOptions options = base;
       options.forced_artifacts = std::move(artifacts);
-      SimVideoGenerator generator(twin_, options,
-                                  testing::fresh_output_dir("videogen_art_" + label));
+      SimVideoGenerator generator(
+          twin_, options,
+          testing::fresh_output_dir("videogen_art_" + label + "_" + std::to_string(getpid())));
       const auto video = generator.draw(1).front();
       frames_[label] = testing::decode(video.video);
       gt_[label] = read_ground_truth(generator.ground_truth_dir(), video.name);
@@ -56,7 +59,12 @@ class VideoGenArtifacts : public ::testing::Test {
           testing::object_mask(*twin_, testing::render_at(*twin_, "spatula", T), "spatula"));
     background_ = testing::render_at(*twin_, "spatula", poses[0], true).rgb;
   }
-  static void TearDownTestSuite() { twin_.reset(); }
+  static void TearDownTestSuite() {
+    twin_.reset();
+    for (const auto& [label, frames] : frames_)
+      std::filesystem::remove_all(std::filesystem::path(GV2R_TEST_OUTPUT_DIR) /
+                                  ("videogen_art_" + label + "_" + std::to_string(getpid())));
+  }
 
   static cv::Mat changed(const std::string& label, int t, int threshold = 40) {
     return testing::changed(frames_[label][t], frames_["clean"][t], threshold);
