@@ -14,8 +14,8 @@
 //   sim videogen --task T [--seed N] [--perturb LEVEL] --count K --out DIR
 //       the generated-video stand-in (sim/videogen/video_generator.hpp): writes
 //       DIR/observation/ (the first observation as a scene bundle), DIR/candidates/c<k>.mp4,
-//       DIR/mono_depth/c<k>/NNNN.png, DIR/ground_truth/c<k>.json (evaluation only) and
-//       DIR/config.yaml.
+//       DIR/mono_depth/c<k>/NNNN.png, DIR/ground_truth/c<k>.json (evaluation only), the
+//       semantic ORACLE's verdicts DIR/verdicts/c<k>.screen.json and DIR/config.yaml.
 
 #include <atomic>
 #include <chrono>
@@ -33,6 +33,7 @@
 #include "sim/replay/replay.hpp"
 #include "sim/serve/twin_rm_server.hpp"
 #include "sim/twin/twin.hpp"
+#include "sim/videogen/semantic_oracle.hpp"
 #include "sim/videogen/video_generator.hpp"
 
 namespace gv2r::app {
@@ -148,76 +149,88 @@ int run_serve_rm(const SimArguments& args) {
   });
   std::cout << "serve-rm: stopped after " << server->emulator().received().size()
             << " RealMan commands; task: " << outcome << std::endl;
-  int run_videogen(const SimArguments& args) {
-    core::require_input(args.count >= 1,
-                        "--count: must be at least 1 (got " + std::to_string(args.count) + ")");
-    const core::Config config = args.config.resolve();
-    const sim::VideoGenOptions options = sim::VideoGenOptions::from_config(config);
-    auto twin = std::make_shared<sim::Twin>(args.twin_options(config));
-    const std::filesystem::path out(args.out);
-    core::write_scene_bundle(out / "observation", twin->observation());
-    sim::SimVideoGenerator generator(twin, options, out);
-    const auto videos = generator.draw(static_cast<std::size_t>(args.count));
-    config.write_resolved(out);
-    std::cout << "sim videogen: " << args.task << " seed " << args.seed << " (" << args.perturb
-              << "): " << videos.size() << " candidates -> " << generator.candidates_dir().string()
-              << ", observation -> " << (out / "observation").string()
-              << " (ground truth, for evaluation only, in " << generator.ground_truth_dir().string()
-              << ")\n";
-    return 0;
-  }
+  return 0;
+}
 
-  const bool kRegistered = register_command(
-      {"sim", [](CLI::App& app) -> std::function<int()> {
-         sim::register_backend();
-         auto* sim_cmd = app.add_subcommand(
-             "sim", "The MuJoCo digital twin: snapshot, replay, videogen, serve-rm");
-         sim_cmd->require_subcommand(1);
-         auto args = std::make_shared<SimArguments>();
-         auto* snapshot = sim_cmd->add_subcommand(
-             "snapshot", "Write the first observation of a task scene as a scene bundle");
-         add_scene_options(*snapshot, *args);
-         auto* replay = sim_cmd->add_subcommand(
-             "replay", "Execute a joint trajectory on the twin; write result.json and replay.mp4");
-         add_scene_options(*replay, *args);
-         replay->add_option("--joints", args->joints, "Joint trajectory JSON")->required();
-         replay->add_flag("--no-video", args->no_video, "Do not render replay.mp4");
-         auto* serve = sim_cmd->add_subcommand(
-             "serve-rm",
-             "Serve the twin as a RealMan RM75 controller (JSON/TCP) and its camera, on "
-             "127.0.0.1 only");
-         serve->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")
-             ->required();
-         serve->add_option("--seed", args->seed, "Scene seed (default 0)");
-         serve->add_option("--perturb", args->perturb,
-                           "Layout perturbation: fixed | mild | moderate");
-         serve->add_option("--port", args->port, "RealMan JSON port on 127.0.0.1 (0: a free one)")
-             ->required();
-         serve->add_option("--camera-port", args->camera_port,
-                           "Camera frame port (default: --port + netcam.port_offset)");
-         serve->add_option(
-             "--timeout", args->timeout_s,
-             "Stop after this many wall-clock seconds (default 0: until SIGINT/SIGTERM)");
-         args->config.add_to(*serve);
-         auto* videogen = sim_cmd->add_subcommand(
-             "videogen", "Generated-video stand-in: render candidate videos with ground truth");
-         videogen->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")
-             ->required();
-         videogen->add_option("--seed", args->seed, "Scene seed (default 0)");
-         videogen->add_option("--perturb", args->perturb,
-                              "Layout perturbation: fixed | mild | moderate");
-         videogen->add_option("--count", args->count, "Number of candidate videos to write")
-             ->required();
-         videogen->add_option("--out", args->out, "Output directory")->required();
-         args->config.add_to(*videogen);
-         return [args, snapshot, replay, serve, videogen]() -> int {
-           if (snapshot->parsed()) return run_snapshot(*args);
-           if (videogen->parsed()) return run_videogen(*args);
-           if (replay->parsed()) return run_replay(*args);
-           if (serve->parsed()) return run_serve_rm(*args);
-           return 2;
-         };
-       }});
+int run_videogen(const SimArguments& args) {
+  core::require_input(args.count >= 1,
+                      "--count: must be at least 1 (got " + std::to_string(args.count) + ")");
+  const core::Config config = args.config.resolve();
+  const sim::VideoGenOptions options = sim::VideoGenOptions::from_config(config);
+  auto twin = std::make_shared<sim::Twin>(args.twin_options(config));
+  const std::filesystem::path out(args.out);
+  core::write_scene_bundle(out / "observation", twin->observation());
+  sim::SimVideoGenerator generator(twin, options, out);
+  const auto videos = generator.draw(static_cast<std::size_t>(args.count));
+  // The semantic screen ORACLE's verdicts in the VLM verdict-file format (VerdictFileScreen),
+  // so that `run --backend real --verdicts DIR/verdicts` can use them.
+  sim::OracleSemanticScreen oracle(generator.ground_truth_dir(),
+                                   sim::OracleScreenOptions::from_config(config));
+  for (const core::CandidateVideo& video : videos) {
+    const core::ScreenVerdict verdict = oracle.screen(video, twin->task().scene().instruction);
+    core::write_json_file(out / "verdicts" / (video.name + ".screen.json"),
+                          {{"pass", verdict.pass}, {"reason", verdict.reason}});
+  }
+  config.write_resolved(out);
+  std::cout << "sim videogen: " << args.task << " seed " << args.seed << " (" << args.perturb
+            << "): " << videos.size() << " candidates -> " << generator.candidates_dir().string()
+            << ", observation -> " << (out / "observation").string() << ", oracle verdicts -> "
+            << (out / "verdicts").string() << " (ground truth, for evaluation only, in "
+            << generator.ground_truth_dir().string() << ")\n";
+  return 0;
+}
+
+const bool kRegistered = register_command(
+    {"sim", [](CLI::App& app) -> std::function<int()> {
+       sim::register_backend();
+       auto* sim_cmd = app.add_subcommand(
+           "sim", "The MuJoCo digital twin: snapshot, replay, videogen, serve-rm");
+       sim_cmd->require_subcommand(1);
+       auto args = std::make_shared<SimArguments>();
+       auto* snapshot = sim_cmd->add_subcommand(
+           "snapshot", "Write the first observation of a task scene as a scene bundle");
+       add_scene_options(*snapshot, *args);
+       auto* replay = sim_cmd->add_subcommand(
+           "replay", "Execute a joint trajectory on the twin; write result.json and replay.mp4");
+       add_scene_options(*replay, *args);
+       replay->add_option("--joints", args->joints, "Joint trajectory JSON")->required();
+       replay->add_flag("--no-video", args->no_video, "Do not render replay.mp4");
+       auto* serve = sim_cmd->add_subcommand(
+           "serve-rm",
+           "Serve the twin as a RealMan RM75 controller (JSON/TCP) and its camera, on "
+           "127.0.0.1 only");
+       serve->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")
+           ->required();
+       serve->add_option("--seed", args->seed, "Scene seed (default 0)");
+       serve->add_option("--perturb", args->perturb,
+                         "Layout perturbation: fixed | mild | moderate");
+       serve->add_option("--port", args->port, "RealMan JSON port on 127.0.0.1 (0: a free one)")
+           ->required();
+       serve->add_option("--camera-port", args->camera_port,
+                         "Camera frame port (default: --port + netcam.port_offset)");
+       serve->add_option(
+           "--timeout", args->timeout_s,
+           "Stop after this many wall-clock seconds (default 0: until SIGINT/SIGTERM)");
+       args->config.add_to(*serve);
+       auto* videogen = sim_cmd->add_subcommand(
+           "videogen", "Generated-video stand-in: render candidate videos with ground truth");
+       videogen->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")
+           ->required();
+       videogen->add_option("--seed", args->seed, "Scene seed (default 0)");
+       videogen->add_option("--perturb", args->perturb,
+                            "Layout perturbation: fixed | mild | moderate");
+       videogen->add_option("--count", args->count, "Number of candidate videos to write")
+           ->required();
+       videogen->add_option("--out", args->out, "Output directory")->required();
+       args->config.add_to(*videogen);
+       return [args, snapshot, replay, serve, videogen]() -> int {
+         if (snapshot->parsed()) return run_snapshot(*args);
+         if (videogen->parsed()) return run_videogen(*args);
+         if (replay->parsed()) return run_replay(*args);
+         if (serve->parsed()) return run_serve_rm(*args);
+         return 2;
+       };
+     }});
 
 }  // namespace
 }  // namespace gv2r::app
