@@ -8,11 +8,14 @@
 //   T_tcp_nominal(0)^-1) R,
 // with R = the calibrated T_base_camera it used (the TCP trajectory was induced as
 // T_tcp(t) = dT_base(t) T_tcp(0), so the nominal TCP motion is dT_base(t) itself). What happens:
-// the object's true origin seen by the true camera. The error at each camera sample is their
-// difference; its z component (camera depth axis) is the number the paper reports.
+// the same point of the object moved by the object's TRUE motion, seen by the true camera. The
+// point is the anchors' centroid (the held surface the compensation measures) or, without
+// anchors, the object's origin. The error at each camera sample is their difference; its z
+// component (camera depth axis) is the number the paper reports.
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,16 +39,21 @@ class ExecutionTruthRecorder final : public hw::ExecutionObserver {
   /// object's true pose as the motion's origin. `object` is the manipulated object's name.
   ExecutionTruthRecorder(std::shared_ptr<const Twin> twin, std::string object);
   void on_sample(const hw::ExecutionSample& sample) override;
-  /// Zero samples when the follow phase never ran.
-  ExecutionError result() const;
+  /// Zero samples when the follow phase never ran. `p_camera_reference`: the point evaluated,
+  /// camera frame of O0 (e.g. the anchors' centroid); nullopt = the object's origin.
+  ExecutionError result(const std::optional<Eigen::Vector3d>& p_camera_reference = {}) const;
 
  private:
   std::shared_ptr<const Twin> twin_;
   std::string object_;
-  Eigen::Vector3d p_camera_start_;  ///< the object's origin at O0, true camera frame
+  core::Pose T_base_object_start_;  ///< true pose at O0
   bool have_start_tcp_ = false;
   core::Pose T_base_tcp_start_ = core::Pose::Identity();
-  std::vector<Eigen::Vector3d> errors_m_;  ///< true - intended, true camera frame
+  struct Sample {
+    core::Pose M_camera;       ///< intended motion, camera frame
+    core::Pose T_base_object;  ///< true pose now
+  };
+  std::vector<Sample> samples_;
 };
 
 }  // namespace gv2r::sim

@@ -1,0 +1,136 @@
+#include "sim/trial/sim_trial.hpp"
+
+#include <memory>
+#include <optional>
+
+#include "core/common/error.hpp"
+#include "core/io/json_file.hpp"
+#include "core/pipeline/accept_all_screen.hpp"
+#include "core/pipeline/directory_candidate_source.hpp"
+#include "hardware/execution/execution_video.hpp"
+#include "sim/backend/sim_backend.hpp"
+#include "sim/evaluation/execution_truth.hpp"
+#include "sim/evaluation/motion_error.hpp"
+#include "sim/tasks/layout.hpp"
+#include "sim/twin/twin_options.hpp"
+#include "sim/videogen/semantic_oracle.hpp"
+#include "sim/videogen/video_generator.hpp"
+
+namespace gv2r::sim {
+namespace fs = std::filesystem;
+
+namespace {
+
+Eigen::Vector3d anchor_centroid(const core::AnchorSet& anchors) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const core::Anchor& a : anchors) sum += a.p_camera;
+  return anchors.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(anchors.size()));
+}
+
+// What the stand-in put into each drawn candidate (for the analysis of accepted corruptions).
+nlohmann::json candidate_truths(const hw::TrialResult& result, const fs::path& ground_truth_dir) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const hw::ScreenRecord& s : result.screened) {
+    const nlohmann::json gt = read_ground_truth(ground_truth_dir, s.name);
+    nlohmann::json kinds = nlohmann::json::array();
+    for (const auto& a : gt.value("artifacts", nlohmann::json::array()))
+      kinds.push_back({{"kind", a.value("kind", "")}, {"severity", a.value("severity", 0.0)}});
+    out.push_back({{"name", s.name},
+                   {"clean", gt.value("clean", false)},
+                   {"wrong_semantics", gt.value("wrong_semantics", false)},
+                   {"artifacts", kinds}});
+  }
+  return out;
+}
+
+}  // namespace
+
+SimTrialOutcome run_sim_trial(const SimTrialRequest& request, const core::Config& config,
+                              core::MotionEstimator& estimator, const core::KinematicChain& chain,
+                              const core::GripperModel& gripper) {
+  core::require_input(!request.out_dir.empty(), "run: an output directory is required");
+  const LayoutLevel level = parse_layout_level(request.perturb);
+  hw::TrialSetup setup = hw::TrialSetup::from_config(config);
+  setup.task = request.task;
+  setup.method = request.method;
+  setup.seed = request.seed;
+  setup.perturb = layout_level_name(level);
+  setup.out_dir = request.out_dir;
+
+  auto twin =
+      std::make_shared<Twin>(twin_options_from_config(config, request.task, level, request.seed));
+  hw::Backend backend = make_sim_backend(twin);
+
+  // Phase 2 inputs: the stand-in (seeded by the scene) or the user's videos.
+  std::unique_ptr<core::CandidateSource> candidates;
+  std::unique_ptr<core::SemanticScreen> screen;
+  const fs::path videogen_dir = request.out_dir / "videogen";
+  const bool stand_in = request.candidates_dir.empty();
+  if (stand_in) {
+    candidates = std::make_unique<SimVideoGenerator>(twin, VideoGenOptions::from_config(config),
+                                                     videogen_dir);
+    const std::string screen_kind = config.get<std::string>("run.semantic_screen");
+    core::require_input(
+        screen_kind == "oracle" || screen_kind == "none",
+        "config: run.semantic_screen must be oracle or none, got '" + screen_kind + "'");
+    if (screen_kind == "oracle")
+      screen = std::make_unique<OracleSemanticScreen>(videogen_dir / "ground_truth",
+                                                      OracleScreenOptions::from_config(config));
+    else
+      screen = std::make_unique<core::AcceptAllScreen>();
+  } else {
+    candidates = std::make_unique<core::DirectoryCandidateSource>(request.candidates_dir);
+    screen = std::make_unique<core::AcceptAllScreen>();
+  }
+
+  // Evaluation observers hold the twin; the pipeline only ever sees `backend`.
+  const std::string object = twin->task().scene().manipulated_object;
+  ExecutionTruthRecorder truth(twin, object);
+  std::optional<hw::ExecutionVideo> video;
+  hw::TrialInterfaces interfaces;
+  interfaces.backend = &backend;
+  interfaces.snapshot = [twin] { return twin->observation(); };
+  interfaces.candidates = candidates.get();
+  interfaces.screen = screen.get();
+  interfaces.estimator = &estimator;
+  interfaces.task_check = [twin]() -> std::optional<hw::TaskCheckResult> {
+    const TaskOutcome outcome = twin->task_outcome();
+    return hw::TaskCheckResult{outcome.success, outcome.summary, outcome.metrics};
+  };
+  interfaces.observers.push_back(&truth);
+  if (request.write_execution_video) {
+    const double period = config.get<double>("depth_compensation.measure_period_s");
+    video.emplace(request.out_dir / "execution.mp4", 1.0 / period);
+    interfaces.observers.push_back(&*video);
+  }
+
+  SimTrialOutcome outcome;
+  outcome.result = hw::run_trial(interfaces, chain, gripper, config, setup);
+
+  // Evaluation against the ground truth, after the fact.
+  const hw::TrialResult& r = outcome.result;
+  nlohmann::json& evaluation = outcome.evaluation;
+  evaluation = nlohmann::json::object();
+  if (stand_in) {
+    evaluation["candidates"] = candidate_truths(r, videogen_dir / "ground_truth");
+    if (r.verification.selected && !r.verification.motion.empty()) {
+      const nlohmann::json gt =
+          read_ground_truth(videogen_dir / "ground_truth", *r.verification.selected);
+      evaluation["motion_error"] = motion_error(r.verification.motion, r.observation.T_base_camera,
+                                                gt, anchor_centroid(r.verification.anchors))
+                                       .to_json();
+    }
+  }
+  const ExecutionError execution_error =
+      r.verification.anchors.empty() ? truth.result()
+                                     : truth.result(anchor_centroid(r.verification.anchors));
+  if (execution_error.samples > 0)
+    evaluation["execution_error"] =
+        execution_error.to_json(config.get<bool>("depth_compensation.enabled"));
+  if (video) evaluation["execution_video"] = video->frames() > 0 ? "execution.mp4" : "";
+  outcome.trial_json = hw::trial_to_json(r, setup, config, evaluation);
+  core::write_json_file(request.out_dir / "trial.json", outcome.trial_json);
+  return outcome;
+}
+
+}  // namespace gv2r::sim
