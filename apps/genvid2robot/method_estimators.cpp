@@ -4,6 +4,9 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "experiments/baselines/novaflow_style.hpp"
+#include "experiments/baselines/rekep_style.hpp"
+#include "experiments/baselines/rigvid_style.hpp"
 
 namespace gv2r::app {
 namespace {
@@ -13,6 +16,9 @@ using Factory = std::unique_ptr<core::MotionEstimator> (*)();
 const std::vector<std::pair<std::string, Factory>>& factories() {
   static const std::vector<std::pair<std::string, Factory>> known = {
       {"genvid2robot", &core::make_rigid_verification_estimator},
+      {"rigvid_style", &exp::make_rigvid_style_estimator},
+      {"novaflow_style", &exp::make_novaflow_style_estimator},
+      {"rekep_style", &exp::make_rekep_style_estimator},
   };
   return known;
 }

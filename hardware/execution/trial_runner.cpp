@@ -140,6 +140,13 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
     return trial;
   }
 
+  if (!setup.execute) {
+    trial.failure = "not_run";
+    trial.failure_detail = "dry run: the plan is feasible (plan.json); nothing was executed";
+    trial.timings.total_s = seconds_since(start);
+    return trial;
+  }
+
   // Phase 5: execution over the interface.
   t0 = Clock::now();
   FanOut fan_out(in.observers);

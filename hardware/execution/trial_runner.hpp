@@ -50,6 +50,8 @@ struct TrialSetup {
   int candidates_per_batch = 5;   ///< candidates drawn at a time (run.candidates_per_batch)
   int candidate_budget = 15;      ///< at most this many drawn (run.candidate_budget)
   bool write_overlays = false;    ///< verification overlay videos (run.write_overlays)
+  /// false = dry run: stop after a feasible plan (failure "not_run"), nothing moves.
+  bool execute = true;
   /// Reads run.candidates_per_batch, run.candidate_budget, run.write_overlays.
   static TrialSetup from_config(const core::Config& config);
 };

@@ -1,0 +1,226 @@
+// `genvid2robot run`: one whole trial of a method against a backend (DESIGN.md "Data flow"):
+// snapshot -> anchors -> candidates -> tracking -> verification -> grasp -> induction -> IK
+// feasibility -> approach, grasp, execution with bounded depth compensation -> task check.
+//   run --task T --backend sim [--seed N] [--perturb LEVEL] [--method M] [--out DIR]
+//       [--candidates DIR] [--no-video]
+//   run --task T --backend real --robot-host IP [--robot-port P] [--camera realsense|replay|sim]
+//       [--camera-host H] [--camera-port Q] [--calibration FILE] --scene DIR --candidates DIR
+//       [--mono-depth DIR] [--verdicts DIR] [--execute] [--method M] [--out DIR]
+// writes DIR/trial.json (outcome, failure class, candidates, errors, timings, config),
+// DIR/execution.mp4, DIR/observation/, DIR/verify/batch<k>/, DIR/plan.json and, in the twin,
+// DIR/videogen/ (the stand-in's candidates and, apart, its ground truth). Exit 0 when the task
+// succeeded (real: the execution completed; dry run: the plan is feasible), 3 when the run
+// produced no executable trajectory or the task failed, 2 on bad input.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/genvid2robot/command_registry.hpp"
+#include "apps/genvid2robot/method_estimators.hpp"
+#include "core/common/error.hpp"
+#include "hardware/execution/file_trial.hpp"
+#include "hardware/realman/real_backend.hpp"
+#include "sim/backend/sim_backend.hpp"
+#include "sim/trial/sim_trial.hpp"
+
+namespace gv2r::app {
+namespace {
+
+struct RunArguments {
+  std::string task;
+  std::string backend = "sim";
+  std::string seed = "0";
+  std::string perturb = "fixed";
+  std::string method = "genvid2robot";
+  std::string out;
+  std::string candidates;
+  std::string urdf = core::KinematicChain::default_urdf_path().string();
+  bool no_video = false;
+  // --backend real
+  std::string robot_host, robot_port, camera = "replay", camera_host, camera_port, calibration;
+  std::string scene, mono_depth, verdicts;
+  bool execute = false;
+  ConfigOptions config;
+};
+
+double number_or_nan(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>()
+                                                                : std::nan("");
+}
+
+void print_summary(const nlohmann::json& trial, const std::filesystem::path& out) {
+  std::printf("run: %s, method %s, seed %llu, layout %s\n",
+              trial["task"].get<std::string>().c_str(), trial["method"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(trial["seed"].get<std::uint64_t>()),
+              trial["perturb"].get<std::string>().c_str());
+  int accepted = 0, screened_out = 0;
+  for (const auto& c : trial["candidates"]) {
+    if (!c["screen_pass"].get<bool>()) ++screened_out;
+    if (c.value("accepted", false)) ++accepted;
+  }
+  std::printf(
+      "candidates: %d drawn, %d rejected by the semantic screen, %d accepted; selected %s\n",
+      trial["candidates_drawn"].get<int>(), screened_out, accepted,
+      trial["selected"].is_null() ? "none" : trial["selected"].get<std::string>().c_str());
+  if (const auto& m = trial["motion_error"]; m.is_object())
+    std::printf("motion error (recovered vs true, evaluation only): %.2f deg, %.1f mm mean\n",
+                number_or_nan(m, "rotation_deg"), number_or_nan(m, "translation_mm"));
+  if (const auto& e = trial["execution_error"]; e.is_object())
+    std::printf("execution error along the camera axis: %.1f mm RMS (compensation %s)\n",
+                number_or_nan(e, "depth_axis_mm"), e.value("compensated", false) ? "on" : "off");
+  if (const auto& c = trial["task_check"]; c.is_object())
+    std::printf("task check: %s\n", c["summary"].get<std::string>().c_str());
+  const auto& t = trial["timings_s"];
+  std::printf(
+      "timings: video %.2f s, anchors %.2f s, tracking %.2f s, pnp %.2f s, grasp %.2f s, ik %.2f "
+      "s, execution %.2f s, total %.2f s\n",
+      number_or_nan(t, "video"), number_or_nan(t, "anchors"), number_or_nan(t, "tracking"),
+      number_or_nan(t, "pnp"), number_or_nan(t, "grasp"), number_or_nan(t, "ik"),
+      number_or_nan(t, "execution"), number_or_nan(t, "total"));
+  if (trial["success"].get<bool>())
+    std::printf("outcome: SUCCESS\n");
+  else
+    std::printf("outcome: FAILED (%s) -- %s\n", trial["failure"].get<std::string>().c_str(),
+                trial["failure_detail"].get<std::string>().c_str());
+  std::printf("wrote %s/trial.json%s\n", out.string().c_str(),
+              std::filesystem::exists(out / "execution.mp4")
+                  ? (", " + (out / "execution.mp4").string()).c_str()
+                  : "");
+}
+
+// The same pipeline against the RM75 over RealMan's JSON protocol (hardware/realman) with the
+// first observation, videos and verdicts from files.
+int run_real(const RunArguments& args, const core::Config& config, const std::filesystem::path& out,
+             core::MotionEstimator& estimator, const core::KinematicChain& chain,
+             const core::GripperModel& gripper) {
+  core::require_input(!args.robot_host.empty(), "--robot-host: required with --backend real");
+  hw::realman::RealBackendHooks hooks;
+  hooks.fk_base_tcp = [&chain](const Eigen::VectorXd& q) { return chain.fk(q); };
+  hw::realman::register_real_backend(hooks);
+  hw::BackendOptions options;
+  options.config = config;
+  options.values = {{"robot_host", args.robot_host},
+                    {"execute", args.execute ? "true" : "false"},
+                    {"camera", args.camera}};
+  const std::vector<std::pair<std::string, std::string>> optional_values = {
+      {"robot_port", args.robot_port},
+      {"camera_host", args.camera_host},
+      {"camera_port", args.camera_port},
+      {"calibration", args.calibration},
+      {"scene", args.scene}};
+  for (const auto& [key, value] : optional_values)
+    if (!value.empty()) options.values[key] = value;
+  hw::Backend backend = hw::make_backend("real", options);
+  hw::FileTrialRequest request;
+  request.setup = hw::TrialSetup::from_config(config);
+  request.setup.task = args.task;
+  request.setup.method = args.method;
+  request.setup.perturb = "real";
+  request.setup.out_dir = out;
+  request.setup.execute = args.execute;
+  request.scene_dir = args.scene;
+  request.candidates_dir = args.candidates;
+  request.mono_depth_dir = args.mono_depth;
+  request.verdicts_dir = args.verdicts;
+  request.write_execution_video = !args.no_video;
+  // Plan within the client's joint-speed cap (realman.max_joint_speed_rad_s), with 20 % margin
+  // for the depth correction and smoothing overshoot, so no streamed step is refused mid-way.
+  core::Config planning = config;
+  const double cap = config.get<double>("realman.max_joint_speed_rad_s");
+  const double fastest = chain.velocity_limits().minCoeff();
+  const double scale = config.get<double>("trajectory.velocity_scale");
+  if (scale * fastest > 0.8 * cap) {
+    const double capped = 0.8 * cap / fastest;
+    planning.set("trajectory.velocity_scale=" + std::to_string(capped));
+    std::printf("note: trajectory.velocity_scale %.3f -> %.3f (joint-speed cap %.2f rad/s)\n",
+                scale, capped, cap);
+  }
+  const hw::FileTrialOutcome outcome =
+      hw::run_file_trial(backend, request, estimator, chain, gripper, planning);
+  planning.write_resolved(out);
+  print_summary(outcome.trial_json, out);
+  if (!args.execute) {
+    const bool feasible = outcome.result.plan && outcome.result.plan->feasible;
+    std::printf("dry run (no --execute): nothing moved; %s\n",
+                feasible ? "the plan is feasible" : "no feasible plan");
+    return feasible ? 0 : 3;
+  }
+  return outcome.result.success ? 0 : 3;
+}
+
+int run(const RunArguments& args) {
+  const core::Config config = args.config.resolve();
+  core::require_input(args.backend == "sim" || args.backend == "real",
+                      "--backend " + args.backend + ": expected sim or real");
+  const std::filesystem::path out = args.out.empty()
+                                        ? std::filesystem::path("out") / ("run-" + args.task)
+                                        : std::filesystem::path(args.out);
+  auto estimator = make_method_estimator(args.method);
+  const auto chain = core::KinematicChain::from_urdf_file(args.urdf);
+  const auto gripper = core::GripperModel::from_urdf_file(args.urdf);
+  if (args.backend == "real") return run_real(args, config, out, *estimator, chain, gripper);
+  sim::SimTrialRequest request;
+  request.task = args.task;
+  request.method = args.method;
+  request.seed = sim::parse_seed(args.seed);
+  request.perturb = args.perturb;
+  request.out_dir = out;
+  request.candidates_dir = args.candidates;
+  request.write_execution_video = !args.no_video;
+  const sim::SimTrialOutcome outcome =
+      sim::run_sim_trial(request, config, *estimator, chain, gripper);
+  config.write_resolved(out);
+  print_summary(outcome.trial_json, out);
+  return outcome.result.success ? 0 : 3;
+}
+
+const bool kRegistered = register_command(
+    {"run", [](CLI::App& app) -> std::function<int()> {
+       auto args = std::make_shared<RunArguments>();
+       auto* cmd = app.add_subcommand(
+           "run",
+           "One whole trial: snapshot, anchors, candidate videos, tracking, rigid verification, "
+           "grasp, induction, IK, execution with bounded depth compensation, task check -> "
+           "trial.json and execution.mp4. Exit 0 on task success, 3 when no executable "
+           "trajectory was found or the task failed.");
+       cmd->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")->required();
+       cmd->add_option("--backend", args->backend,
+                       "sim (the MuJoCo twin) | real (RM75 over RealMan JSON/TCP)")
+           ->capture_default_str();
+       cmd->add_option("--seed", args->seed, "Scene and candidate seed")->capture_default_str();
+       cmd->add_option("--perturb", args->perturb, "Initial layout: fixed | mild | moderate")
+           ->capture_default_str();
+       cmd->add_option("--method", args->method, method_names_help())->capture_default_str();
+       cmd->add_option("--out", args->out, "Output directory (default out/run-<task>)");
+       cmd->add_option("--candidates", args->candidates,
+                       "Directory of candidate videos from a real video model (DESIGN "
+                       "\"Candidates\") instead of the twin's generated-video stand-in");
+       cmd->add_option("--urdf", args->urdf, "Robot description")->capture_default_str();
+       cmd->add_flag("--no-video", args->no_video, "Do not write execution.mp4");
+       cmd->add_option("--robot-host", args->robot_host, "real: RM75 controller address");
+       cmd->add_option("--robot-port", args->robot_port, "real: controller port (realman.port)");
+       cmd->add_option("--camera", args->camera,
+                       "real: realsense | replay (a recorded bundle) | sim (the camera of `sim "
+                       "serve-rm`)")
+           ->capture_default_str();
+       cmd->add_option("--camera-host", args->camera_host, "real, camera sim: frame server host");
+       cmd->add_option("--camera-port", args->camera_port, "real, camera sim: frame server port");
+       cmd->add_option("--calibration", args->calibration,
+                       "real: hand-eye calibration file with T_base_camera (docs/real-robot.md)");
+       cmd->add_option("--scene", args->scene,
+                       "real: the first observation O0 as a scene bundle with SAM part masks "
+                       "and task.json (the camera must still see this scene)");
+       cmd->add_option("--mono-depth", args->mono_depth,
+                       "real: estimated depth videos <name>/NNNN.png (for the baselines)");
+       cmd->add_option("--verdicts", args->verdicts,
+                       "real: VLM verdict files <name>.screen.json {\"pass\",\"reason\"}");
+       cmd->add_flag("--execute", args->execute,
+                     "real: let motion commands reach the arm (without it: a dry run that stops "
+                     "after a feasible plan)");
+       args->config.add_to(*cmd);
+       return [args] { return run(*args); };
+     }});
+
+}  // namespace
+}  // namespace gv2r::app

@@ -1,0 +1,92 @@
+// Registers the methods of DESIGN.md with the experiment runner (experiments/method_registry):
+// each runs one trial in the twin (sim::run_sim_trial) with its own Stage 1-2 motion
+// estimator and the shared grasp source, IK checker and execution, and reports a row of
+// trials.csv. Registered here, in a file linked into the binary, so the linker keeps it.
+
+#include <cmath>
+
+#include "apps/genvid2robot/method_estimators.hpp"
+#include "experiments/method_registry.hpp"
+#include "sim/trial/sim_trial.hpp"
+
+namespace gv2r::app {
+namespace {
+
+double number(const nlohmann::json& j, const char* a, const char* b) {
+  if (!j.is_object() || !j.contains(a) || !j[a].is_object() || !j[a].contains(b) ||
+      !j[a][b].is_number())
+    return exp::kNotMeasured;
+  return j[a][b].get<double>();
+}
+
+exp::TrialRecord to_record(const sim::SimTrialOutcome& outcome, const core::Config& config) {
+  const hw::TrialResult& r = outcome.result;
+  const nlohmann::json& j = outcome.trial_json;
+  exp::TrialRecord record;
+  record.success = r.success;
+  record.failure = r.failure ? exp::parse_failure_class(*r.failure, "trial.json failure")
+                             : exp::FailureClass::none;
+  record.candidates_drawn = r.candidates_drawn;
+  double e_sum = 0, r_valid_sum = 0;
+  int e_count = 0;
+  for (const core::CandidateResult& c : r.estimated) {
+    if (c.accepted) ++record.candidates_accepted;
+    r_valid_sum += c.r_valid;
+    if (std::isfinite(c.e_mean) && c.r_valid > 0) {
+      e_sum += c.e_mean;
+      ++e_count;
+    }
+  }
+  if (e_count > 0) record.reprojection_error_px = e_sum / e_count;
+  if (!r.estimated.empty()) record.valid_pnp_rate = r_valid_sum / r.estimated.size();
+  record.rotation_error_deg = number(j, "motion_error", "rotation_deg");
+  record.translation_error_mm = number(j, "motion_error", "translation_mm");
+  if (j["execution_error"].is_object()) {
+    const double e = number(j, "execution_error", "depth_axis_mm");
+    if (config.get<bool>("depth_compensation.enabled"))
+      record.depth_error_compensated_mm = e;
+    else
+      record.depth_error_uncompensated_mm = e;
+  }
+  const hw::TrialTimings& t = r.timings;
+  record.times.video_s = t.video_s;
+  record.times.anchors_s = t.anchors_s;
+  record.times.tracking_s = t.tracking_s;
+  record.times.pnp_s = t.pnp_s;
+  if (r.plan) {
+    record.times.grasp_s = t.grasp_s;
+    record.times.ik_s = t.ik_s;
+  }
+  if (r.execution) record.times.execution_s = t.execution_s;
+  if (r.failure && *r.failure == "error") record.error = r.failure_detail;
+  return record;
+}
+
+exp::TrialFunction trial_function(const std::string& method) {
+  return [method](const exp::TrialSpec& spec, const core::Config& config) {
+    static const auto chain =
+        core::KinematicChain::from_urdf_file(core::KinematicChain::default_urdf_path());
+    static const auto gripper =
+        core::GripperModel::from_urdf_file(core::KinematicChain::default_urdf_path());
+    auto estimator = make_method_estimator(method);
+    sim::SimTrialRequest request;
+    request.task = spec.task;
+    request.method = method;
+    request.seed = spec.seed;
+    request.perturb = spec.perturb;
+    request.out_dir = spec.trial_dir;
+    request.write_execution_video = false;
+    return to_record(sim::run_sim_trial(request, config, *estimator, chain, gripper), config);
+  };
+}
+
+const bool kRegistered = [] {
+  exp::register_method({"genvid2robot",
+                        "GenVid2Robot: semantic anchors, per-frame PnP/RANSAC rigid verification, "
+                        "grasp-time TCP transfer, bounded depth compensation (in the twin)",
+                        trial_function("genvid2robot")});
+  return true;
+}();
+
+}  // namespace
+}  // namespace gv2r::app
