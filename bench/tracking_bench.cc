@@ -21,7 +21,7 @@
 #include "core/io/video_source.hpp"
 #include "core/tracking/dis_tracker.hpp"
 #include "core/tracking/lk_tracker.hpp"
-#include "tests/core/synthetic_video.hpp"
+#include "tests/fixtures/synthetic_video.hpp"
 
 namespace {
 namespace fs = std::filesystem;

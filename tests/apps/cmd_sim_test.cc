@@ -13,26 +13,19 @@
 
 #include "core/io/json_file.hpp"
 #include "core/io/scene_bundle.hpp"
+#include "tests/fixtures/cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string output;
-};
+using gv2r::fixtures::CliResult;
 
 // Small images and no display: the suite must run headless and fast.
-CliRun run(const std::string& arguments) {
-  const std::string command = "env -u DISPLAY " + std::string(GV2R_CLI_PATH) + " " + arguments +
-                              " --set sim.image_width=160 --set sim.image_height=120 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+CliResult run(const std::string& arguments) {
+  ::unsetenv("DISPLAY");  // inherited by the child process
+  return gv2r::fixtures::run_cli(arguments +
+                                 " --set sim.image_width=160 --set sim.image_height=120");
 }
 
 fs::path fresh(const std::string& name) {
@@ -44,9 +37,9 @@ fs::path fresh(const std::string& name) {
 
 TEST(CmdSim, SnapshotWritesABundleTheCoreReads) {
   const fs::path out = fresh("sim_snapshot");
-  const CliRun r =
+  const CliResult r =
       run("sim snapshot --task lifting --seed 4 --perturb moderate --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output();
   const gv2r::core::SceneBundle bundle = gv2r::core::read_scene_bundle(out);
   EXPECT_EQ(bundle.task, "lifting");
   EXPECT_EQ(bundle.rgb.cols, 160);
@@ -60,9 +53,9 @@ TEST(CmdSim, ReplayWritesTheResultAndAVideoAndSaysTheTaskWasNotAchieved) {
   fs::create_directories(out);
   std::ofstream(out / "joints.json") << R"({"points": [{"t": 0, "q": [0, 0.05, 0, 1.4, 0, 1.7, 0]},
                         {"t": 1, "q": [0.3, 0.05, 0, 1.4, 0, 1.7, 0], "gripper": "close"}]})";
-  const CliRun r = run("sim replay --task sweeping --seed 1 --joints " +
-                       (out / "joints.json").string() + " --out " + out.string());
-  EXPECT_EQ(r.code, 3) << r.output;  // a valid run; the block is not in the zone
+  const CliResult r = run("sim replay --task sweeping --seed 1 --joints " +
+                          (out / "joints.json").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output();  // a valid run; the block is not in the zone
   const auto result = gv2r::core::read_json_file(out / "result.json");
   EXPECT_EQ(result["success"], false);
   EXPECT_EQ(result["task"], "sweeping");
@@ -96,20 +89,20 @@ TEST(CmdSim, BadInputIsExitTwoWithOneLine) {
                     " --set sim.timestep_s=-1",
                 "genvid2robot: error: config: key 'sim.timestep_s' must be positive"},
        }) {
-    const CliRun r = run(c.arguments);
-    EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
-    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+    const CliResult r = run(c.arguments);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << "\n" << r.output();
+    EXPECT_NE(r.output().find(c.message), std::string::npos) << r.output();
   }
   // A trajectory file with a bad field names it.
   fs::create_directories(out);
   std::ofstream(out / "bad.json") << R"({"points": [{"t": 0, "q": [0, 0, 0]}]})";
-  const CliRun r = run("sim replay --task pouring --seed 1 --joints " +
-                       (out / "bad.json").string() + " --out " + out.string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("bad.json: points[0].q: expected an array of 7 joint values (rad)"),
+  const CliResult r = run("sim replay --task pouring --seed 1 --joints " +
+                          (out / "bad.json").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output().find("bad.json: points[0].q: expected an array of 7 joint values (rad)"),
             std::string::npos)
-      << r.output;
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+      << r.output();
+  EXPECT_EQ(std::ranges::count(r.output(), '\n'), 1) << r.output();
 }
 
 }  // namespace

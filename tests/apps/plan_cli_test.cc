@@ -3,11 +3,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/io/json_file.hpp"
 #include "core/io/npy.hpp"
+#include "tests/fixtures/cli.hpp"
 #include "tests/fixtures/motions.hpp"
 #include "tests/fixtures/synthetic_rgbd.hpp"
 
@@ -15,20 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace gv2r;
 
-struct CliResult {
-  int exit_code;
-  std::string output;
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string command = std::string(GV2R_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (pipe && fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using fixtures::CliResult;
+using fixtures::run_cli;
 
 class PlanCli : public ::testing::Test {
  protected:
@@ -60,8 +50,8 @@ fs::path PlanCli::root_;
 
 TEST_F(PlanCli, WritesAFeasiblePlan) {
   const CliResult r = run_cli(plan("result.json"));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("plan: feasible"), std::string::npos) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  EXPECT_NE(r.output().find("plan: feasible"), std::string::npos) << r.output();
   const auto j = core::read_json_file(root_ / "out" / "plan.json");
   EXPECT_TRUE(j.at("feasible").get<bool>());
   EXPECT_EQ(j.at("tcp_trajectory").size(), 30u);
@@ -71,12 +61,12 @@ TEST_F(PlanCli, WritesAFeasiblePlan) {
 
 TEST_F(PlanCli, InfeasibleOrEmptyVerificationIsExitThree) {
   CliResult r = run_cli(plan("far.json"));
-  EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("workspace_limit"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 3) << r.output();
+  EXPECT_NE(r.output().find("workspace_limit"), std::string::npos) << r.output();
   EXPECT_FALSE(core::read_json_file(root_ / "out" / "plan.json").at("infeasible_frames").empty());
   r = run_cli(plan("none.json"));
-  EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("no_accepted_candidate"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 3) << r.output();
+  EXPECT_NE(r.output().find("no_accepted_candidate"), std::string::npos) << r.output();
 }
 
 TEST_F(PlanCli, ReadsAnyGraspCandidates) {
@@ -95,7 +85,7 @@ TEST_F(PlanCli, ReadsAnyGraspCandidates) {
   grasps.values.insert(grasps.values.end(), {t.x(), t.y(), t.z(), 0.0});
   core::write_npy(root_ / "grasps.npy", grasps);
   const CliResult r = run_cli(plan("result.json", "--grasps " + (root_ / "grasps.npy").string()));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output();
   const auto j = core::read_json_file(root_ / "out" / "plan.json");
   EXPECT_EQ(j.at("grasp").at("source"), "anygrasp");
   EXPECT_EQ(j.at("grasp_candidates").at("total"), 1);
@@ -104,16 +94,16 @@ TEST_F(PlanCli, ReadsAnyGraspCandidates) {
 TEST_F(PlanCli, BadInputIsExitTwoWithOneLine) {
   core::write_npy(root_ / "bad.npy", core::NpyArray{{2, 16}, std::vector<double>(32, 0.0)});
   CliResult r = run_cli(plan("result.json", "--grasps " + (root_ / "bad.npy").string()));
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("bad.npy"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("N x 17"), std::string::npos) << r.output;
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("bad.npy"), std::string::npos) << r.output();
+  EXPECT_NE(r.output().find("N x 17"), std::string::npos) << r.output();
+  EXPECT_EQ(std::ranges::count(r.output(), '\n'), 1) << r.output();
   r = run_cli(plan("missing.json"));
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("missing.json"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("missing.json"), std::string::npos) << r.output();
   r = run_cli(plan("result.json", "--set trajectory.velocity_scale=2"));
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("trajectory.velocity_scale"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("trajectory.velocity_scale"), std::string::npos) << r.output();
 }
 
 }  // namespace

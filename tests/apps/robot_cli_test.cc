@@ -10,31 +10,13 @@
 #include <sstream>
 
 #include "core/kinematics/kinematic_chain.hpp"
+#include "tests/fixtures/cli.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int exit_code;
-  std::string out;  ///< stdout
-  std::string err;  ///< stderr
-};
-
-CliResult run_cli(const std::string& args) {
-  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR);
-  fs::create_directories(dir);
-  const fs::path err_file = dir / ("robot_cli_stderr_" + std::to_string(getpid()));
-  const std::string command = std::string(GV2R_CLI_PATH) + " " + args + " 2>" + err_file.string();
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (pipe && fgets(buffer, sizeof(buffer), pipe)) out += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  std::ifstream in(err_file);
-  std::stringstream err;
-  err << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err.str()};
-}
+using gv2r::fixtures::CliResult;
+using gv2r::fixtures::run_cli;
 
 // One line on stderr that names `what`.
 void expect_one_line_error(const CliResult& r, const std::string& what) {

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,24 +12,13 @@
 
 #include "core/io/npy.hpp"
 #include "core/synthetic/synthetic_candidates.hpp"
+#include "tests/fixtures/cli.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int exit_code;
-  std::string output;
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string command = std::string(GV2R_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (pipe && fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using gv2r::fixtures::CliResult;
+using gv2r::fixtures::run_cli;
 
 class VerifyCli : public ::testing::Test {
  protected:
@@ -62,8 +52,8 @@ fs::path VerifyCli::root_;
 
 TEST_F(VerifyCli, AcceptsTheRigidCandidateAndExitsZero) {
   const auto r = run_cli(verify(scene(), root_ / "case" / "candidates"));
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("selected: rigid"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output();
+  EXPECT_NE(r.output().find("selected: rigid"), std::string::npos) << r.output();
   EXPECT_TRUE(fs::exists(root_ / "out" / "result.json"));
   EXPECT_TRUE(fs::exists(root_ / "out" / "config.yaml"));
 }
@@ -72,15 +62,15 @@ TEST_F(VerifyCli, NoAcceptedCandidateExitsThree) {
   const fs::path dir = candidates_with("only_nonrigid");
   fs::copy(root_ / "case" / "candidates" / "nonrigid.mp4", dir / "nonrigid.mp4");
   const auto r = run_cli(verify(scene(), dir));
-  EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("selected: none"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 3) << r.output();
+  EXPECT_NE(r.output().find("selected: none"), std::string::npos) << r.output();
 }
 
 TEST_F(VerifyCli, BadInputsExitTwoWithOneLineNamingTheProblem) {
   auto expect_error = [](const CliResult& r, const std::string& needle) {
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(needle), std::string::npos) << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_EQ(r.exit_code, 2) << r.output();
+    EXPECT_NE(r.output().find(needle), std::string::npos) << r.output();
+    EXPECT_EQ(std::ranges::count(r.output(), '\n'), 1) << r.output();
   };
   expect_error(run_cli(verify(root_ / "nope", root_ / "case" / "candidates")),
                "scene directory does not exist");
@@ -121,7 +111,7 @@ TEST_F(VerifyCli, BadInputsExitTwoWithOneLineNamingTheProblem) {
   expect_error(run_cli(verify(scene(), one_video, "--set verify.no_such_key=1")),
                "unknown key 'verify.no_such_key'");
   const auto missing = run_cli("verify --scene " + scene().string());
-  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_EQ(missing.exit_code, 2) << missing.output();
 }
 
 }  // namespace

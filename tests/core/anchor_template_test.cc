@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "tests/core/synthetic_video.hpp"
+#include "tests/fixtures/synthetic_video.hpp"
 
 namespace gv2r::core {
 namespace {

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "core/common/error.hpp"
-#include "tests/core/synthetic_video.hpp"
+#include "tests/fixtures/synthetic_video.hpp"
 
 namespace gv2r::core {
 namespace {

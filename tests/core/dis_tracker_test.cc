@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "tests/core/synthetic_video.hpp"
+#include "tests/fixtures/synthetic_video.hpp"
 
 namespace gv2r::core {
 namespace {

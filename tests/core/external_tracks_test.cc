@@ -10,24 +10,22 @@
 
 #include "core/common/error.hpp"
 #include "core/io/npy.hpp"
+#include "tests/fixtures/input_error.hpp"
+#include "tests/fixtures/video_files.hpp"
 
 namespace gv2r::core {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR) / "external_tracks" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return fixtures::fresh_output_dir("external_tracks", name);
 }
 
 // A frame-folder candidate `<dir>/<name>/` of `frames` gray frames of `size`.
 void write_candidate(const fs::path& dir, const std::string& name, int frames, cv::Size size) {
-  fs::create_directories(dir / name);
-  for (int t = 0; t < frames; ++t)
-    cv::imwrite((dir / name / (std::to_string(100 + t) + ".png")).string(),
-                cv::Mat(size, CV_8UC3, cv::Scalar(t, t, t)));
+  std::vector<cv::Mat> images;
+  for (int t = 0; t < frames; ++t) images.emplace_back(size, CV_8UC3, cv::Scalar(t, t, t));
+  fixtures::write_frame_folder(dir / name, images);
 }
 
 // tracks[t, k] = (10 t + 20 k, 5 t + 2 k) in video pixels.
@@ -44,14 +42,7 @@ NpyArray visibility_array(int64_t T, int64_t K, double value = 1.0) {
   return NpyArray{{T, K}, std::vector<double>(static_cast<size_t>(T * K), value)};
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+const auto error_of = fixtures::input_error_of;
 
 struct Fixture {
   fs::path dir;

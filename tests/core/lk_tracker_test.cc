@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "tests/core/synthetic_video.hpp"
+#include "tests/fixtures/synthetic_video.hpp"
 
 namespace gv2r::core {
 namespace {

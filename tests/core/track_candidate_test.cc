@@ -8,7 +8,7 @@
 #include "core/common/error.hpp"
 #include "core/io/npy.hpp"
 #include "core/tracking/lk_tracker.hpp"
-#include "tests/core/synthetic_video.hpp"
+#include "tests/fixtures/synthetic_video.hpp"
 
 namespace gv2r::core {
 namespace {

@@ -9,17 +9,16 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/common/error.hpp"
-#include "tests/core/synthetic_video.hpp"
+#include "tests/fixtures/input_error.hpp"
+#include "tests/fixtures/synthetic_video.hpp"
+#include "tests/fixtures/video_files.hpp"
 
 namespace gv2r::core {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR) / "video_source" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return fixtures::fresh_output_dir("video_source", name);
 }
 
 // Frames with a moving bright dot on a texture, so that content and order can be checked.
@@ -35,21 +34,8 @@ std::vector<cv::Mat> dot_frames(int count, cv::Size size) {
   return frames;
 }
 
-void write_mp4(const fs::path& path, const std::vector<cv::Mat>& frames, double fps = 25) {
-  cv::VideoWriter writer(path.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                         frames.empty() ? cv::Size(64, 48) : frames[0].size());
-  ASSERT_TRUE(writer.isOpened()) << path;
-  for (const auto& frame : frames) writer.write(frame);
-}
-
-void write_folder(const fs::path& dir, const std::vector<cv::Mat>& frames) {
-  fs::create_directories(dir);
-  for (size_t t = 0; t < frames.size(); ++t) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "frame_%04zu.png", t);
-    cv::imwrite((dir / name).string(), frames[t]);
-  }
-}
+using fixtures::write_mp4;
+const auto write_folder = fixtures::write_frame_folder;
 
 cv::Point brightest(const cv::Mat& frame_bgr) {
   cv::Mat gray;
@@ -60,14 +46,7 @@ cv::Point brightest(const cv::Mat& frame_bgr) {
   return location;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+const auto error_of = fixtures::input_error_of;
 
 TEST(VideoSource, ReadsAnMp4FrameByFrameAtTheCameraSize) {
   const fs::path path = fresh_dir("mp4") / "c0.mp4";

@@ -8,6 +8,7 @@
 
 #include "experiments/trials_csv.hpp"
 #include "test_support.hpp"
+#include "tests/fixtures/cli.hpp"
 
 namespace gv2r::exp {
 namespace {
@@ -16,24 +17,8 @@ namespace fs = std::filesystem;
 using testing::read_text;
 using testing::write_text;
 
-struct CliResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-CliResult run_cli(const std::string& arguments, const fs::path& dir) {
-  const fs::path out = dir / "cli.out";
-  const fs::path err = dir / "cli.err";
-  const std::string command = std::string("'") + GV2R_CLI_PATH + "' " + arguments + " >'" +
-                              out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliResult result;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_text(out);
-  result.err = read_text(err);
-  return result;
-}
+using fixtures::CliResult;
+using fixtures::run_cli;
 
 const std::string kDryRun =
     "name: dry\n"
