@@ -3,14 +3,21 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <string>
+
+#include "core/common/error.hpp"
 
 namespace gv2r::core {
 
 std::vector<double> savitzky_golay_weights(int window, int order, int position) {
-  if (window < 1 || order < 0 || order >= window || position < 0 || position >= window)
-    throw std::invalid_argument(
-        "savitzky_golay_weights: need 0 <= order < window, 0 <= position < window");
+  require_input(window >= 1,
+                "savitzky_golay_weights: window " + std::to_string(window) + " must be >= 1");
+  require_input(order >= 0 && order < window, "savitzky_golay_weights: order " +
+                                                  std::to_string(order) + " must be in 0.." +
+                                                  std::to_string(window - 1) + " (window - 1)");
+  require_input(position >= 0 && position < window,
+                "savitzky_golay_weights: position " + std::to_string(position) + " must be in 0.." +
+                    std::to_string(window - 1) + " (window - 1)");
   // Vandermonde rows [1, x, x^2, ...] centred on the window for conditioning.
   const double centre = 0.5 * (window - 1);
   Eigen::MatrixXd V(window, order + 1);
@@ -26,8 +33,9 @@ std::vector<double> savitzky_golay_weights(int window, int order, int position) 
 std::vector<Eigen::VectorXd> savitzky_golay(const std::vector<Eigen::VectorXd>& samples, int window,
                                             int order) {
   const int n = static_cast<int>(samples.size());
-  if (window % 2 == 0 || window < 1 || order < 0)
-    throw std::invalid_argument("savitzky_golay: window must be odd and positive, order >= 0");
+  require_input(window >= 1 && window % 2 == 1,
+                "savitzky_golay: window " + std::to_string(window) + " must be odd and >= 1");
+  require_input(order >= 0, "savitzky_golay: order " + std::to_string(order) + " must be >= 0");
   window = std::min(window, n % 2 == 1 ? n : n - 1);
   if (window <= 1) return samples;
   order = std::min(order, window - 1);

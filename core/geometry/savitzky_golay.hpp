@@ -10,11 +10,13 @@ namespace gv2r::core {
 
 /// Weights w such that sum_j w[j] * y[start + j] is the degree-`order` least-squares polynomial
 /// fit over `window` consecutive samples, evaluated at sample index `position` (0..window-1).
+/// Throws InputError naming the parameter unless 0 <= order < window and 0 <= position < window.
 std::vector<double> savitzky_golay_weights(int window, int order, int position);
 
 /// Smooths a sequence of equally spaced vectors (all of one size). `window` must be odd and
 /// > order; when the sequence is shorter than the window, the window shrinks to the largest odd
 /// length that fits and the order to at most window - 1. A window of 1 returns the input.
+/// Throws InputError naming the parameter when window is even or < 1, or order < 0.
 std::vector<Eigen::VectorXd> savitzky_golay(const std::vector<Eigen::VectorXd>& samples, int window,
                                             int order);
 

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
+
+#include "tests/fixtures/input_error.hpp"
+
 namespace gv2r::core {
 namespace {
 
@@ -31,7 +36,26 @@ TEST(SavitzkyGolay, ReducesNoiseAndHandlesShortSequences) {
   const auto short_seq = sequence(4, [](double x) { return x; });
   const auto s = savitzky_golay(short_seq, 9, 2);  // window shrinks to 3
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(s[i](0), i, 1e-12);
-  EXPECT_THROW(savitzky_golay(short_seq, 4, 2), std::invalid_argument);
+}
+
+// Bad parameters are bad input (exit 2) with a message naming the parameter and its value.
+const auto error_of = fixtures::input_error_of;
+
+TEST(SavitzkyGolay, BadWindowOrOrderIsAnInputErrorNamingTheParameter) {
+  const auto seq = sequence(10, [](double x) { return x; });
+  EXPECT_NE(error_of([&] { savitzky_golay(seq, 4, 2); }).find("window 4 must be odd"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { savitzky_golay(seq, -3, 2); }).find("window -3 must be odd"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { savitzky_golay(seq, 5, -1); }).find("order -1 must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { savitzky_golay_weights(0, 0, 0); }).find("window 0 must be >= 1"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { savitzky_golay_weights(5, 5, 2); }).find("order 5 must be in 0..4"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { savitzky_golay_weights(5, 2, 5); }).find("position 5 must be in 0..4"),
+            std::string::npos);
+  EXPECT_NO_THROW(savitzky_golay(seq, 5, 2));
 }
 
 }  // namespace
