@@ -162,12 +162,11 @@ realman:
   max_joint_speed_rad_s: 0.5  # joint-speed cap of every joint (URDF limit 3.14 rad/s)
   max_step_rad: 0.1745        # per-period step cap of streamed targets, at most 10 deg = 0.1745 rad
   joint_limit_margin_rad: 0.02  # usable joint range = URDF limits shrunk by this on both sides
-  urdf: ""                    # arm model giving the joint limits; empty = assets/rm75/rm75.urdf
+  urdf: ""                    # arm model giving the joint limits and the gripper stroke; empty = assets/rm75/rm75.urdf
   workspace_min_m: [-0.75, -0.75, 0.02]  # TCP box in the base frame, lower corner (x, y, z)
   workspace_max_m: [0.75, 0.75, 0.95]    # upper corner; measure your cell before a first run
   log_sent_commands: false    # also log every command sent in execute mode
   gripper:
-    stroke_m: 0.08            # opening at position 1000 (the URDF models 2 x 0.04 m)
     force_full_scale_n: 19.6  # newtons at force 1000 (about 2 kg); wire force = 1000 F / this, clamped to 50..1000
     speed: 500                # gripper speed, 1..1000
     continuous_pick: true     # close with set_gripper_pick_on (keeps the force) rather than set_gripper_pick

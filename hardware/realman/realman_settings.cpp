@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/kinematics/gripper_model.hpp"
 #include "hardware/realman/urdf_joint_limits.hpp"
 
 namespace gv2r::hw::realman {
@@ -61,7 +62,11 @@ RealmanSettings realman_settings(const core::Config& config) {
   const auto urdf = config.get<std::string>("realman.urdf");
   s.urdf_path = urdf.empty() ? default_rm75_urdf_path() : std::filesystem::path(urdf);
 
-  s.gripper.stroke_m = positive(config, "realman.gripper.stroke_m");
+  // The opening at gripper position 1000 is the stroke of the arm model: the URDF is the single
+  // place gripper dimensions are written (measured values replace them there).
+  s.gripper.stroke_m = core::GripperModel::from_urdf_file(s.urdf_path).max_opening_m;
+  core::require_input(s.gripper.stroke_m > 0.0,
+                      s.urdf_path.string() + ": gripper stroke (finger upper limit) must be > 0");
   s.gripper.force_full_scale_n = positive(config, "realman.gripper.force_full_scale_n");
   s.gripper.speed = config.get<int>("realman.gripper.speed");
   core::require_input(s.gripper.speed >= 1 && s.gripper.speed <= 1000,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.hpp"
+#include "core/kinematics/gripper_model.hpp"
 
 namespace gv2r::hw::realman {
 namespace {
@@ -31,6 +32,18 @@ TEST(RealmanSettings, DefaultsMatchTheControllerAndTheReference) {
   const SafetyGuard guard(safety_limits(s, nullptr));
   EXPECT_EQ(guard.dof(), 7);
   EXPECT_FALSE(guard.checks_workspace());
+}
+
+// The gripper stroke is not a config key: it is read from the URDF, the single source of the
+// gripper's dimensions (2 x 0.04 m finger travel in assets/rm75/rm75.urdf).
+TEST(RealmanSettings, GripperStrokeComesFromTheUrdf) {
+  const RealmanSettings s = realman_settings(core::Config());
+  EXPECT_NEAR(s.gripper.stroke_m, 0.08, 1e-12);
+  EXPECT_DOUBLE_EQ(s.gripper.stroke_m,
+                   core::GripperModel::from_urdf_file(s.urdf_path).max_opening_m);
+  core::Config config;
+  EXPECT_THROW(config.set("realman.gripper.stroke_m=0.1"), core::InputError);  // no such key
+  EXPECT_NE(error_of("realman.urdf=/no/such.urdf").find("/no/such.urdf"), std::string::npos);
 }
 
 TEST(RealmanSettings, OutOfRangeValuesNameTheKey) {
