@@ -1,23 +1,22 @@
 #!/usr/bin/env bash
-# The main job (README "Demo"): installs, builds, generates a synthetic scene with one rigid
-# and two corrupted candidate videos, and runs `verify` on it.
+# The main job (README "Demo"): installs, builds and runs one whole trial in the digital twin:
+# `genvid2robot run --task delivery --backend sim`.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 bin="${GV2R_BUILD_DIR:-$root/build}/bin/genvid2robot"
 out="${GV2R_DEMO_OUT:-$root/demo-out}"
+task="${GV2R_DEMO_TASK:-delivery}"
 rm -rf "$out"
-echo "== 1. synthetic observation + candidate videos (textured box, 60 frames, 640x480)"
-"$bin" synth --out "$out/case"
-echo
-echo "== 2. verify: anchors -> tracking -> per-frame PnP/RANSAC -> acceptance -> selection"
+echo "== genvid2robot run --task $task --backend sim --seed 1 (640x480 twin, headless OSMesa)"
 set +e
-"$bin" verify --scene "$out/case/scene" --candidates "$out/case/candidates" --out "$out/verify"
+"$bin" run --task "$task" --backend sim --seed 1 --out "$out/run"
 code=$?
 set -e
 echo
-echo "exit code $code (0 = a candidate was accepted, 3 = none was)"
-echo "outputs: $out/verify/result.json, anchors_overlay.png, overlays/<candidate>.mp4, config.yaml"
-echo "truth (for comparison only, never read by verify): $out/case/gt.json"
+echo "exit code $code (0 = task achieved, 3 = no executable trajectory or task not achieved)"
+echo "outputs: $out/run/trial.json, $out/run/execution.mp4, $out/run/plan.json,"
+echo "         $out/run/videogen/candidates/ (what the pipeline read), $out/run/observation/"
+echo "truth (evaluation only, never read by the pipeline): $out/run/videogen/ground_truth/"
 exit $code

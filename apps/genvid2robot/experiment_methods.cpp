@@ -85,6 +85,18 @@ const bool kRegistered = [] {
                         "GenVid2Robot: semantic anchors, per-frame PnP/RANSAC rigid verification, "
                         "grasp-time TCP transfer, bounded depth compensation (in the twin)",
                         trial_function("genvid2robot")});
+  exp::register_method({"rigvid_style",
+                        "RIGVid-style (reproduced): semantic screening only, tracked points lifted "
+                        "with affinely aligned estimated depth, per-frame 6D pose",
+                        trial_function("rigvid_style")});
+  exp::register_method({"novaflow_style",
+                        "NovaFlow-style (reproduced): dense DIS object flow, median-scaled "
+                        "estimated depth, frame-to-first Kabsch, no reprojection gate",
+                        trial_function("novaflow_style")});
+  exp::register_method({"rekep_style",
+                        "ReKep-style (reproduced): keypoint goal relations from the final frame, "
+                        "subgoal poses interpolated",
+                        trial_function("rekep_style")});
   return true;
 }();
 
