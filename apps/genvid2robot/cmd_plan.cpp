@@ -1,20 +1,23 @@
 // `genvid2robot plan`: Stage 3 on files. Scene bundle + verification result (result.json from
-// `verify`) [+ AnyGrasp/graspnetAPI grasps .npy] -> plan.json (selected grasp, TCP trajectory,
+// `verify`, or --candidates DIR to run verify first, into <out>/verify/)
+// [+ AnyGrasp/graspnetAPI grasps .npy] -> plan.json (selected grasp, TCP trajectory,
 // joint trajectory with timestamps, per-frame feasibility) and config.yaml. Exit 3 when no
 // feasible plan exists.
 
 #include <cstdio>
 
 #include "apps/genvid2robot/command_registry.hpp"
+#include "core/common/error.hpp"
 #include "core/grasp/anygrasp_reader.hpp"
 #include "core/io/json_file.hpp"
 #include "core/pipeline/plan.hpp"
+#include "core/pipeline/verify_run.hpp"
 
 namespace gv2r::app {
 namespace {
 
 struct PlanOptions {
-  std::string scene, verification, out, grasps;
+  std::string scene, verification, candidates, out, grasps;
   std::string urdf = core::KinematicChain::default_urdf_path().string();
   ConfigOptions config;
 };
@@ -58,9 +61,13 @@ const bool kRegistered = register_command(
            "IK feasibility, joint smoothing -> plan.json. Exit 0 when the plan is feasible, 3 "
            "when no feasible plan exists.");
        cmd->add_option("--scene", options->scene, "Scene bundle directory")->required();
-       cmd->add_option("--verification", options->verification,
-                       "Verification result (result.json written by `verify`)")
-           ->required();
+       auto* verification =
+           cmd->add_option("--verification", options->verification,
+                           "Verification result (result.json written by `verify`)");
+       auto* candidates = cmd->add_option(
+           "--candidates", options->candidates,
+           "Candidate videos: run verify on them first (its outputs go to <out>/verify/)");
+       verification->excludes(candidates);
        cmd->add_option("--out", options->out, "Output directory")->required();
        cmd->add_option("--grasps", options->grasps,
                        "AnyGrasp / graspnetAPI grasp group saved with numpy (N x 17 .npy, camera "
@@ -70,8 +77,21 @@ const bool kRegistered = register_command(
        return [options] {
          const core::Config config = options->config.resolve();
          const core::SceneBundle scene = core::read_scene_bundle(options->scene);
-         const core::VerificationResult verification = core::verification_result_from_json(
-             core::read_json_file(options->verification), options->verification);
+         core::require_input(!options->verification.empty() || !options->candidates.empty(),
+                             "plan: give --verification FILE or --candidates DIR");
+         core::VerificationResult verification;
+         if (!options->candidates.empty()) {
+           core::VerifyRunOptions verify_options;
+           verify_options.out_dir = std::filesystem::path(options->out) / "verify";
+           verify_options.write_overlays = false;
+           verification =
+               core::run_verify(scene, options->candidates, config, verify_options).result;
+           std::printf("verify: selected %s\n",
+                       verification.selected ? verification.selected->c_str() : "none");
+         } else {
+           verification = core::verification_result_from_json(
+               core::read_json_file(options->verification), options->verification);
+         }
          const auto chain = core::KinematicChain::from_urdf_file(options->urdf);
          const auto gripper = core::GripperModel::from_urdf_file(options->urdf);
          std::vector<core::GraspCandidate> grasps;

@@ -69,9 +69,9 @@ TEST(CmdSim, ReplayWritesTheResultAndAVideoAndSaysTheTaskWasNotAchieved) {
 
 TEST(CmdSim, VideogenWritesCandidatesGroundTruthMonoDepthAndTheObservation) {
   const fs::path out = fresh("sim_videogen");
-  const CliRun r = run("sim videogen --task sweeping --seed 2 --perturb mild --count 2 --out " +
+  const CliResult r = run("sim videogen --task sweeping --seed 2 --perturb mild --count 2 --out " +
                        out.string() + " --set videogen.frames=8");
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output();
   const gv2r::core::SceneBundle bundle = gv2r::core::read_scene_bundle(out / "observation");
   EXPECT_EQ(bundle.task, "sweeping");
   EXPECT_EQ(bundle.rgb.cols, 160);

@@ -107,3 +107,29 @@ TEST_F(PlanCli, BadInputIsExitTwoWithOneLine) {
 }
 
 }  // namespace
+
+// `plan --candidates DIR` runs verify first: on the synthetic case (`synth`) it selects the
+// rigid candidate and plans from it; --verification and --candidates exclude each other.
+TEST(PlanCliCandidates, RunsVerifyOnTheCandidatesAndPlansFromTheSelection) {
+  const fs::path root =
+      fs::path(GV2R_TEST_OUTPUT_DIR) / ("plan_cli_candidates" + std::to_string(getpid()));
+  fs::remove_all(root);
+  CliResult r =
+      run_cli("synth --out " + (root / "case").string() + " --width 320 --height 240 --frames 30");
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  r = run_cli("plan --scene " + (root / "case" / "scene").string() + " --candidates " +
+              (root / "case" / "candidates").string() + " --out " + (root / "out").string());
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output();
+  EXPECT_NE(r.output().find("verify: selected rigid"), std::string::npos) << r.output();
+  EXPECT_TRUE(fs::exists(root / "out" / "verify" / "result.json"));
+  EXPECT_TRUE(fs::exists(root / "out" / "plan.json"));
+  r = run_cli("plan --scene " + (root / "case" / "scene").string() + " --candidates " +
+              (root / "case" / "candidates").string() + " --verification x.json --out " +
+              (root / "out2").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  r = run_cli("plan --scene " + (root / "case" / "scene").string() + " --out " +
+              (root / "out3").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("--verification FILE or --candidates DIR"), std::string::npos);
+  fs::remove_all(root);
+}
