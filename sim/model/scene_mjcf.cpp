@@ -36,7 +36,9 @@ SceneMjcf build_scene_mjcf(const SceneMjcfOptions& options, const TaskScene& tas
   TextureSpec table_texture;
   table_texture.name = "tex/table";
   table_texture.seed = Random::derive(options.seed, 11);
+  table_texture.style = TextureStyle::kWood;
   table_texture.base_rgb = {0.72, 0.60, 0.45};
+  table_texture.accent_rgb = {0.55, 0.42, 0.30};
   table_texture.face_size_px = options.texture_size_px;
   for (auto& node : texture_assets(table_texture)) asset.add(node);
   out.textures.push_back(table_texture);

@@ -6,13 +6,14 @@ namespace gv2r::sim {
 
 TextureSpec object_texture(const std::string& object, const std::vector<Rgb>& bases,
                            const TaskParams& params, Random& random) {
+  static const std::vector<Rgb> accents = {{0.85, 0.15, 0.10}, {0.10, 0.35, 0.85},
+                                           {0.10, 0.60, 0.25}, {0.95, 0.75, 0.10},
+                                           {0.55, 0.15, 0.65}, {0.10, 0.10, 0.12}};
   TextureSpec spec;
   spec.name = "tex/" + object;
   spec.seed = Random::derive(params.seed, 7 + random.index(1 << 30));
   spec.base_rgb = bases[random.index(static_cast<int>(bases.size()))];
-  // One more draw (it picked an accent colour when the twin had its own texture generator),
-  // kept so that every (task, level, seed) keeps the layout it had.
-  random.index(6);
+  spec.accent_rgb = accents[random.index(static_cast<int>(accents.size()))];
   spec.face_size_px = params.texture_size_px;
   return spec;
 }

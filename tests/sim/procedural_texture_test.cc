@@ -4,8 +4,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/synthetic/procedural_texture.hpp"
-#include "sim/common/random.hpp"
 #include "sim/model/mujoco_handles.hpp"
 
 namespace gv2r::sim {
@@ -16,14 +14,10 @@ TEST(ProceduralTexture, IsDeterministicSeededAndTrackable) {
   spec.name = "tex/test";
   spec.seed = 11;
   spec.base_rgb = {0.8, 0.8, 0.75};
+  spec.accent_rgb = {0.1, 0.3, 0.8};
   const cv::Mat a = make_texture_face(spec, 0);
   ASSERT_EQ(a.type(), CV_8UC3);
   ASSERT_EQ(a.rows, 128);
-  // The core generator's texture around the base colour, in RGB order (MuJoCo's).
-  cv::Mat core_bgr = core::make_procedural_texture(128, Random::derive(11, 100),
-                                                   {0.75 * 255, 0.8 * 255, 0.8 * 255});
-  cv::cvtColor(core_bgr, core_bgr, cv::COLOR_BGR2RGB);
-  EXPECT_EQ(cv::norm(a, core_bgr, cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::norm(a, make_texture_face(spec, 0), cv::NORM_INF), 0.0);
   EXPECT_GT(cv::norm(a, make_texture_face(spec, 1), cv::NORM_L1), 0.0);
   TextureSpec other = spec;
