@@ -2,6 +2,7 @@
 // Backend-neutral joint-space arm interface. Radians, seconds.
 
 #include <Eigen/Core>
+#include <limits>
 
 namespace gv2r::hw {
 
@@ -25,6 +26,9 @@ class Arm {
   /// caller loop runs at stream_period_s(). Targets must be close to each other (the real
   /// controller refuses > 10 degrees per period).
   virtual void stream_joint_target(const Eigen::VectorXd& target_rad) = 0;
+  /// The largest joint speed a sequence of streamed targets may ask for, rad/s (a real arm's
+  /// client-side cap; streamers rate-limit their targets to it). Infinite by default.
+  virtual double max_stream_speed_rad_s() const { return std::numeric_limits<double>::infinity(); }
   /// Stops all motion now. Never throws.
   virtual void stop() noexcept = 0;
 };

@@ -31,16 +31,25 @@ class Streamer {
       : backend_(backend),
         options_(options),
         observer_(observer),
-        period_s_(backend.arm->stream_period_s()) {
+        period_s_(backend.arm->stream_period_s()),
+        // 2 % under the arm's cap, so rounding never trips it.
+        max_step_rad_(0.98 * backend.arm->max_stream_speed_rad_s() * period_s_) {
     last_ = backend.arm->joint_state().position_rad;
   }
 
   double period_s() const { return period_s_; }
   const Eigen::VectorXd& last() const { return last_; }
 
+  /// Streams q, rate-limited to the arm's speed cap: a larger step (a correction that jumps,
+  /// a plan a little over the cap after smoothing) is shortened along its direction and the
+  /// rest is caught up in the following periods.
   void stream(const Eigen::VectorXd& q) {
-    backend_.arm->stream_joint_target(q);
-    last_ = q;
+    Eigen::VectorXd step = q - last_;
+    const double largest = step.cwiseAbs().maxCoeff();
+    if (largest > max_step_rad_) step *= max_step_rad_ / largest;
+    const Eigen::VectorXd target = last_ + step;
+    backend_.arm->stream_joint_target(target);
+    last_ = target;
     clock_s_ += period_s_;
   }
 
@@ -76,6 +85,7 @@ class Streamer {
   const ExecutionOptions& options_;
   ExecutionObserver* observer_;
   double period_s_;
+  double max_step_rad_;
   Eigen::VectorXd last_;
   double clock_s_ = 0.0, next_capture_s_ = 0.0;
 };

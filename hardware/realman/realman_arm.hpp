@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 // hw::Arm for a RealMan RM75 over the JSON/TCP protocol. Every motion is checked by the
 // SafetyGuard before anything is sent (refusals throw SafetyViolation), every exchange goes
 // through the RmSession (dry run, reply matching, fault latch, stop on failure).
@@ -53,6 +54,11 @@ class RealManArm : public Arm {
   /// SafetyGuard::step_cap_rad(period): otherwise SafetyViolation, the arm is stopped and
   /// nothing is sent.
   void stream_joint_target(const Eigen::VectorXd& target_rad) override;
+  /// The guard's speed cap (or its per-period step cap, whichever is tighter).
+  double max_stream_speed_rad_s() const override {
+    return std::min(guard_.limits().max_joint_speed_rad_s,
+                    guard_.limits().max_step_rad / options_.stream_period_s);
+  }
   /// set_arm_stop. Never throws.
   void stop() noexcept override;
 

@@ -143,5 +143,69 @@ TEST(ServeRmCli, BadPortIsExitTwoWithOneLine) {
   }
 }
 
+// Issue "The real backend": `run --backend real` against the twin served on 127.0.0.1 (RealMan
+// JSON + the twin's camera) achieves the task, judged from the served twin's physics state
+// (evaluation-only query), as `run --backend sim` does. O0, the candidates and the VLM-style
+// verdicts come from files, as they would from SAM, the video model and the VLM.
+TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
+  const std::string out =
+      std::string(GV2R_TEST_OUTPUT_DIR) + "/run_real_" + std::to_string(getpid());
+  const std::vector<std::string> scene = {"--task", "delivery",
+                                          "--seed", "1",
+                                          "--set",  "sim.image_width=320",
+                                          "--set",  "sim.image_height=240"};
+  auto with_scene = [&](std::vector<std::string> a) {
+    a.insert(a.end(), scene.begin(), scene.end());
+    return a;
+  };
+  ServeProcess videogen(with_scene(
+      {"sim", "videogen", "--count", "5", "--out", out + "/files", "--set", "videogen.frames=40"}));
+  const std::string videogen_output = videogen.rest();
+  ASSERT_EQ(videogen.wait(), 0) << videogen_output;
+
+  ServeProcess serve(with_scene({"sim", "serve-rm", "--port", "0", "--timeout", "120"}));
+  const std::string ready = serve.line();
+  std::smatch ports;
+  ASSERT_TRUE(std::regex_search(ready, ports,
+                                std::regex("RealMan JSON on 127\\.0\\.0\\.1:(\\d+), camera "
+                                           "frames .* on 127\\.0\\.0\\.1:(\\d+)")))
+      << ready;
+  ServeProcess run({"run",
+                    "--task",
+                    "delivery",
+                    "--backend",
+                    "real",
+                    "--robot-host",
+                    "127.0.0.1",
+                    "--robot-port",
+                    ports[1].str(),
+                    "--camera",
+                    "sim",
+                    "--scene",
+                    out + "/files/observation",
+                    "--candidates",
+                    out + "/files/candidates",
+                    "--verdicts",
+                    out + "/files/verdicts",
+                    "--execute",
+                    "--no-video",
+                    "--out",
+                    out + "/run",
+                    "--set",
+                    "realman.workspace_min_m=[-0.75,-0.75,0.0]"});
+  const std::string run_output = run.rest();
+  EXPECT_EQ(run.wait(), 0) << run_output;
+  EXPECT_NE(run_output.find("outcome: SUCCESS"), std::string::npos) << run_output;
+
+  hw::netcam::NetcamClientOptions query;
+  query.port = std::stoi(ports[2]);
+  const auto outcome =
+      hw::netcam::netcam_query(query, {{"command", kGetTaskOutcome}, {"settle_s", 0.5}});
+  EXPECT_TRUE(outcome["success"].get<bool>()) << outcome.dump();
+  serve.terminate();
+  const std::string summary = serve.rest();
+  EXPECT_EQ(serve.wait(), 0) << summary;
+}
+
 }  // namespace
 }  // namespace gv2r::sim
