@@ -10,8 +10,7 @@
 #include "experiments/baselines/baseline_run.hpp"
 #include "experiments/baselines/depth_alignment.hpp"
 #include "experiments/baselines/depth_video.hpp"
-#include "experiments/baselines/frame_to_first_fit.hpp"
-#include "experiments/baselines/object_trajectory.hpp"
+#include "experiments/baselines/frame_to_first_motion.hpp"
 
 namespace gv2r::exp {
 core::AnchorSet dense_mask_points(const core::SceneBundle& observation, int stride_px,
@@ -90,31 +89,14 @@ core::VerifyRun NovaflowStyleEstimator::estimate(const core::SceneBundle& observ
     core::VideoSource video = open_candidate_video(candidate, observation, tracking);
     const core::Tracks flow = core::track_dis(observation.rgb, run.result.anchors, video, tracking);
     timings.tracking_s += seconds_since(t_track);
-    core::require_input(depth.frame_count() >= flow.frames,
-                        depth.folder().string() + ": " + std::to_string(depth.frame_count()) +
-                            " depth frames for a video of " + std::to_string(flow.frames) +
-                            " frames");
     t_pose = Clock::now();
-    FrameToFirstFit fit(K, params.min_points);
-    std::vector<core::FrameEstimate> frames;
-    int valid_frames = 0;
-    for (int t = 0; t < flow.frames; ++t) {
-      const cv::Mat depth_m = scale->apply(depth.frame(t));
-      frames.push_back(fit.add(t, lift_tracks(flow, t, depth_m, K, tracking.min_confidence), flow));
-      valid_frames += frames.back().valid ? 1 : 0;
-    }
-    outcome.result = summarise_candidate(candidate.name, frames);
-    const int needed = static_cast<int>(std::ceil(params.min_valid_fraction * frames.size()));
-    if (valid_frames > 0 && valid_frames >= needed) {
-      outcome.motion = smoothed_base_motion(frames, object_origin, params.smooth_window,
-                                            params.smooth_order, observation.T_base_camera);
-    } else {
-      outcome.result.reject_reason =
-          std::to_string(valid_frames) + " of " + std::to_string(frames.size()) +
-          " frames got a pose (baselines.novaflow.min_valid_fraction needs " +
-          std::to_string(needed) + "; a pose needs " + std::to_string(params.min_points) +
-          " flow points lifted with valid depth)";
-    }
+    outcome =
+        frame_to_first_motion(candidate.name, flow, depth,
+                              [&](const cv::Mat& estimated) { return scale->apply(estimated); }, K,
+                              object_origin, observation.T_base_camera,
+                              {params.min_points, tracking.min_confidence,
+                               params.min_valid_fraction, params.smooth_window, params.smooth_order,
+                               "baselines.novaflow.min_valid_fraction", "flow points"});
     timings.pnp_s += seconds_since(t_pose);
     return outcome;
   };

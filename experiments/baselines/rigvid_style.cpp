@@ -1,7 +1,5 @@
 #include "experiments/baselines/rigvid_style.hpp"
 
-#include <cmath>
-
 #include "core/anchors/anchor_sampler.hpp"
 #include "core/common/error.hpp"
 #include "core/tracking/track_candidate.hpp"
@@ -9,8 +7,7 @@
 #include "experiments/baselines/baseline_run.hpp"
 #include "experiments/baselines/depth_alignment.hpp"
 #include "experiments/baselines/depth_video.hpp"
-#include "experiments/baselines/frame_to_first_fit.hpp"
-#include "experiments/baselines/object_trajectory.hpp"
+#include "experiments/baselines/frame_to_first_motion.hpp"
 
 namespace gv2r::exp {
 core::VerifyRun RigvidStyleEstimator::estimate(const core::SceneBundle& observation,
@@ -54,32 +51,14 @@ core::VerifyRun RigvidStyleEstimator::estimate(const core::SceneBundle& observat
     const core::Tracks tracks =
         core::track_candidate(observation.rgb, run.result.anchors, video, tracking);
     timings.tracking_s += seconds_since(t_track);
-    core::require_input(depth.frame_count() >= tracks.frames,
-                        depth.folder().string() + ": " + std::to_string(depth.frame_count()) +
-                            " depth frames for a video of " + std::to_string(tracks.frames) +
-                            " frames");
     t_pose = Clock::now();
-    FrameToFirstFit fit(K, params.min_points);
-    std::vector<core::FrameEstimate> frames;
-    int valid_frames = 0;
-    for (int t = 0; t < tracks.frames; ++t) {
-      const cv::Mat depth_m = map->apply(depth.frame(t));
-      frames.push_back(
-          fit.add(t, lift_tracks(tracks, t, depth_m, K, tracking.min_confidence), tracks));
-      valid_frames += frames.back().valid ? 1 : 0;
-    }
-    outcome.result = summarise_candidate(candidate.name, frames);
-    const int needed = static_cast<int>(std::ceil(params.min_valid_fraction * frames.size()));
-    if (valid_frames > 0 && valid_frames >= needed) {
-      outcome.motion = smoothed_base_motion(frames, object_origin, params.smooth_window,
-                                            params.smooth_order, observation.T_base_camera);
-    } else {
-      outcome.result.reject_reason =
-          std::to_string(valid_frames) + " of " + std::to_string(frames.size()) +
-          " frames got a pose (baselines.rigvid.min_valid_fraction needs " +
-          std::to_string(needed) + "; a pose needs " + std::to_string(params.min_points) +
-          " anchors lifted with valid depth)";
-    }
+    outcome =
+        frame_to_first_motion(candidate.name, tracks, depth,
+                              [&](const cv::Mat& estimated) { return map->apply(estimated); }, K,
+                              object_origin, observation.T_base_camera,
+                              {params.min_points, tracking.min_confidence,
+                               params.min_valid_fraction, params.smooth_window, params.smooth_order,
+                               "baselines.rigvid.min_valid_fraction", "anchors"});
     timings.pnp_s += seconds_since(t_pose);
     return outcome;
   };
