@@ -87,6 +87,11 @@ depth_compensation:           # Phase 5 bounded depth correction along the camer
   window_radius_px: 2         # held-object depth: (2r+1)^2 pixels around each projected anchor
   gate_m: 0.02                # anchors whose measured depth differs more see another surface: skipped, m
   min_anchors: 3              # fewer usable anchors: no measurement, no correction
+  relocalize: true            # find each anchor in the live image by its O0 appearance (the tracker's
+                              # affine template) and read depth there; false: at its projection,
+                              # which a sideways offset of the held object biases
+  relocalize_min_ncc: 0.8     # template correlation an anchor must reach to be used
+  relocalize_max_offset_px: 40.0  # ... within this distance of its projection, px
   gain: 0.4                   # lambda_d (paper: 0.3-0.5)
   max_correction_m: 0.008     # d_max, metres (paper: 0.005-0.01)
   oppose_measured_error: true # d_rs is read on the HELD object (moves with the TCP): the step opposes

@@ -108,6 +108,15 @@ ExecutionOptions ExecutionOptions::from_config(const core::Config& config,
   o.measurement.window_radius_px = config.get<int>("depth_compensation.window_radius_px");
   o.measurement.gate_m = config.get<double>("depth_compensation.gate_m");
   o.measurement.min_anchors = config.get<int>("depth_compensation.min_anchors");
+  o.measurement.relocalize = config.get<bool>("depth_compensation.relocalize");
+  o.measurement.relocalize_min_ncc = config.get<double>("depth_compensation.relocalize_min_ncc");
+  o.measurement.relocalize_max_offset_px =
+      config.get<double>("depth_compensation.relocalize_max_offset_px");
+  o.relocalizer.window_px = config.get<int>("tracking.window_px");
+  o.relocalizer.pyramid_levels = config.get<int>("tracking.pyramid_levels");
+  o.relocalizer.min_texture = config.get<double>("tracking.min_texture");
+  o.relocalizer.min_ncc = o.measurement.relocalize_min_ncc;
+  o.relocalizer.max_offset_px = o.measurement.relocalize_max_offset_px;
   o.ik = core::IkOptions::from_config(config);
   using core::require_input;
   require_input(o.approach_speed_fraction > 0 && o.approach_speed_fraction <= 1,
@@ -122,12 +131,17 @@ ExecutionOptions ExecutionOptions::from_config(const core::Config& config,
   require_input(o.measurement.gate_m > 0, "config: depth_compensation.gate_m must be > 0");
   require_input(o.measurement.min_anchors >= 1,
                 "config: depth_compensation.min_anchors must be >= 1");
+  require_input(o.measurement.relocalize_min_ncc > 0 && o.measurement.relocalize_min_ncc <= 1,
+                "config: depth_compensation.relocalize_min_ncc must be in (0, 1]");
+  require_input(o.measurement.relocalize_max_offset_px > 0,
+                "config: depth_compensation.relocalize_max_offset_px must be > 0");
   return o;
 }
 
 ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain,
                              const core::Plan& plan, const core::AnchorSet& anchors,
-                             const ExecutionOptions& options, ExecutionObserver* observer) {
+                             const cv::Mat& first_rgb, const ExecutionOptions& options,
+                             ExecutionObserver* observer) {
   const core::ScoredGrasp* grasp = plan.grasps.best();
   core::require_input(
       plan.feasible && grasp != nullptr && !plan.trajectory.smoothed.trajectory.q.empty(),
@@ -170,6 +184,10 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
     Eigen::VectorXd q_cmd = trajectory.q.front();
     double sum_squares = 0.0;
     std::vector<Eigen::Vector3d> expected(p_base_anchors.size());
+    std::vector<Eigen::Vector2d> predicted_uv(p_base_anchors.size());
+    std::optional<AnchorRelocalizer> relocalizer;
+    if (options.measurement.relocalize && !first_rgb.empty())
+      relocalizer.emplace(first_rgb, anchors, options.relocalizer);
     const int steps = static_cast<int>(std::ceil(duration / streamer.period_s()));
     for (int i = 0; i <= steps; ++i) {
       const double t = std::min(duration, i * streamer.period_s());
@@ -183,8 +201,13 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
         const core::Pose motion_base = T_base_tcp_nominal * T_start_inverse;
         for (size_t k = 0; k < p_base_anchors.size(); ++k)
           expected[k] = T_camera_base * (motion_base * p_base_anchors[k]);
-        if (auto depth =
-                measure_held_object_depth(frame->depth_m, K, expected, options.measurement)) {
+        std::vector<std::optional<Eigen::Vector2d>> found;
+        if (relocalizer) {
+          for (size_t k = 0; k < expected.size(); ++k) predicted_uv[k] = K.project(expected[k]);
+          found = relocalizer->locate(frame->rgb, predicted_uv);
+        }
+        if (auto depth = measure_held_object_depth(frame->depth_m, K, expected, options.measurement,
+                                                   relocalizer ? &found : nullptr)) {
           sample.measured = true;
           sample.depth_error_m = depth->depth_error_m;
           sample.anchors_used = depth->anchors_used;

@@ -27,6 +27,7 @@
 #include "core/pipeline/plan.hpp"
 #include "core/trajectory/depth_compensation.hpp"
 #include "hardware/backend.hpp"
+#include "hardware/execution/anchor_relocalizer.hpp"
 #include "hardware/execution/held_object_depth.hpp"
 
 namespace gv2r::hw {
@@ -42,6 +43,7 @@ struct ExecutionOptions {
   core::DepthCompensationParams depth;
   double measure_period_s = 0.1;  ///< camera reads during the follow phase (also the video rate)
   HeldObjectDepthOptions measurement;
+  AnchorRelocalizerOptions relocalizer;  ///< finds the anchors in the live images (measurement)
   core::IkOptions ik;
   /// Reads `execution`, `depth_compensation` and `ik`; release_at_end from
   /// execution.release_tasks containing `task`. Throws InputError on bad values.
@@ -81,10 +83,13 @@ struct ExecutionResult {
 };
 
 /// Executes a feasible plan (plan.feasible and a selected grasp; InputError otherwise).
-/// `anchors` are the first-frame anchors of the verification (camera frame of O0). Backend
-/// faults (std::runtime_error) stop the arm and are reported in `failure`, not thrown.
+/// `anchors` are the first-frame anchors of the verification (camera frame of O0) and
+/// `first_rgb` the O0 image they were sampled in (the depth measurement finds them in the live
+/// images by their appearance there; empty: read at their projections). Backend faults
+/// (std::runtime_error) stop the arm and are reported in `failure`, not thrown.
 ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain,
                              const core::Plan& plan, const core::AnchorSet& anchors,
-                             const ExecutionOptions& options, ExecutionObserver* observer);
+                             const cv::Mat& first_rgb, const ExecutionOptions& options,
+                             ExecutionObserver* observer);
 
 }  // namespace gv2r::hw

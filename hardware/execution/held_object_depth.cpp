@@ -20,13 +20,17 @@ double median_of(std::vector<double>& values) {
 
 std::optional<HeldObjectDepth> measure_held_object_depth(
     const cv::Mat& depth_m, const core::Intrinsics& K,
-    const std::vector<Eigen::Vector3d>& expected_p_camera, const HeldObjectDepthOptions& options) {
+    const std::vector<Eigen::Vector3d>& expected_p_camera, const HeldObjectDepthOptions& options,
+    const std::vector<std::optional<Eigen::Vector2d>>* observed_uv) {
   CV_Assert(depth_m.type() == CV_32F);
+  CV_Assert(!observed_uv || observed_uv->size() == expected_p_camera.size());
   std::vector<double> differences, window;
   const int r = options.window_radius_px;
-  for (const Eigen::Vector3d& p : expected_p_camera) {
+  for (size_t k = 0; k < expected_p_camera.size(); ++k) {
+    const Eigen::Vector3d& p = expected_p_camera[k];
     if (!(p.z() > 0.0)) continue;
-    const Eigen::Vector2d uv = K.project(p);
+    if (observed_uv && !(*observed_uv)[k]) continue;
+    const Eigen::Vector2d uv = observed_uv ? *(*observed_uv)[k] : K.project(p);
     const int u0 = static_cast<int>(std::lround(uv.x())),
               v0 = static_cast<int>(std::lround(uv.y()));
     if (u0 - r < 0 || v0 - r < 0 || u0 + r >= depth_m.cols || v0 + r >= depth_m.rows) continue;

@@ -151,7 +151,7 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
   t0 = Clock::now();
   FanOut fan_out(in.observers);
   trial.execution = execute_plan(*in.backend, chain, *trial.plan, trial.verification.anchors,
-                                 execution_options, &fan_out);
+                                 trial.observation.rgb, execution_options, &fan_out);
   trial.timings.execution_s = seconds_since(t0);
   if (trial.execution->failure) {
     const bool fault = *trial.execution->failure == "backend_fault";

@@ -163,7 +163,10 @@ TEST(SimTrial, WithTheFilterOffACorruptedCandidateIsSelected) {
 // the anchors' centroid. KNOWN (closing note): in this scene the true error does not shrink
 // (6.0 mm off vs 7.0 mm on): the anchor-window measurement is biased by the lateral execution
 // error (17 mm), so reducing it does not reduce the true depth error.
-TEST(SimTrial, DepthCompensationReducesTheMeasuredHeldObjectDepthError) {
+// The check: under a calibration residual, compensation reduces the TRUE execution
+// error along the camera axis (the twin's object pose against the recovered motion, in the
+// true camera frame), and the camera-measured error with it.
+TEST(SimTrial, DepthCompensationReducesTheExecutionErrorAlongTheCameraAxis) {
   const std::vector<std::string> residual = {"sensor.calibration_residual=true",
                                              "sensor.calibration_translation_m=0.01",
                                              "sensor.calibration_rotation_rad=0.03"};
@@ -190,6 +193,7 @@ TEST(SimTrial, DepthCompensationReducesTheMeasuredHeldObjectDepthError) {
   EXPECT_GT(on_e["measured_samples"].get<int>(), 10);
   EXPECT_GT(on_e["max_correction_mm"].get<double>(), 0.5);
   EXPECT_LT(measured_on, measured_off);
+  EXPECT_LT(true_on, 0.95 * true_off);
 }
 
 }  // namespace
