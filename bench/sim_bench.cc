@@ -1,12 +1,16 @@
 // Twin benchmarks: 640x480 RGB + depth + segmentation rendering through OSMesa (llvmpipe),
 // and physics of each task scene relative to real time.
 //   ./build/bench/sim_bench --benchmark_counters_tabular=true
-// Counters: frames_per_s (rendering), real_time_factor = simulated s / wall s (physics).
+// Counters: frames_per_s (rendering), real_time_factor = simulated s / wall s (physics),
+// real_time_factor_cpu = simulated s / CPU s of the benchmark thread (physics; less
+// sensitive than wall time to other processes on a shared machine). Report the medians of
+// --benchmark_repetitions=3 --benchmark_report_aggregates_only=true.
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 
 #include "core/config/config.hpp"
 #include "sim/twin/twin.hpp"
@@ -14,6 +18,12 @@
 namespace {
 
 using namespace gv2r;
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 sim::TwinOptions options(const std::string& task, int width, int height) {
   ::unsetenv("DISPLAY");
@@ -54,6 +64,7 @@ void BM_PhysicsWithStreamedArm(benchmark::State& state, const std::string& task)
   const Eigen::VectorXd home = twin.arm_position();
   const double period = twin.options().arm.stream_period_s;
   int k = 0;
+  const double cpu_start = thread_cpu_s();
   for (auto _ : state) {
     for (int i = 0; i < static_cast<int>(std::lround(1.0 / period)); ++i, ++k) {
       Eigen::VectorXd q = home;
@@ -63,6 +74,8 @@ void BM_PhysicsWithStreamedArm(benchmark::State& state, const std::string& task)
   }
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor_cpu"] =
+      static_cast<double>(state.iterations()) / (thread_cpu_s() - cpu_start);
   state.counters["contacts"] = twin.data()->ncon;
 }
 BENCHMARK_CAPTURE(BM_PhysicsWithStreamedArm, pouring, std::string("pouring"))
@@ -83,6 +96,7 @@ BENCHMARK_CAPTURE(BM_PhysicsWithStreamedArm, sweeping, std::string("sweeping"))
 void BM_PhysicsSpheresInFlight(benchmark::State& state) {
   sim::Twin twin(options("pouring", 160, 120));
   const sim::TwinState start = twin.save_state();
+  double cpu_s = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     twin.restore_state(start);
@@ -96,10 +110,13 @@ void BM_PhysicsSpheresInFlight(benchmark::State& state) {
     }
     (void)T_cup;
     state.ResumeTiming();
+    const double cpu_start = thread_cpu_s();
     twin.advance(1.0);
+    cpu_s += thread_cpu_s() - cpu_start;
   }
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor_cpu"] = static_cast<double>(state.iterations()) / cpu_s;
 }
 BENCHMARK(BM_PhysicsSpheresInFlight)->Unit(benchmark::kMillisecond)->UseRealTime();
 

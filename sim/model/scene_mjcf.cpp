@@ -59,7 +59,12 @@ SceneMjcf build_scene_mjcf(const SceneMjcfOptions& options, const TaskScene& tas
       .set("size", "3 3 0.1")
       .set("pos", "0 0 -0.75")
       .set("rgba", "0.45 0.46 0.48 1")
-      .set("group", kSceneGeomGroup);
+      .set("group", kSceneGeomGroup)
+      // Drawn only: the table's collision plane (z = 0, infinite for collisions) keeps
+      // everything above it, so the floor can never be touched; colliding it would only
+      // test every geom against it each step.
+      .set("contype", 0)
+      .set("conaffinity", 0);
   // Table: top surface at z = 0. It is drawn as a box and collides as a plane (plane-box
   // contacts are the most robust MuJoCo has for resting objects).
   world.add("geom")
