@@ -127,7 +127,9 @@ grasp:                        # Phase 4a grasp candidates and selection (core/gr
   nms_angle_deg: 15.0         # ... and angle, degrees
   normal_radius_m: 0.005      # radius of the local plane fit giving depth normals, m
   max_depth_jump_m: 0.01      # neighbours farther apart in depth lie across an edge, m
-  silhouette_band_px: 3       # mask pixels this close to the mask edge take the silhouette normal
+  silhouette_band_px: 3       # mask pixels this close to the mask edge, or to a pixel farther by
+                              # max_depth_jump_m (an occluding contour inside the mask), take the
+                              # silhouette normal
   surface_tolerance_m: 0.004  # occupancy: a point this close to the measured depth is on the surface, m
   obstacle_thickness_m: 0.03  # occluded space behind non-object surfaces still counted solid, m
   object_max_depth_m: 0.3     # occluded space behind the object counted solid (single-view hull), m

@@ -140,6 +140,32 @@ void GraspScene::compute_object_points() {
     return true;
   };
 
+  // Seen edge-on: the normal is perpendicular to the viewing ray and points out of the
+  // silhouette along the image direction `outward`.
+  auto silhouette_normal = [&](const Eigen::Vector2d& outward, const Eigen::Vector3d& p_camera,
+                               Eigen::Vector3d& normal) {
+    const Eigen::Vector3d ray = p_camera.normalized();
+    Eigen::Vector3d direction(outward.x() / intrinsics_.fx, outward.y() / intrinsics_.fy, 0.0);
+    direction -= direction.dot(ray) * ray;
+    if (direction.norm() < 1e-12) return false;
+    normal = direction.normalized();
+    return true;
+  };
+  // Image direction towards the neighbours (within the silhouette band) that lie more than
+  // max_depth_jump_m farther away; zero when there are none.
+  const int band = options_.silhouette_band_px;
+  auto occluding_direction = [&](int u, int v, float d0) {
+    Eigen::Vector2d outward = Eigen::Vector2d::Zero();
+    for (int dv = -band; dv <= band; ++dv)
+      for (int du = -band; du <= band; ++du) {
+        if (du * du + dv * dv > band * band || (du == 0 && dv == 0)) continue;
+        const float d = depth_at(u + du, v + dv);
+        if (d > 0.0f && d - d0 > options_.max_depth_jump_m)
+          outward += Eigen::Vector2d(du, dv).normalized();
+      }
+    return outward;
+  };
+
   object_points_.reserve(pixels.size());
   for (const cv::Point& px : pixels) {
     const int u = px.x, v = px.y;
@@ -152,18 +178,15 @@ void GraspScene::compute_object_points() {
     Eigen::Vector3d n_camera = Eigen::Vector3d::Zero();
     const int ru = u - roi.x, rv = v - roi.y;
     if (distance.at<float>(rv, ru) <= options_.silhouette_band_px) {
-      // Seen edge-on: the normal is perpendicular to the viewing ray and points out of the
-      // silhouette in the image.
       const Eigen::Vector2d outward(-grad_u.at<float>(rv, ru), -grad_v.at<float>(rv, ru));
-      if (outward.norm() > 1e-6) {
-        const Eigen::Vector3d ray = p_camera.normalized();
-        Eigen::Vector3d direction(outward.x() / intrinsics_.fx, outward.y() / intrinsics_.fy, 0.0);
-        direction -= direction.dot(ray) * ray;
-        if (direction.norm() > 1e-12) {
-          n_camera = direction.normalized();
-          point.silhouette = true;
-        }
-      }
+      if (outward.norm() > 1e-6) point.silhouette = silhouette_normal(outward, p_camera, n_camera);
+    }
+    // An occluding contour inside the mask (a knob in front of its lid, a handle in front of
+    // its body) is a silhouette too: the surface nearer than a neighbour across a depth jump
+    // turns away there, and the outward direction points at the farther neighbours.
+    if (!point.silhouette) {
+      const Eigen::Vector2d outward = occluding_direction(u, v, d);
+      if (outward.norm() > 1e-6) point.silhouette = silhouette_normal(outward, p_camera, n_camera);
     }
     if (!point.silhouette && fit_normal(u, v, d, n_camera) && n_camera.dot(p_camera) > 0.0)
       n_camera = -n_camera;  // face the camera

@@ -1,9 +1,11 @@
 #pragma once
 // The RGB-D observation as grasping sees it: the object's visible surface points with normals
-// (a local plane fit to the depth, or the mask silhouette where the surface turns away from the
-// camera; mask pixels far behind the object's median depth are background and dropped), the
-// supporting table plane, and a single-view occupancy test of the scene used for gripper
-// collision checks. Built once per observation and shared by the sampler and the selector.
+// (a local plane fit to the depth, or the silhouette where the surface turns away from the
+// camera: the mask edge, and occluding contours inside the mask where a part is in front of a
+// farther one, e.g. a knob before its lid; mask pixels far behind the object's median depth
+// are background and dropped), the supporting table plane, and a single-view occupancy test of
+// the scene used for gripper collision checks. Built once per observation and shared by the
+// sampler and the selector.
 //
 // Frames: points and normals are stored in the base frame (T_base_camera from the bundle).
 // Units: metres, pixels.
@@ -24,8 +26,9 @@ namespace gv2r::core {
 struct GraspSceneOptions {
   double normal_radius_m = 0.005;      ///< radius of the local plane fit giving depth normals
   double max_depth_jump_m = 0.01;      ///< neighbours farther apart in depth are across an edge
-  int silhouette_band_px = 3;          ///< mask pixels this close to the mask edge use the
-                                       ///< silhouette normal (surface seen edge-on)
+  int silhouette_band_px = 3;          ///< mask pixels this close to the mask edge, or to a
+                                       ///< farther pixel across a depth jump (max_depth_jump_m),
+                                       ///< use the silhouette normal (surface seen edge-on)
   double surface_tolerance_m = 0.004;  ///< occupancy: within this of the depth is the surface
   double obstacle_thickness_m = 0.03;  ///< occluded space behind non-object surfaces that is
                                        ///< still considered solid
@@ -50,7 +53,7 @@ struct SurfacePoint {
   Eigen::Vector3d p_base;
   Eigen::Vector3d n_base;  ///< outward unit normal (towards free space); zero when unknown
   bool has_normal = false;
-  bool silhouette = false;  ///< normal from the mask silhouette rather than depth
+  bool silhouette = false;  ///< normal from the silhouette (mask edge or occluding contour)
   int u = 0, v = 0;
 };
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/common/error.hpp"
 #include "tests/fixtures/synthetic_rgbd.hpp"
 
@@ -83,6 +85,48 @@ TEST_F(BoxScene, VisitsThePointsInsideABox) {
         EXPECT_LT((p - T_base_cube.translation()).cwiseAbs().maxCoeff(), 0.01 + 1e-9);
       });
   EXPECT_GT(count, 50);
+}
+
+// A knob on a lid: a short cylinder whose mask also covers the table around it (as a lid's
+// would). The knob's silhouette against the farther surface lies inside the mask; it is an
+// occluding contour all the same, and its points take the edge-on normal.
+TEST(GraspScene, OccludingContoursInsideTheMaskAreSilhouettes) {
+  const fixtures::Cylinder knob{{0.4, 0.0}, 0.014, 0.03};
+  SceneBundle bundle =
+      fixtures::render_on_table(knob, fixtures::default_camera(), fixtures::vga_intrinsics());
+  cv::Mat& mask = bundle.parts[0].mask;
+  cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, {81, 81}));
+  cv::Mat interior;  // farther than the band from the mask edge
+  cv::erode(mask, interior, cv::getStructuringElement(cv::MORPH_ELLIPSE, {11, 11}));
+  const GraspScene scene =
+      GraspScene::from_bundle(bundle, GraspSceneOptions::from_config(Config()));
+  int left = 0, right = 0;
+  double sum_alignment = 0.0;
+  for (const auto& p : scene.object_points()) {
+    if (!p.silhouette) continue;
+    const Eigen::Vector3d ray = (p.p_base - bundle.T_base_camera.translation()).normalized();
+    EXPECT_LT(std::abs(p.n_base.dot(ray)), 1e-6);
+    // Only the nearer side of a depth jump is a contour: never the table behind the knob.
+    if (interior.at<uint8_t>(p.v, p.u)) {
+      EXPECT_GT(p.p_base.z(), 0.002) << "table point (" << p.u << ", " << p.v << ")";
+    }
+    const Eigen::Vector2d radial = p.p_base.head<2>() - knob.centre_xy;
+    const bool side =
+        std::abs(radial.norm() - knob.radius_m) < 1.5e-3 && p.p_base.z() < knob.height_m - 3e-3;
+    if (!side) continue;
+    // The band reaches a few pixels inside the limb, where the true normal has turned towards
+    // the camera (and, near the base, the contour direction bends): a loose bound per point,
+    // a tight one on average.
+    const Eigen::Vector3d true_normal(radial.x() / radial.norm(), radial.y() / radial.norm(), 0.0);
+    const double alignment = p.n_base.dot(true_normal);
+    EXPECT_GT(alignment, std::cos(70.0 * M_PI / 180.0)) << "pixel (" << p.u << ", " << p.v << ")";
+    sum_alignment += alignment;
+    (p.p_base.y() > 0.0 ? left : right) += 1;
+  }
+  // Both limbs of the knob (the camera looks along -x).
+  EXPECT_GE(left, 10);
+  EXPECT_GE(right, 10);
+  EXPECT_GT(sum_alignment / std::max(1, left + right), std::cos(30.0 * M_PI / 180.0));
 }
 
 TEST(GraspScene, RejectsMismatchedInputs) {
