@@ -48,11 +48,11 @@ class LiftingTask : public Task {
     lid.density(900);
     lid.cylinder("lid", G::kLidRadius, G::kLidThickness / 2, {0, 0, G::kLidThickness / 2});
     lid.contact(grasp_material());
-    lid.box("knob", {G::kKnobHalfWidth, G::kKnobHalfWidth, G::kKnobHeight / 2},
-            {0, 0, G::kLidThickness + G::kKnobHeight / 2});
+    lid.cylinder("knob", G::kKnobRadius, G::kKnobHeight / 2,
+                 {0, 0, G::kLidThickness + G::kKnobHeight / 2});
     // The lip sits inside the pot opening; it is part of the lid but small and rarely seen.
     lid.contact({{0.3, 0.005, 0.0001}, 3});
-    lid.cylinder("lid", G::kPotInnerRadius - 0.003, 0.004, {0, 0, -0.004});
+    lid.cylinder("lid", G::kPotInnerRadius - G::kLipPlay, 0.004, {0, 0, -0.004});
     scene_.bodies.push_back(lid.body());
     scene_.objects.push_back(lid.object());
   }

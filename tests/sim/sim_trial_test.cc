@@ -96,12 +96,14 @@ void expect_success(const std::string& task, std::uint64_t seed) {
 namespace gv2r::sim {
 namespace {
 
-// Pouring and lifting have no end-to-end success test yet: at every seed tried, pouring's
-// candidates lose their anchors when the cup's image scale changes during the carry
-// (keypoint_loss: the drift-free LK tracker keeps first-frame templates), and the antipodal
-// sampler finds no grasp on the pot lid and its knob (grasp_failure). See the closing note.
+// Pouring has no end-to-end success test yet: at every seed tried, its candidates lose their
+// anchors when the cup's image scale changes during the carry (keypoint_loss: the drift-free
+// LK tracker keeps first-frame templates). See the closing note.
 TEST(SimTrial, DeliverySucceedsEndToEnd) { expect_success("delivery", 1); }
 TEST(SimTrial, SweepingSucceedsEndToEnd) { expect_success("sweeping", 3); }
+// The lid is lifted by a top-down friction grasp on its knob, found on the observation: the
+// knob's contour against the lid (inside the lid+knob mask) gives the contacts' normals.
+TEST(SimTrial, LiftingSucceedsEndToEnd) { expect_success("lifting", 2); }
 
 // ---- The rigid-geometric filter against strong non-rigid deformation. ------------------
 
