@@ -170,6 +170,10 @@ TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
                                 std::regex("RealMan JSON on 127\\.0\\.0\\.1:(\\d+), camera "
                                            "frames .* on 127\\.0\\.0\\.1:(\\d+)")))
       << ready;
+  // The client-side guard box only has to admit this task's plan: placing the head on the tray
+  // takes the TCP to within millimetres of the table plane, how close depending on where along
+  // the handle the grasp is (lowest TCP height -1.2 mm with the current grasp, +2.2 mm with
+  // one 27 mm from it).
   ServeProcess run({"run",
                     "--task",
                     "delivery",
@@ -192,7 +196,7 @@ TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
                     "--out",
                     out + "/run",
                     "--set",
-                    "realman.workspace_min_m=[-0.75,-0.75,0.0]"});
+                    "realman.workspace_min_m=[-0.75,-0.75,-0.01]"});
   const std::string run_output = run.rest();
   EXPECT_EQ(run.wait(), 0) << run_output;
   EXPECT_NE(run_output.find("outcome: SUCCESS"), std::string::npos) << run_output;
