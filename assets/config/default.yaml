@@ -197,7 +197,7 @@ sim:                          # the MuJoCo twin (sim/); base frame = table frame
   camera_position_m: [0.78, -0.34, 0.48]  # camera centre in the base frame
   camera_target_m: [0.38, 0.0, 0.07]      # point on the optical axis (fixed mount looks at it)
   timestep_s: 0.002           # physics step
-  noslip_iterations: 3        # MuJoCo noslip solver passes (friction grasps slip less; 0.3 kg hold
+  noslip_iterations: 0        # MuJoCo noslip solver passes (friction grasps slip less; 0.3 kg hold
                               # drift 0.2 mm vs 0.7 mm at 0); costs ~40% of the pouring physics
   impratio: 10.0              # friction-to-normal impedance ratio (elliptic cones)
   initial_settle_s: 0.5       # physics run before time 0 so that objects come to rest
