@@ -167,6 +167,13 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
     if (!dir) dir = std::make_shared<SharedTrialDir>(out / "shared" / trial.trial_key);
     ++remaining_per_key[trial.trial_key];
   }
+  // Shared folders left by a killed run whose trials all finished meanwhile are not needed.
+  if (!keep_shared)
+    for (const auto& trial : plan)
+      if (!remaining_per_key.count(trial.trial_key)) {
+        std::error_code ignored;
+        fs::remove_all(out / "shared" / trial.trial_key, ignored);
+      }
 
   TrialsCsvAppender appender(csv_path);
   ProgressReporter progress(log, options.progress, definition.name,

@@ -5,7 +5,13 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <stdexcept>
+#include <string>
+#include <typeindex>
+#include <utility>
 
 namespace gv2r::exp {
 
@@ -29,9 +35,31 @@ class SharedTrialDir {
   /// For callers that need their own protocol: the lock ensure() uses.
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
 
+  /// An in-memory object shared by every variant of this trial within this run, made by `make`
+  /// on the first call with `name` (e.g. the coordination of the trial's candidate cache,
+  /// sim::CandidateCache, which keeps its files under path()). Thread-safe. Throws
+  /// std::logic_error when `name` was made with another type.
+  template <class T>
+  std::shared_ptr<T> object(const std::string& name,
+                            const std::function<std::shared_ptr<T>()>& make) {
+    const std::lock_guard<std::mutex> guard(objects_mutex_);
+    auto found = objects_.find(name);
+    if (found == objects_.end())
+      found = objects_.emplace(name, Slot{std::type_index(typeid(T)), make()}).first;
+    if (found->second.type != std::type_index(typeid(T)))
+      throw std::logic_error("shared trial object '" + name + "' has another type");
+    return std::static_pointer_cast<T>(found->second.object);
+  }
+
  private:
+  struct Slot {
+    std::type_index type;
+    std::shared_ptr<void> object;
+  };
   std::filesystem::path dir_;
   std::mutex mutex_;
+  std::mutex objects_mutex_;
+  std::map<std::string, Slot> objects_;
 };
 
 }  // namespace gv2r::exp

@@ -182,6 +182,7 @@ experiments:                  # the experiment runner and its tables (experiment
   chart_width_px: 960         # size of the success-rate chart
   chart_height_px: 540
   keep_shared_dirs: false     # keep each trial's shared folder (e.g. its generated candidates) after its last variant ran
+  share_candidates: true      # variants of a trial reuse its generated candidates (rendered once into the shared folder); false = each renders its own
 
 sim:                          # the MuJoCo twin (sim/); base frame = table frame, z up, table top z = 0
   image_width: 640            # px, rendered RGB-D size (the field of view stays the D435's)

@@ -14,6 +14,7 @@
 #include "sim/tasks/layout.hpp"
 #include "sim/twin/twin_options.hpp"
 #include "sim/videogen/semantic_oracle.hpp"
+#include "sim/videogen/shared_candidates.hpp"
 #include "sim/videogen/video_generator.hpp"
 
 namespace gv2r::sim {
@@ -64,11 +65,30 @@ SimTrialOutcome run_sim_trial(const SimTrialRequest& request, const core::Config
   // Phase 2 inputs: the stand-in (seeded by the scene) or the user's videos.
   std::unique_ptr<core::CandidateSource> candidates;
   std::unique_ptr<core::SemanticScreen> screen;
-  const fs::path videogen_dir = request.out_dir / "videogen";
+  fs::path videogen_dir = request.out_dir / "videogen";
   const bool stand_in = request.candidates_dir.empty();
+  SimVideoGenerator* own_generator = nullptr;
+  SharedVideoGenerator* shared_generator = nullptr;
+  if (stand_in && request.shared_candidates) {
+    const std::string key =
+        candidate_cache_key(config, request.task, layout_level_name(level), request.seed);
+    std::shared_ptr<CandidateCache> cache = request.shared_candidates(key);
+    core::require_input(cache != nullptr && cache->key() == key,
+                        "run: the shared candidate cache does not match this trial's "
+                        "scene and videogen configuration (" +
+                            key + ")");
+    videogen_dir = cache->dir();
+    auto generator = std::make_unique<SharedVideoGenerator>(
+        twin, VideoGenOptions::from_config(config), std::move(cache));
+    shared_generator = generator.get();
+    candidates = std::move(generator);
+  } else if (stand_in) {
+    auto generator = std::make_unique<SimVideoGenerator>(twin, VideoGenOptions::from_config(config),
+                                                         videogen_dir);
+    own_generator = generator.get();
+    candidates = std::move(generator);
+  }
   if (stand_in) {
-    candidates = std::make_unique<SimVideoGenerator>(twin, VideoGenOptions::from_config(config),
-                                                     videogen_dir);
     const std::string screen_kind = config.get<std::string>("run.semantic_screen");
     core::require_input(
         screen_kind == "oracle" || screen_kind == "none",
@@ -111,7 +131,17 @@ SimTrialOutcome run_sim_trial(const SimTrialRequest& request, const core::Config
   const hw::TrialResult& r = outcome.result;
   nlohmann::json& evaluation = outcome.evaluation;
   evaluation = nlohmann::json::object();
+  if (own_generator) outcome.candidates_rendered = static_cast<int>(own_generator->drawn());
+  if (shared_generator) {
+    outcome.candidates_rendered = static_cast<int>(shared_generator->rendered());
+    outcome.candidates_reused =
+        static_cast<int>(shared_generator->drawn() - shared_generator->rendered());
+  }
   if (stand_in) {
+    evaluation["videogen"] = {{"dir", videogen_dir.string()},
+                              {"shared", shared_generator != nullptr},
+                              {"rendered", outcome.candidates_rendered},
+                              {"reused", outcome.candidates_reused}};
     evaluation["candidates"] = candidate_truths(r, videogen_dir / "ground_truth");
     if (r.verification.selected && !r.verification.motion.empty()) {
       const nlohmann::json gt =

@@ -15,6 +15,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -26,6 +28,8 @@
 
 namespace gv2r::sim {
 
+class CandidateCache;
+
 struct SimTrialRequest {
   std::string task;                     ///< pouring | lifting | delivery | sweeping
   std::string method = "genvid2robot";  ///< recorded in trial.json
@@ -36,12 +40,21 @@ struct SimTrialRequest {
   /// none and no motion error can be measured.
   std::filesystem::path candidates_dir;
   bool write_execution_video = true;  ///< out_dir/execution.mp4
+  /// The stand-in's candidates shared with other trials that judge the same ones (the variants
+  /// of one experiment trial): called once with candidate_cache_key(config, task, perturb,
+  /// seed) and returns the cache of that key, whose folder then replaces out_dir/videogen.
+  /// Empty = render privately into out_dir/videogen (`genvid2robot run`).
+  std::function<std::shared_ptr<CandidateCache>(const std::string& key)> shared_candidates;
 };
 
 struct SimTrialOutcome {
   hw::TrialResult result;
   nlohmann::json evaluation;  ///< {"motion_error":..,"execution_error":..,"candidates":[..]}
   nlohmann::json trial_json;  ///< what was written to out_dir/trial.json
+  /// Stand-in candidates this trial rendered itself and reused from the shared cache (both 0
+  /// for real candidate videos).
+  int candidates_rendered = 0;
+  int candidates_reused = 0;
 };
 
 /// Runs one trial against a fresh twin. Throws core::InputError for bad requests or config.

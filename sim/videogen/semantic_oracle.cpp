@@ -7,16 +7,6 @@
 #include "sim/common/random.hpp"
 
 namespace gv2r::sim {
-namespace {
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-}  // namespace
-
 OracleScreenOptions OracleScreenOptions::from_config(const core::Config& config) {
   OracleScreenOptions o;
   o.error_rate = config.get<double>("videogen.oracle.error_rate");
@@ -48,7 +38,7 @@ core::ScreenVerdict OracleSemanticScreen::screen(const core::CandidateVideo& can
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError(path.string() + ": artifacts: " + e.what());
   }
-  Random random(Random::derive(options_.seed, fnv1a(candidate.name)));
+  Random random(Random::derive(options_.seed, Random::label(candidate.name)));
   const bool flipped = random.uniform() < options_.error_rate;
   core::ScreenVerdict verdict;
   verdict.pass = wrong == flipped;

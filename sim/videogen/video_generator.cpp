@@ -109,14 +109,20 @@ std::string SimVideoGenerator::describe() const {
 
 std::vector<core::CandidateVideo> SimVideoGenerator::draw(std::size_t count) {
   std::vector<core::CandidateVideo> out;
-  for (std::size_t k = 0; k < count; ++k) out.push_back(render_candidate(drawn_++));
+  for (std::size_t k = 0; k < count; ++k) out.push_back(render(drawn_++));
   return out;
 }
 
-core::CandidateVideo SimVideoGenerator::render_candidate(std::size_t index) {
-  Twin& twin = *twin_;
-  std::string name = "c";
+core::CandidateVideo SimVideoGenerator::files(std::size_t index) const {
+  std::string name = "c";  // (not "c" + ...: GCC 12 warns falsely, -Wrestrict)
   name += std::to_string(index);
+  return {name, candidates_dir() / (name + ".mp4"), mono_depth_dir() / name};
+}
+
+core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
+  Twin& twin = *twin_;
+  const core::CandidateVideo video = files(index);
+  const std::string& name = video.name;
   const std::uint64_t candidate_seed =
       Random::derive(Random::derive(options_.seed, twin.options().task_params.seed), index);
   Random random(candidate_seed);
@@ -142,8 +148,6 @@ core::CandidateVideo SimVideoGenerator::render_candidate(std::size_t index) {
       random.uniform(options_.mono_depth.offset_min_m, options_.mono_depth.offset_max_m);
   cv::RNG depth_rng(candidate_seed);
 
-  const core::CandidateVideo video{name, candidates_dir() / (name + ".mp4"),
-                                   mono_depth_dir() / name};
   std::filesystem::create_directories(video.mono_depth);
   const core::Intrinsics K = twin.intrinsics();
   cv::VideoWriter writer(video.video.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'),

@@ -62,6 +62,12 @@ class SimVideoGenerator : public core::CandidateSource {
   std::vector<core::CandidateVideo> draw(std::size_t count) override;
   std::string describe() const override;
 
+  /// Renders and writes candidate c<index> (whatever drawn() is; draw() does not count it).
+  /// The result depends only on the twin's state, the options and `index`.
+  core::CandidateVideo render(std::size_t index);
+  /// The files of candidate c<index> under out_dir (whether or not they exist).
+  core::CandidateVideo files(std::size_t index) const;
+
   std::size_t drawn() const { return drawn_; }
   std::filesystem::path candidates_dir() const { return out_ / "candidates"; }
   std::filesystem::path ground_truth_dir() const { return out_ / "ground_truth"; }
@@ -69,7 +75,6 @@ class SimVideoGenerator : public core::CandidateSource {
   const VideoGenOptions& options() const { return options_; }
 
  private:
-  core::CandidateVideo render_candidate(std::size_t index);
   std::shared_ptr<Twin> twin_;
   VideoGenOptions options_;
   std::filesystem::path out_;
