@@ -8,6 +8,7 @@
 #include "apps/genvid2robot/method_estimators.hpp"
 #include "experiments/method_registry.hpp"
 #include "sim/trial/sim_trial.hpp"
+#include "sim/videogen/shared_candidates.hpp"
 
 namespace gv2r::app {
 namespace {
@@ -27,18 +28,28 @@ exp::TrialRecord to_record(const sim::SimTrialOutcome& outcome, const core::Conf
   record.failure = r.failure ? exp::parse_failure_class(*r.failure, "trial.json failure")
                              : exp::FailureClass::none;
   record.candidates_drawn = r.candidates_drawn;
-  double e_sum = 0, r_valid_sum = 0;
-  int e_count = 0;
+  // Means over the candidates the method estimated (those the screen passed). A baseline's
+  // candidates left "not evaluated" after its selection have no frames and are not counted;
+  // the reprojection error only over candidates with a valid frame (its e_mean is over those).
+  double e_sum = 0, r_valid_sum = 0, survival_sum = 0;
+  int e_count = 0, frame_count = 0, survival_count = 0;
   for (const core::CandidateResult& c : r.estimated) {
     if (c.accepted) ++record.candidates_accepted;
+    if (c.frames.empty()) continue;
     r_valid_sum += c.r_valid;
+    ++frame_count;
     if (std::isfinite(c.e_mean) && c.r_valid > 0) {
       e_sum += c.e_mean;
       ++e_count;
     }
+    if (std::isfinite(c.anchor_survival)) {
+      survival_sum += c.anchor_survival;
+      ++survival_count;
+    }
   }
   if (e_count > 0) record.reprojection_error_px = e_sum / e_count;
-  if (!r.estimated.empty()) record.valid_pnp_rate = r_valid_sum / r.estimated.size();
+  if (frame_count > 0) record.valid_pnp_rate = r_valid_sum / frame_count;
+  if (survival_count > 0) record.anchor_survival = survival_sum / survival_count;
   record.rotation_error_deg = number(j, "motion_error", "rotation_deg");
   record.translation_error_mm = number(j, "motion_error", "translation_mm");
   if (j["execution_error"].is_object()) {
@@ -76,6 +87,13 @@ exp::TrialFunction trial_function(const std::string& method) {
     request.perturb = spec.perturb;
     request.out_dir = spec.trial_dir;
     request.write_execution_video = false;
+    // Every variant of this trial judges the same candidates: rendered once into the trial's
+    // shared folder (one cache per scene/videogen configuration), reused by the others.
+    if (spec.shared && config.get<bool>("experiments.share_candidates"))
+      request.shared_candidates = [shared = spec.shared](const std::string& key) {
+        return shared->object<sim::CandidateCache>(
+            key, [&] { return std::make_shared<sim::CandidateCache>(shared->path() / key, key); });
+      };
     return to_record(sim::run_sim_trial(request, config, *estimator, chain, gripper), config);
   };
 }

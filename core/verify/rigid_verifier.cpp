@@ -40,6 +40,7 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
   const int survival_inliers =
       std::max(4, static_cast<int>(std::ceil(params.min_anchor_survival * tracks.anchors)));
   int invalid_frames = 0, invalid_run = 0;
+  double visible_sum = 0.0;  // anchors surviving the visibility handling, summed over frames
   std::optional<std::string> stopped;
 
   std::vector<Eigen::Vector3d> anchor_points;
@@ -60,6 +61,8 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
       points.push_back(anchor_points[static_cast<size_t>(k)]);
       pixels.push_back(q);
     }
+    frame.visible = static_cast<int>(points.size());
+    visible_sum += static_cast<double>(points.size());
     if (static_cast<int>(points.size()) < params.min_anchors) {
       frame.invalid_reason = "too few visible anchors";
     } else if (nearly_collinear(points, params.degeneracy_min_sigma_m)) {
@@ -109,6 +112,9 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
   result.e_max = stats.e_max;
   result.r_valid = stats.r_valid;
   result.L_invalid = stats.L_invalid;
+  if (!result.frames.empty() && tracks.anchors > 0)
+    result.anchor_survival =
+        visible_sum / (static_cast<double>(result.frames.size()) * tracks.anchors);
   result.smoothness = motion_smoothness_px(result.frames, K, anchor_points);
   result.score = candidate_score(stats, result.smoothness, params);
   if (params.filter) {

@@ -1,5 +1,7 @@
 #include "core/verify/verification_result.hpp"
 
+#include <cmath>
+
 #include "core/common/error.hpp"
 
 namespace gv2r::core {
@@ -18,18 +20,22 @@ nlohmann::json to_json(const VerificationResult& result) {
       frames.push_back({{"t", f.t},
                         {"valid", f.valid},
                         {"inliers", f.inliers},
+                        {"visible", f.visible},
                         {"e", f.reprojection_error_px},
                         {"dT_camera", pose_to_row_major(f.dT_camera)}});
-    candidates.push_back({{"name", c.name},
-                          {"accepted", c.accepted},
-                          {"reject_reason", c.reject_reason ? nlohmann::json(*c.reject_reason)
-                                                            : nlohmann::json(nullptr)},
-                          {"e_mean", c.e_mean},
-                          {"e_max", c.e_max},
-                          {"r_valid", c.r_valid},
-                          {"L_invalid", c.L_invalid},
-                          {"score", c.score},
-                          {"frames", frames}});
+    candidates.push_back(
+        {{"name", c.name},
+         {"accepted", c.accepted},
+         {"reject_reason",
+          c.reject_reason ? nlohmann::json(*c.reject_reason) : nlohmann::json(nullptr)},
+         {"e_mean", c.e_mean},
+         {"e_max", c.e_max},
+         {"r_valid", c.r_valid},
+         {"L_invalid", c.L_invalid},
+         {"score", c.score},
+         {"anchor_survival", std::isfinite(c.anchor_survival) ? nlohmann::json(c.anchor_survival)
+                                                              : nlohmann::json(nullptr)},
+         {"frames", frames}});
   }
   nlohmann::json motion = nlohmann::json::array();
   for (const auto& m : result.motion)
@@ -65,11 +71,15 @@ VerificationResult verification_result_from_json(const nlohmann::json& j, const 
       candidate.r_valid = c.at("r_valid").get<double>();
       candidate.L_invalid = c.at("L_invalid").get<int>();
       candidate.score = c.at("score").get<double>();
+      // Optional (result.json files written before it existed); null = not measured.
+      if (c.contains("anchor_survival") && c.at("anchor_survival").is_number())
+        candidate.anchor_survival = c.at("anchor_survival").get<double>();
       for (const auto& f : c.at("frames")) {
         FrameEstimate frame;
         frame.t = f.at("t").get<int>();
         frame.valid = f.at("valid").get<bool>();
         frame.inliers = f.at("inliers").get<int>();
+        frame.visible = f.value("visible", -1);
         frame.reprojection_error_px = f.at("e").get<double>();
         frame.dT_camera =
             pose_from_row_major(f.at("dT_camera").get<std::vector<double>>(), what + ": dT_camera");

@@ -3,6 +3,7 @@
 // and the smoothed relative motion of the anchor set in the robot base frame.
 
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -17,6 +18,9 @@ struct FrameEstimate {
   int t = 0;
   bool valid = false;
   int inliers = 0;
+  /// Anchors that survived the visibility handling before PnP (tracking confidence >=
+  /// verify.min_confidence and inside the image); -1 = not recorded (e.g. a baseline's frame).
+  int visible = -1;
   double reprojection_error_px = 0.0;  ///< e_{n,t}: mean residual over RANSAC inliers
   Pose dT_camera = Pose::Identity();   ///< p_camera(t) = dT_camera * p_camera(0)
   std::string invalid_reason;          ///< empty when valid
@@ -32,6 +36,10 @@ struct CandidateResult {
   int L_invalid = 0;        ///< longest run of invalid frames
   double smoothness = 0.0;  ///< E_smooth
   double score = 0.0;       ///< C_n (lower is better)
+  /// Anchor survival: the fraction of the anchor set surviving the visibility handling
+  /// (FrameEstimate::visible / anchors), averaged over the candidate's verified frames, 0..1;
+  /// NaN when not measured (written as null).
+  double anchor_survival = std::numeric_limits<double>::quiet_NaN();
   std::vector<FrameEstimate> frames;
 };
 

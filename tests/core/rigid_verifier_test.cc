@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/common/error.hpp"
 #include "core/config/config.hpp"
 #include "core/verify/motion_smoothing.hpp"
+#include "core/verify/verification_result.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -178,6 +180,30 @@ TEST(RigidVerifier, LongOcclusionIsRejectedByLInvalid) {
   const auto motion = selected_motion(tolerated, Pose::Identity(), 9, 2);
   EXPECT_FALSE(motion[21].verified);
   EXPECT_TRUE(motion[30].verified);
+}
+
+TEST(RigidVerifier, AnchorSurvivalIsTheVisibleFractionAveragedOverFrames) {
+  // 60 frames of 18 anchors: 15 hidden (alpha 0) in frames 20..34 and one projected outside
+  // the image in frames 40..59 -> (60*18 - 15*15 - 20) / (60*18) survive.
+  const auto anchors = object_anchors(5);
+  Tracks tracks = project(anchors, trajectory(60, 0.5, {0.05, 0, 0}));
+  for (int t = 20; t < 35; ++t)
+    for (int k = 3; k < 18; ++k) tracks.alpha(t, k) = 0.0;
+  for (int t = 40; t < 60; ++t) tracks.at(t, 0) = {-30.0, 100.0};
+  const auto result = verify_candidate("partly hidden", anchors, tracks, camera(), defaults());
+  EXPECT_NEAR(result.anchor_survival, (60.0 * 18 - 15 * 15 - 20) / (60.0 * 18), 1e-12);
+  EXPECT_EQ(result.frames[0].visible, 18);
+  EXPECT_EQ(result.frames[25].visible, 3);
+  EXPECT_EQ(result.frames[50].visible, 17);
+  // result.json keeps it (and a file without it reads as not measured).
+  VerificationResult whole;
+  whole.candidates.push_back(result);
+  nlohmann::json j = to_json(whole);
+  EXPECT_DOUBLE_EQ(verification_result_from_json(j, "test").candidates[0].anchor_survival,
+                   result.anchor_survival);
+  EXPECT_EQ(verification_result_from_json(j, "test").candidates[0].frames[25].visible, 3);
+  j["candidates"][0].erase("anchor_survival");
+  EXPECT_TRUE(std::isnan(verification_result_from_json(j, "test").candidates[0].anchor_survival));
 }
 
 TEST(RigidVerifier, FilterOffAcceptsWhatTheFilterRejects) {
