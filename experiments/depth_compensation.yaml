@@ -2,14 +2,12 @@
 # success with and without the bounded depth compensation (Phase 5), under a calibration
 # residual and a contact disturbance. The paper does not state a trial count; 10 per task here.
 #   genvid2robot experiment experiments/depth_compensation.yaml --out results/depth_compensation -j 2
-#
-# TODO(lead): the keys below belong to sections that are not in assets/config/default.yaml on
-# this branch yet (Stage 3 planning and the twin); definitions are validated against the
-# config, so they are commented out until those sections are merged. Until then the two
-# variants run the same configuration and this experiment must not be reported.
-#   config:   sensor.calibration_residual: true      (twin: injected T_base_camera error)
-#             <contact disturbance key of the twin>  (not yet defined anywhere)
-#   without_compensation: depth_compensation.max_correction_m: 0.0   (d_max = 0 disables it)
+# The calibration residual is the twin's (sensor.calibration_residual, on by default and set
+# here explicitly); "without" turns the correction off (depth_compensation.enabled: false: the
+# error is still measured, so trials.csv gets depth_error_uncompensated_mm for that variant and
+# depth_error_compensated_mm for the other).
+# TODO: the paper's contact disturbance has no key in the twin yet (no config key defines one);
+# until it does, only the calibration residual disturbs the execution.
 name: depth_compensation
 description: "Depth-axis execution error and success with and without bounded depth compensation."
 paper: "Fig. fig:ablation_diagnostics (d) (bounded depth compensation)"
@@ -17,6 +15,8 @@ tasks: [pouring, lifting, delivery, sweeping]
 trials_per_task: 10
 base_seed: 3000
 perturb: fixed
+config:
+  sensor.calibration_residual: true
 variants:
   - name: with_compensation
     label: With compensation
@@ -24,8 +24,8 @@ variants:
   - name: without_compensation
     label: Without compensation
     method: genvid2robot
-    # overrides:
-    #   depth_compensation.max_correction_m: 0.0
+    overrides:
+      depth_compensation.enabled: false
 tables:
   - name: depth_compensation
     caption: "Execution error along the camera axis with and without depth compensation (simulation)"

@@ -3,9 +3,8 @@
 # object parts (6 KMeans centres per part). Here three trials, averaged; run it alone (-j 1) so
 # that module times are not inflated by concurrent trials.
 #   genvid2robot experiment experiments/runtime_profile.yaml --out results/runtime_profile -j 1
-#
-# TODO(lead): the video length (153 frames) is a key of the videogen config section, which is
-# not on this branch yet; add it to `config` (e.g. videogen.frames: 153) once it exists.
+# The setting is pinned in `config` below (the definition's config overrides --config/--set),
+# so a reproduction at a reduced resolution (scripts/reproduce.sh) still profiles this one.
 name: runtime_profile
 description: "Time per pre-execution module on a 153-frame 640x480 video with 18 semantic anchors. The paper's video generation and anchor grounding run in the cloud; here they are the twin's stand-ins, so only the local modules are comparable."
 paper: "Table tab:runtime_profile_measured (Runtime profiling of major pre-execution modules)"
@@ -14,6 +13,9 @@ trials_per_task: 3
 base_seed: 4000
 perturb: fixed
 config:
+  sim.image_width: 640
+  sim.image_height: 480
+  videogen.frames: 153
   anchors.strategy: semantic
   anchors.clusters_per_part: 6
 variants:

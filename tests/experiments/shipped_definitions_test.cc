@@ -60,6 +60,44 @@ TEST(ShippedDefinitions, PaperTrialCounts) {
   EXPECT_EQ(ci.variants.size(), 2u);
 }
 
+TEST(ShippedDefinitions, RuntimeProfileIsThePapersSetting) {
+  // 153-frame 640x480 video, 18 semantic anchors (6 KMeans centres on each of the cup's three
+  // parts), pinned in the definition's config so a reduced --set does not change it.
+  const auto& profile = shipped().at("runtime_profile");
+  ASSERT_EQ(profile.variants.size(), 1u);
+  const core::Config config =
+      resolve_variant_config(core::Config(), profile, profile.variants.front());
+  core::Config reduced;
+  reduced.set("sim.image_width=320");
+  reduced.set("videogen.frames=40");
+  for (const core::Config& c :
+       {config, resolve_variant_config(reduced, profile, profile.variants.front())}) {
+    EXPECT_EQ(c.get<int>("sim.image_width"), 640);
+    EXPECT_EQ(c.get<int>("sim.image_height"), 480);
+    EXPECT_EQ(c.get<int>("videogen.frames"), 153);
+    EXPECT_EQ(c.get<std::string>("anchors.strategy"), "semantic");
+    EXPECT_EQ(c.get<int>("anchors.clusters_per_part"), 6);
+  }
+  EXPECT_EQ(profile.tasks, (std::vector<std::string>{"pouring"}));
+}
+
+TEST(ShippedDefinitions, DiagnosticTablesReadTheirColumns) {
+  const auto definitions = shipped();
+  const auto& anchors = definitions.at("anchor_selection").tables.front();
+  EXPECT_EQ(anchors.metrics, (std::vector<std::string>{"anchor_survival", "valid_pnp_rate",
+                                                       "reprojection_error_px"}));
+  const auto& filtering = definitions.at("candidate_filtering").tables.front();
+  EXPECT_EQ(filtering.metrics,
+            (std::vector<std::string>{"candidates_drawn", "pass_rate", "reprojection_error_px"}));
+  // The two variants of depth_compensation differ in the compensation alone.
+  const auto& depth = definitions.at("depth_compensation");
+  ASSERT_EQ(depth.variants.size(), 2u);
+  EXPECT_TRUE(resolve_variant_config(core::Config(), depth, depth.variants[0])
+                  .get<bool>("depth_compensation.enabled"));
+  EXPECT_FALSE(resolve_variant_config(core::Config(), depth, depth.variants[1])
+                   .get<bool>("depth_compensation.enabled"));
+}
+
 TEST(ShippedDefinitions, GenVid2RobotTrialsAreSharedAcrossDefinitions) {
   // Same base seed and variant name: failure_analysis and candidate_filtering can be
   // tabulated from main_comparison's trials.csv (`tables --definition`).
