@@ -63,21 +63,22 @@ TEST(ShippedDefinitions, PaperTrialCounts) {
 TEST(ShippedDefinitions, RuntimeProfileIsThePapersSetting) {
   // 153-frame 640x480 video, 18 semantic anchors (6 KMeans centres on each of the cup's three
   // parts), pinned in the definition's config so a reduced --set does not change it.
-  const auto& profile = shipped().at("runtime_profile");
+  const auto definitions = shipped();
+  const auto& profile = definitions.at("runtime_profile");
   ASSERT_EQ(profile.variants.size(), 1u);
-  const core::Config config =
-      resolve_variant_config(core::Config(), profile, profile.variants.front());
-  core::Config reduced;
-  reduced.set("sim.image_width=320");
-  reduced.set("videogen.frames=40");
-  for (const core::Config& c :
-       {config, resolve_variant_config(reduced, profile, profile.variants.front())}) {
+  auto expect_paper_setting = [](const core::Config& c) {
     EXPECT_EQ(c.get<int>("sim.image_width"), 640);
     EXPECT_EQ(c.get<int>("sim.image_height"), 480);
     EXPECT_EQ(c.get<int>("videogen.frames"), 153);
     EXPECT_EQ(c.get<std::string>("anchors.strategy"), "semantic");
     EXPECT_EQ(c.get<int>("anchors.clusters_per_part"), 6);
-  }
+  };
+  const core::Config defaults;
+  expect_paper_setting(resolve_variant_config(defaults, profile, profile.variants.front()));
+  core::Config reduced;
+  reduced.set("sim.image_width=320");
+  reduced.set("videogen.frames=40");
+  expect_paper_setting(resolve_variant_config(reduced, profile, profile.variants.front()));
   EXPECT_EQ(profile.tasks, (std::vector<std::string>{"pouring"}));
 }
 

@@ -178,7 +178,8 @@ TEST(SharedCandidates, TwoVariantsOfATrialJudgeIdenticalCandidatesRenderedOnce) 
   EXPECT_EQ(second.candidates_rendered, 0);
   EXPECT_EQ(second.candidates_reused, 3);
   EXPECT_EQ(alone.candidates_rendered, 3);
-  EXPECT_TRUE(second.trial_json["videogen"]["shared"].get<bool>()) << second.trial_json.dump();
+  EXPECT_TRUE(second.trial_json["evaluation"]["videogen"]["shared"].get<bool>());
+  EXPECT_EQ(second.trial_json["evaluation"]["videogen"]["reused"].get<int>(), 3);
   EXPECT_FALSE(fs::exists(root / "without_filter" / "videogen"));
   for (std::size_t k = 0; k < 3; ++k) EXPECT_TRUE(cache->complete(k));
 
