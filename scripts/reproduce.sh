@@ -21,10 +21,13 @@ jobs="${GV2R_JOBS:-2}"
 read -r -a extra <<<"${GV2R_EXPERIMENT_ARGS:-}"
 defs="$root/experiments"
 
-# The reduced setting of the trial videos: the twin's camera at 320x240 (same field of view)
-# and 40-frame candidates. runtime_profile pins the paper's 153-frame 640x480 setting in its
-# own `config`, which overrides these.
-setting=(--set sim.image_width=320 --set sim.image_height=240 --set videogen.frames=40)
+# The reduced setting of the trial videos: the twin's camera at 480x360 (same field of view)
+# and 60-frame candidates. (At the CI tests' 320x240 with 40 frames the built-in tracker loses
+# most anchors of a turning object between frames: e.g. delivery seed 21000 accepts none of
+# 15 candidates there, and succeeds at 480x360 / 60 frames, 1.0 deg / 5.5 mm motion error.)
+# runtime_profile pins the paper's 153-frame 640x480 setting in its own `config`, which
+# overrides these.
+setting=(--set sim.image_width=480 --set sim.image_height=360 --set videogen.frames=60)
 if [[ "${1:-}" == "--full" ]]; then
   setting=()
   shift
