@@ -87,8 +87,11 @@ void RealManArm::stream_joint_target(const Eigen::VectorXd& target_rad) {
   const auto now = Clock::now();
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(options_.stream_period_s));
-  // A pause of several periods starts a new stream from the measured joints.
-  if (streaming_ && now - last_stream_send_ > 3 * period) {
+  // A long pause starts a new stream from the measured joints (the arm may have been stopped
+  // or moved meanwhile); after a short one the last target is still the reference.
+  const auto resync = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+      std::max(options_.stream_resync_s, 3 * options_.stream_period_s)));
+  if (streaming_ && now - last_stream_send_ > resync) {
     streaming_ = false;
     if (session_->executes()) last_target_rad_.reset();
   }

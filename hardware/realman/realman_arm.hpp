@@ -24,9 +24,13 @@
 namespace gv2r::hw::realman {
 
 struct RealManArmOptions {
-  double stream_period_s = 0.02;   ///< movej_canfd period; 0.02 s is the Gen 2 Ethernet minimum
-  bool stream_replies = true;      ///< Gen 2 answers movej_canfd with joint_state; Gen 3 does not
-  bool stream_follow = false;      ///< movej_canfd "follow" field
+  double stream_period_s = 0.02;  ///< movej_canfd period; 0.02 s is the Gen 2 Ethernet minimum
+  bool stream_replies = true;     ///< Gen 2 answers movej_canfd with joint_state; Gen 3 does not
+  bool stream_follow = false;     ///< movej_canfd "follow" field
+  /// A streaming pause longer than this starts a new stream from the measured joints; shorter
+  /// pauses (a camera read between two targets) keep the last target as the step reference,
+  /// as the controller's own limit is between consecutive frames (realman-json.md).
+  double stream_resync_s = 0.5;
   int blend_radius_percent = 0;    ///< movej "r"
   double motion_timeout_s = 30.0;  ///< longest wait for a movej's trajectory-state message
   /// Joint speed at movej v = 100 %, rad/s (the controller's 180 deg/s).
