@@ -75,6 +75,8 @@ ik:                           # damped least-squares IK on the RM75 URDF (core/k
 
 trajectory:                   # joint trajectory of the induced TCP motion (core/trajectory)
   frame_period_s: 0.1         # nominal time between motion frames before velocity limiting, s
+  max_duration_s: 60.0        # a trajectory timed longer under the velocity limits is infeasible
+                              # (its joints jump between motion frames: IK branch changes, jitter)
   velocity_scale: 0.5         # safety scale on the URDF joint velocity limits, (0, 1]
   output_period_s: 0.02       # sample period of the smoothed joint trajectory, s
   smooth_window: 15           # Savitzky-Golay window over those samples (odd)

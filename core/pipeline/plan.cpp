@@ -138,6 +138,7 @@ nlohmann::json plan_to_json(const Plan& plan, int listed_candidates) {
       {"waypoint_time_s", smoothed.waypoint_time_s},
       {"duration_s", smoothed.trajectory.time_s.empty() ? 0.0 : smoothed.trajectory.time_s.back()},
       {"max_velocity_ratio", smoothed.max_velocity_ratio},
+      {"within_duration", plan.trajectory.within_duration},
       {"back_check",
        {{"feasible", smoothed.feasible},
         {"max_position_error_m", smoothed.max_position_error_m},

@@ -9,12 +9,14 @@ TrajectoryOptions TrajectoryOptions::from_config(const Config& config) {
   TrajectoryOptions o;
   o.ik = IkOptions::from_config(config);
   o.frame_period_s = config.get<double>("trajectory.frame_period_s");
+  o.max_duration_s = config.get<double>("trajectory.max_duration_s");
   o.smoothing.output_period_s = config.get<double>("trajectory.output_period_s");
   o.smoothing.window = config.get<int>("trajectory.smooth_window");
   o.smoothing.order = config.get<int>("trajectory.smooth_order");
   o.smoothing.velocity_scale = config.get<double>("trajectory.velocity_scale");
   o.smoothing.max_retime_iterations = config.get<int>("trajectory.max_retime_iterations");
   require_input(o.frame_period_s > 0.0, "config: trajectory.frame_period_s must be > 0");
+  require_input(o.max_duration_s > 0.0, "config: trajectory.max_duration_s must be > 0");
   require_input(o.smoothing.output_period_s > 0.0,
                 "config: trajectory.output_period_s must be > 0");
   require_input(o.smoothing.velocity_scale > 0.0 && o.smoothing.velocity_scale <= 1.0,
@@ -39,7 +41,9 @@ TrajectoryPlan plan_joint_trajectory(const KinematicChain& chain, const TcpTraje
       waypoints, chain.velocity_limits(), options.frame_period_s, options.smoothing.velocity_scale);
   plan.smoothed =
       smooth_joint_trajectory(chain, trajectory, waypoints, times, options.smoothing, options.ik);
-  plan.feasible = plan.ik.all_feasible && plan.smoothed.feasible;
+  const auto& timed = plan.smoothed.trajectory.time_s;
+  plan.within_duration = !timed.empty() && timed.back() <= options.max_duration_s;
+  plan.feasible = plan.ik.all_feasible && plan.smoothed.feasible && plan.within_duration;
   return plan;
 }
 

@@ -17,6 +17,9 @@ namespace gv2r::core {
 struct TrajectoryOptions {
   IkOptions ik;
   double frame_period_s = 0.1;  ///< nominal time between motion frames before velocity limits
+  /// A trajectory whose velocity-limited timing lasts longer is infeasible: its joints would
+  /// have to travel far between motion frames (IK branch changes, a jittering motion).
+  double max_duration_s = 60.0;
   SmoothingOptions smoothing;
   /// Reads the `ik` and `trajectory` sections. Throws InputError.
   static TrajectoryOptions from_config(const Config& config);
@@ -25,7 +28,8 @@ struct TrajectoryOptions {
 struct TrajectoryPlan {
   IkFeasibilityReport ik;       ///< per frame (the waypoints)
   SmoothedTrajectory smoothed;  ///< timed, smoothed joint trajectory and its back-check
-  bool feasible = false;        ///< every frame feasible and the smoothed back-check holds
+  bool within_duration = true;  ///< the timed trajectory lasts at most max_duration_s
+  bool feasible = false;        ///< every frame feasible, the back-check holds, within_duration
 };
 
 /// Throws InputError on invalid options; q_start must have chain.dof() entries (assertion).

@@ -50,6 +50,28 @@ TEST_F(Planning, ReachableLiftAndTiltIsFeasibleFrameByFrame) {
   EXPECT_LT((report.frames[0].q - q_grasp).norm(), 1e-9);
 }
 
+TEST_F(Planning, ATrajectoryTimedLongerThanTheBoundIsInfeasible) {
+  // Frames alternating between two far-apart reachable poses: every frame is IK-feasible, but
+  // the velocity limits stretch the timing far beyond the motion's own seconds.
+  TcpTrajectory tcp = lift_and_tilt(40);
+  for (size_t k = 1; k < tcp.size(); k += 2) tcp[k].T_base_tcp = tcp.back().T_base_tcp;
+  const TrajectoryPlan loose = plan_joint_trajectory(chain, tcp, q_grasp, options, workspace);
+  ASSERT_FALSE(loose.smoothed.trajectory.time_s.empty());
+  const double duration = loose.smoothed.trajectory.time_s.back();
+  EXPECT_GT(duration, 2.0 * 40 * options.frame_period_s) << "the jumps must stretch the timing";
+  TrajectoryOptions bounded = options;
+  bounded.max_duration_s = 0.5 * duration;
+  const TrajectoryPlan plan = plan_joint_trajectory(chain, tcp, q_grasp, bounded, workspace);
+  EXPECT_TRUE(plan.ik.all_feasible);
+  EXPECT_FALSE(plan.within_duration);
+  EXPECT_FALSE(plan.feasible);
+  // The smooth motion of the same length stays within the default bound.
+  const TrajectoryPlan smooth =
+      plan_joint_trajectory(chain, lift_and_tilt(40), q_grasp, options, workspace);
+  EXPECT_TRUE(smooth.within_duration);
+  EXPECT_TRUE(smooth.feasible);
+}
+
 TEST_F(Planning, InfeasibleFramesAreReportedByIndexAndCause) {
   // The second half of the motion drags the TCP 1.2 m away from the base: out of reach.
   TcpTrajectory tcp = lift_and_tilt(20);
