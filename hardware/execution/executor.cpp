@@ -109,14 +109,11 @@ ExecutionOptions ExecutionOptions::from_config(const core::Config& config,
   o.measurement.gate_m = config.get<double>("depth_compensation.gate_m");
   o.measurement.min_anchors = config.get<int>("depth_compensation.min_anchors");
   o.measurement.relocalize = config.get<bool>("depth_compensation.relocalize");
-  o.measurement.relocalize_min_ncc = config.get<double>("depth_compensation.relocalize_min_ncc");
-  o.measurement.relocalize_max_offset_px =
-      config.get<double>("depth_compensation.relocalize_max_offset_px");
   o.relocalizer.window_px = config.get<int>("tracking.window_px");
   o.relocalizer.pyramid_levels = config.get<int>("tracking.pyramid_levels");
   o.relocalizer.min_texture = config.get<double>("tracking.min_texture");
-  o.relocalizer.min_ncc = o.measurement.relocalize_min_ncc;
-  o.relocalizer.max_offset_px = o.measurement.relocalize_max_offset_px;
+  o.relocalizer.min_ncc = config.get<double>("depth_compensation.relocalize_min_ncc");
+  o.relocalizer.max_offset_px = config.get<double>("depth_compensation.relocalize_max_offset_px");
   o.ik = core::IkOptions::from_config(config);
   using core::require_input;
   require_input(o.approach_speed_fraction > 0 && o.approach_speed_fraction <= 1,
@@ -131,9 +128,9 @@ ExecutionOptions ExecutionOptions::from_config(const core::Config& config,
   require_input(o.measurement.gate_m > 0, "config: depth_compensation.gate_m must be > 0");
   require_input(o.measurement.min_anchors >= 1,
                 "config: depth_compensation.min_anchors must be >= 1");
-  require_input(o.measurement.relocalize_min_ncc > 0 && o.measurement.relocalize_min_ncc <= 1,
+  require_input(o.relocalizer.min_ncc > 0 && o.relocalizer.min_ncc <= 1,
                 "config: depth_compensation.relocalize_min_ncc must be in (0, 1]");
-  require_input(o.measurement.relocalize_max_offset_px > 0,
+  require_input(o.relocalizer.max_offset_px > 0,
                 "config: depth_compensation.relocalize_max_offset_px must be > 0");
   return o;
 }

@@ -2,10 +2,11 @@
 // The depth measurement of Phase 5 on the held object: the first-frame anchors (on the
 // object's visible surface in O0), moved by the nominal motion, give each anchor's expected
 // depth; its measured depth is read in the live depth image where the anchor is found by its
-// O0 appearance (anchor_relocalizer.hpp; or, without that, at its projection); per anchor the median valid depth of a small window is compared with the
-// anchor's expected depth. Anchors whose difference exceeds a gate look at another surface
-// (the gripper, a self-occluding face, the background) and are skipped; e_d is the median of
-// the remaining differences (d_rs - d_exp of the paper, read on the grasp neighbourhood).
+// O0 appearance (anchor_relocalizer.hpp; or, without that, at its projection); per anchor the
+// median valid depth of a small window is compared with the anchor's expected depth. Anchors whose
+// difference exceeds a gate look at another surface (the gripper, a self-occluding face, the
+// background) and are skipped; e_d is the median of the remaining differences (d_rs - d_exp of the
+// paper, read on the grasp neighbourhood).
 
 #include <opencv2/core.hpp>
 #include <optional>
@@ -16,12 +17,10 @@
 namespace gv2r::hw {
 
 struct HeldObjectDepthOptions {
-  int window_radius_px = 2;         ///< (2r+1)^2 pixels around each projected anchor
-  double gate_m = 0.02;             ///< |measured - expected| beyond this: another surface
-  int min_anchors = 3;              ///< fewer usable anchors: no measurement (correction zero)
-  bool relocalize = true;           ///< read depth where each anchor is found, not where projected
-  double relocalize_min_ncc = 0.8;  ///< template match an anchor must reach to be found
-  double relocalize_max_offset_px = 40;  ///< ... within this distance of its projection
+  int window_radius_px = 2;  ///< (2r+1)^2 pixels around each projected anchor
+  double gate_m = 0.02;      ///< |measured - expected| beyond this: another surface
+  int min_anchors = 3;       ///< fewer usable anchors: no measurement (correction zero)
+  bool relocalize = true;    ///< read depth where each anchor is found, not where projected
 };
 
 struct HeldObjectDepth {
