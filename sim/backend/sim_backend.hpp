@@ -42,6 +42,11 @@ class SimArm : public hw::Arm {
   void stream_joint_target(const Eigen::VectorXd& target_rad) override {
     twin_->stream_arm_target(target_rad);
   }
+  /// The twin's per-period step limit (like the real controller's) as a speed, so that
+  /// streamers rate-limit to it instead of tripping it.
+  double max_stream_speed_rad_s() const override {
+    return twin_->options().arm.max_stream_step_rad / twin_->options().arm.stream_period_s;
+  }
   void stop() noexcept override { twin_->stop_arm(); }
 
  private:

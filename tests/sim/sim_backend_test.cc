@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/common/error.hpp"
 #include "tests/sim/twin_fixture.hpp"
 
@@ -51,6 +53,26 @@ TEST(SimBackend, IsRegisteredByNameAndDrivesTheTwinThroughTheInterface) {
   EXPECT_FALSE(backend.gripper->holding_object());
   backend.gripper->open();
   EXPECT_NEAR(backend.gripper->width_m(), 0.08, 1e-3);
+}
+
+// The arm reports its per-period step limit as its stream speed cap: a streamer that keeps to
+// the cap (as hw::execute does, 2 % under it) never trips the limit, one over it does.
+TEST(SimBackend, ReportsTheStreamStepLimitAsItsSpeedCap) {
+  register_backend();
+  hw::Backend backend = hw::make_backend("sim", options("lifting"));
+  const std::shared_ptr<Twin> twin = twin_of(backend);
+  const double cap = backend.arm->max_stream_speed_rad_s();
+  ASSERT_TRUE(std::isfinite(cap));
+  const double period = backend.arm->stream_period_s();
+  EXPECT_NEAR(cap * period, twin->options().arm.max_stream_step_rad, 1e-12);
+  Eigen::VectorXd target = backend.arm->joint_state().position_rad;
+  for (int i = 0; i < 3; ++i) {
+    target(1) += 0.98 * cap * period;
+    EXPECT_NO_THROW(backend.arm->stream_joint_target(target));
+  }
+  target(1) += 1.05 * cap * period;
+  EXPECT_THROW(backend.arm->stream_joint_target(target), std::runtime_error);
+  backend.arm->stop();
 }
 
 TEST(SimBackend, RejectsBadOptionsAsInputErrors) {
