@@ -14,6 +14,7 @@
 #include "experiments/merge.hpp"
 #include "experiments/tables_output.hpp"
 #include "experiments/trial_plan.hpp"
+#include "experiments/trial_reuse.hpp"
 #include "experiments/trials_csv.hpp"
 
 namespace gv2r::exp {
@@ -153,6 +154,8 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
   summary.planned = static_cast<int>(plan.size());
   std::set<TrialId> done;
   for (const auto& record : existing) done.insert(record.id());
+  const ReusedTrials reused = find_reusable_trials(options.reuse_dirs, plan, variant_configs, done);
+  for (const auto& record : reused.records) done.insert(record.id());
   std::vector<PlannedTrial> pending;
   for (const auto& trial : plan) {
     if (done.count(trial.id))
@@ -176,6 +179,11 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
       }
 
   TrialsCsvAppender appender(csv_path);
+  for (const auto& record : reused.records) appender.append(record);
+  summary.reused = static_cast<int>(reused.records.size());
+  for (const auto& [dir, count] : reused.taken_per_dir)
+    log << definition.name << ": " << count << " trials taken from " << dir.string()
+        << " (same variant, seed and configuration)\n";
   ProgressReporter progress(log, options.progress, definition.name,
                             static_cast<int>(pending.size()));
   if (summary.already_done > 0)

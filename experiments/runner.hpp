@@ -6,6 +6,7 @@
 //   definition.yaml        the resolved definition (defaults filled in, --trials-per-task applied)
 //   config/<variant>.yaml  the resolved configuration of each variant
 //   trials.csv             one row per finished trial (trials_csv.hpp); the tables' only input
+//                          (rows taken from --reuse folders are copied into it)
 //   trials/<variant>/<trial_key>/  each trial's own folder (TrialSpec::trial_dir; the method fills
 //   it) shared/<trial_key>/    the folder all variants of a trial share (SharedTrialDir), removed
 //                          after the trial's last variant unless experiments.keep_shared_dirs
@@ -13,6 +14,7 @@
 
 #include <filesystem>
 #include <ostream>
+#include <vector>
 
 #include "core/config/config.hpp"
 #include "experiments/definition.hpp"
@@ -34,11 +36,14 @@ struct RunOptions {
   ProgressStyle progress = ProgressStyle::lines;
   std::ostream* log = nullptr;  // progress and warnings; nullptr = std::cerr
   bool write_tables = true;     // tables after the run (from the whole trials.csv)
+  /// --reuse DIR: finished trials taken from these runs instead of run (trial_reuse.hpp)
+  std::vector<std::filesystem::path> reuse_dirs;
 };
 
 struct RunSummary {
   int planned = 0;       // trials of the definition in this shard
   int already_done = 0;  // found in trials.csv (resume)
+  int reused = 0;        // taken from the --reuse folders
   int ran = 0;           // run now
   int succeeded = 0;     // of those run now
   int errors = 0;        // rows of planned trials in trials.csv whose trial function threw

@@ -39,15 +39,16 @@ unset DISPLAY  # the twin renders headless through OSMesa
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { s = b - a; printf "%dh %02dm %02ds", s / 3600, (s % 3600) / 60, s % 60 }'; }
 
-run_definition() {  # name [jobs]
-  local name="$1" j="${2:-$jobs}" out="$results/$1" resume=()
+run_definition() {  # name jobs [--reuse DIR ...]
+  local name="$1" j="$2" out="$results/$1" resume=()
+  shift 2
   [[ -f "$out/trials.csv" ]] && resume=(--resume)
   local t0
   t0="$(now)"
   echo "== $name (-j $j) -> $out"
   local status=0
   "$bin" experiment "$defs/$name.yaml" --out "$out" -j "$j" --progress lines \
-    "${resume[@]}" "${setting[@]}" "${extra[@]}" || status=$?
+    "${resume[@]}" "$@" "${setting[@]}" "${extra[@]}" || status=$?
   echo "== $name: $(elapsed "$t0" "$(now)") (exit $status)"
   # Exit 1 = some trials raised an internal error (recorded; --resume --retry-errors reruns
   # them): the other tables are still made. Anything else stops the reproduction.
@@ -69,13 +70,15 @@ tabulate_from() {  # name source
 
 failed=()
 start="$(now)"
-run_definition main_comparison
+run_definition main_comparison "$jobs"
 tabulate_from candidate_filtering main_comparison
 tabulate_from failure_analysis main_comparison
-run_definition filter_ablation
-run_definition anchor_selection
-run_definition layout_perturbation
-run_definition depth_compensation
+# Trials shared with main_comparison (variant genvid2robot on its seeds, same configuration:
+# the "with filter" row, the fixed layout level) are taken from it, not run again.
+run_definition filter_ablation "$jobs" --reuse "$results/main_comparison"
+run_definition anchor_selection "$jobs"
+run_definition layout_perturbation "$jobs" --reuse "$results/main_comparison"
+run_definition depth_compensation "$jobs"
 # Alone (-j 1): module times are not inflated by a concurrent trial.
 run_definition runtime_profile 1
 echo "== reproduction: $(elapsed "$start" "$(now)") wall on $(nproc) cores" \

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "apps/genvid2robot/command_registry.hpp"
 #include "core/common/error.hpp"
@@ -22,6 +24,7 @@ struct ExperimentOptions {
   std::string out;
   int workers = 1;
   bool resume = false;
+  std::vector<std::string> reuse;
   bool retry_errors = false;
   std::string shard;
   int trials_per_task = 0;
@@ -46,6 +49,7 @@ int run(const ExperimentOptions& options) {
   run.workers = options.workers;
   run.resume = options.resume;
   run.retry_errors = options.retry_errors;
+  for (const auto& dir : options.reuse) run.reuse_dirs.emplace_back(dir);
   if (!options.shard.empty()) run.shard = exp::parse_shard(options.shard);
   core::require_input(options.trials_per_task >= 0, "--trials-per-task must be positive");
   run.trials_per_task = options.trials_per_task;
@@ -54,9 +58,10 @@ int run(const ExperimentOptions& options) {
   const exp::RunSummary summary = exp::run_experiment(definition, methods, run);
   std::cout << definition.name << ": " << summary.planned << " trials planned";
   if (run.shard.count > 1) std::cout << " in shard " << options.shard;
-  std::cout << ", " << summary.already_done << " already done, " << summary.ran << " run ("
-            << summary.succeeded << " succeeded) in " << exp::format_duration(summary.wall_time_s)
-            << "; results in " << options.out << "\n";
+  std::cout << ", " << summary.already_done << " already done, " << summary.reused
+            << " taken from --reuse, " << summary.ran << " run (" << summary.succeeded
+            << " succeeded) in " << exp::format_duration(summary.wall_time_s) << "; results in "
+            << options.out << "\n";
   if (summary.errors > 0) {
     std::cerr << "genvid2robot: " << summary.errors
               << " trials raised an internal error (see the error column of " << options.out
@@ -87,6 +92,10 @@ const bool kRegistered = register_command(
                      "Continue the run in --out: skip the trials already in its trials.csv");
        cmd->add_flag("--retry-errors", options->retry_errors,
                      "With --resume: run again the trials recorded with an internal error");
+       cmd->add_option("--reuse", options->reuse,
+                       "Take finished trials from another run's folder instead of running them: "
+                       "rows of the same variant, task, level, trial and seed whose variant was "
+                       "resolved to the same configuration (repeatable)");
        cmd->add_option("--shard", options->shard,
                        "Run only slice i of N (i/N, 0 <= i < N; all variants of a trial stay "
                        "in one slice); combine the slices with `genvid2robot merge`");

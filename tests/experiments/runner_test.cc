@@ -396,6 +396,66 @@ TEST(Runner, ResumeRules) {
   EXPECT_THROW(run_experiment(f.definition, f.registry, bad), core::InputError);
 }
 
+// Trials another run already holds (same variant, seed and resolved configuration) are taken
+// from it, not run again; a run with another configuration of a variant gives none of its
+// trials.
+TEST(Runner, TrialsOfAnotherRunWithTheSameConfigurationAreTakenNotRun) {
+  Fixture f;
+  const fs::path source = fresh_dir("runner_reuse_source");
+  run_experiment(f.definition, f.registry, f.options(source));
+
+  std::atomic<int> calls{0};
+  MethodRegistry counting;
+  for (const char* name : {"fake_good", "fake_bad"})
+    counting.add({name, "counts", [&](const TrialSpec& spec, const core::Config&) {
+                    ++calls;
+                    return testing::fake_outcome(spec);
+                  }});
+  // One more trial per task than the source holds: only those are run.
+  const fs::path out = fresh_dir("runner_reuse");
+  RunOptions reuse = f.options(out);
+  reuse.reuse_dirs = {source};
+  reuse.trials_per_task = 3;
+  const RunSummary summary = run_experiment(f.definition, counting, reuse);
+  EXPECT_EQ(summary.reused, 8);
+  EXPECT_EQ(summary.ran, 4);
+  EXPECT_EQ(calls.load(), 4);
+  expect_each_trial_once(
+      [&] {
+        ExperimentDefinition d = f.definition;
+        d.trials_per_task = 3;
+        return d;
+      }(),
+      out / "trials.csv");
+  const fs::path clean = fresh_dir("runner_reuse_clean");
+  RunOptions whole = f.options(clean);
+  whole.trials_per_task = 3;
+  run_experiment(f.definition, f.registry, whole);
+  EXPECT_EQ(deterministic_rows(out / "trials.csv"), deterministic_rows(clean / "trials.csv"));
+
+  // Another configuration of one variant: only the other variant's trials are taken.
+  ExperimentDefinition other = f.definition;
+  other.variants[1].overrides.clear();
+  calls = 0;
+  const fs::path changed = fresh_dir("runner_reuse_changed");
+  RunOptions changed_options = f.options(changed);
+  changed_options.reuse_dirs = {source};
+  const RunSummary partial = run_experiment(other, counting, changed_options);
+  EXPECT_EQ(partial.reused, 4);
+  EXPECT_EQ(partial.ran, 4);
+  EXPECT_EQ(calls.load(), 4);
+
+  RunOptions missing = f.options(fresh_dir("runner_reuse_missing"));
+  missing.reuse_dirs = {fresh_dir("runner_reuse_empty")};
+  try {
+    run_experiment(f.definition, f.registry, missing);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--reuse"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no trials.csv"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Runner, SharedTrialFolderIsMadeOncePerTrialAndDroppedAfterItsLastVariant) {
   Fixture f;
   std::atomic<int> made{0};
