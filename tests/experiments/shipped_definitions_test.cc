@@ -79,7 +79,8 @@ TEST(ShippedDefinitions, RuntimeProfileIsThePapersSetting) {
   reduced.set("sim.image_width=320");
   reduced.set("videogen.frames=40");
   expect_paper_setting(resolve_variant_config(reduced, profile, profile.variants.front()));
-  EXPECT_EQ(profile.tasks, (std::vector<std::string>{"pouring"}));
+  // The paper's pouring, and delivery, whose trials reach grasp selection and IK in the twin.
+  EXPECT_EQ(profile.tasks, (std::vector<std::string>{"pouring", "delivery"}));
 }
 
 TEST(ShippedDefinitions, DiagnosticTablesReadTheirColumns) {
