@@ -163,6 +163,8 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
     else
       pending.push_back(trial);
   }
+  summary.reused = static_cast<int>(reused.records.size());
+  summary.already_done -= summary.reused;  // already_done: found in this run's trials.csv
   std::map<std::string, std::shared_ptr<SharedTrialDir>> shared_dirs;
   std::map<std::string, int> remaining_per_key;
   for (const auto& trial : pending) {
@@ -180,7 +182,6 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
 
   TrialsCsvAppender appender(csv_path);
   for (const auto& record : reused.records) appender.append(record);
-  summary.reused = static_cast<int>(reused.records.size());
   for (const auto& [dir, count] : reused.taken_per_dir)
     log << definition.name << ": " << count << " trials taken from " << dir.string()
         << " (same variant, seed and configuration)\n";

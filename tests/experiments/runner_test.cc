@@ -418,6 +418,7 @@ TEST(Runner, TrialsOfAnotherRunWithTheSameConfigurationAreTakenNotRun) {
   reuse.trials_per_task = 3;
   const RunSummary summary = run_experiment(f.definition, counting, reuse);
   EXPECT_EQ(summary.reused, 8);
+  EXPECT_EQ(summary.already_done, 0);
   EXPECT_EQ(summary.ran, 4);
   EXPECT_EQ(calls.load(), 4);
   expect_each_trial_once(
