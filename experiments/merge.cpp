@@ -6,19 +6,12 @@
 
 #include "core/common/error.hpp"
 #include "experiments/tables_output.hpp"
+#include "experiments/text_file.hpp"
 #include "experiments/trial_plan.hpp"
 #include "experiments/trials_csv.hpp"
 
 namespace gv2r::exp {
 namespace {
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  core::require_input(in.good(), path.string() + ": missing or unreadable");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // config/<variant>.yaml files of a run folder, by file name.
 std::map<std::string, std::string> read_configs(const std::filesystem::path& dir) {
@@ -35,17 +28,6 @@ std::map<std::string, std::string> read_configs(const std::filesystem::path& dir
 std::map<std::string, std::string> comparable(std::map<std::string, std::string> configs) {
   for (auto& [name, text] : configs) text = comparable_variant_config(text);
   return configs;
-}
-
-void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.good()) throw std::runtime_error(tmp.string() + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "core/common/error.hpp"
 #include "experiments/merge.hpp"
 #include "experiments/tables_output.hpp"
+#include "experiments/text_file.hpp"
 #include "experiments/trial_plan.hpp"
 #include "experiments/trial_reuse.hpp"
 #include "experiments/trials_csv.hpp"
@@ -21,24 +22,6 @@ namespace gv2r::exp {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_text_atomic(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.good()) throw std::runtime_error(tmp.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
-}
 
 // The definition as compared on resume: only what decides the trials and their results. The
 // trial count may change (a run can be extended), and so may the presentation (description,

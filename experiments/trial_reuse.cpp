@@ -1,26 +1,13 @@
 #include "experiments/trial_reuse.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "core/common/error.hpp"
 #include "experiments/definition.hpp"
 #include "experiments/merge.hpp"
+#include "experiments/text_file.hpp"
 #include "experiments/trials_csv.hpp"
 
 namespace gv2r::exp {
-namespace {
-
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-}  // namespace
 
 ReusedTrials find_reusable_trials(const std::vector<fs::path>& dirs,
                                   const std::vector<PlannedTrial>& plan,

@@ -58,10 +58,10 @@ int run(const ExperimentOptions& options) {
   const exp::RunSummary summary = exp::run_experiment(definition, methods, run);
   std::cout << definition.name << ": " << summary.planned << " trials planned";
   if (run.shard.count > 1) std::cout << " in shard " << options.shard;
-  std::cout << ", " << summary.already_done << " already done, " << summary.reused
-            << " taken from --reuse, " << summary.ran << " run (" << summary.succeeded
-            << " succeeded) in " << exp::format_duration(summary.wall_time_s) << "; results in "
-            << options.out << "\n";
+  std::cout << ", " << summary.already_done << " already done, ";
+  if (!run.reuse_dirs.empty()) std::cout << summary.reused << " taken from --reuse, ";
+  std::cout << summary.ran << " run (" << summary.succeeded << " succeeded) in "
+            << exp::format_duration(summary.wall_time_s) << "; results in " << options.out << "\n";
   if (summary.errors > 0) {
     std::cerr << "genvid2robot: " << summary.errors
               << " trials raised an internal error (see the error column of " << options.out
