@@ -97,8 +97,8 @@ namespace gv2r::sim {
 namespace {
 
 // Pouring has no end-to-end success test yet: at every seed tried, its candidates lose their
-// anchors when the cup's image scale changes during the carry (keypoint_loss: the drift-free
-// LK tracker keeps first-frame templates). See the closing note.
+// anchors during the carry (rim and handle change appearance as the cup rises) and the
+// 100-125 degree tilt, so none verifies (keypoint_loss). See README "Known limits".
 TEST(SimTrial, DeliverySucceedsEndToEnd) { expect_success("delivery", 1); }
 TEST(SimTrial, SweepingSucceedsEndToEnd) { expect_success("sweeping", 3); }
 // The lid is lifted by a top-down friction grasp on its knob, found on the observation: the
