@@ -63,6 +63,7 @@ ik:
   home_joints_rad: [0.0, 0.6, 0.0, 1.4, 0.0, 1.1, 0.0]
 trajectory:
   frame_period_s: 0.1
+  max_duration_s: 60.0
   velocity_scale: 0.5
   output_period_s: 0.02
   smooth_window: 15
