@@ -48,6 +48,17 @@ std::vector<std::vector<std::string>> deterministic_rows(const fs::path& csv) {
   return rows;
 }
 
+// The fake methods, counting their calls in `calls`.
+MethodRegistry counting_registry(std::atomic<int>& calls) {
+  MethodRegistry counting;
+  for (const char* name : {"fake_good", "fake_bad"})
+    counting.add({name, "counts", [&calls](const TrialSpec& spec, const core::Config&) {
+                    ++calls;
+                    return testing::fake_outcome(spec);
+                  }});
+  return counting;
+}
+
 // Every planned trial appears exactly once.
 void expect_each_trial_once(const ExperimentDefinition& definition, const fs::path& csv) {
   const auto records = read_trials_csv(csv).records;
@@ -224,12 +235,7 @@ TEST(Runner, AbortedRunResumesWithEveryTrialExactlyOnce) {
   RunOptions resume = f.options(out);
   resume.resume = true;
   std::atomic<int> resumed_calls{0};
-  MethodRegistry counting;
-  for (const char* name : {"fake_good", "fake_bad"})
-    counting.add({name, "counts", [&](const TrialSpec& spec, const core::Config&) {
-                    ++resumed_calls;
-                    return testing::fake_outcome(spec);
-                  }});
+  const MethodRegistry counting = counting_registry(resumed_calls);
   const RunSummary summary = run_experiment(f.definition, counting, resume);
   EXPECT_EQ(summary.already_done, 3);
   EXPECT_EQ(summary.ran, 5);
@@ -405,12 +411,7 @@ TEST(Runner, TrialsOfAnotherRunWithTheSameConfigurationAreTakenNotRun) {
   run_experiment(f.definition, f.registry, f.options(source));
 
   std::atomic<int> calls{0};
-  MethodRegistry counting;
-  for (const char* name : {"fake_good", "fake_bad"})
-    counting.add({name, "counts", [&](const TrialSpec& spec, const core::Config&) {
-                    ++calls;
-                    return testing::fake_outcome(spec);
-                  }});
+  const MethodRegistry counting = counting_registry(calls);
   // One more trial per task than the source holds: only those are run.
   const fs::path out = fresh_dir("runner_reuse");
   RunOptions reuse = f.options(out);
