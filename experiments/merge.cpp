@@ -1,8 +1,6 @@
 #include "experiments/merge.hpp"
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/common/error.hpp"
 #include "experiments/tables_output.hpp"

@@ -2,12 +2,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "core/common/error.hpp"
@@ -137,17 +135,13 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
   summary.planned = static_cast<int>(plan.size());
   std::set<TrialId> done;
   for (const auto& record : existing) done.insert(record.id());
+  for (const auto& trial : plan) summary.already_done += done.count(trial.id) ? 1 : 0;
   const ReusedTrials reused = find_reusable_trials(options.reuse_dirs, plan, variant_configs, done);
+  summary.reused = static_cast<int>(reused.records.size());
   for (const auto& record : reused.records) done.insert(record.id());
   std::vector<PlannedTrial> pending;
-  for (const auto& trial : plan) {
-    if (done.count(trial.id))
-      ++summary.already_done;
-    else
-      pending.push_back(trial);
-  }
-  summary.reused = static_cast<int>(reused.records.size());
-  summary.already_done -= summary.reused;  // already_done: found in this run's trials.csv
+  for (const auto& trial : plan)
+    if (!done.count(trial.id)) pending.push_back(trial);
   std::map<std::string, std::shared_ptr<SharedTrialDir>> shared_dirs;
   std::map<std::string, int> remaining_per_key;
   for (const auto& trial : pending) {
