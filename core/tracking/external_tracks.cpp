@@ -92,4 +92,15 @@ Tracks read_external_tracks(const ExternalTrackFiles& files, int anchor_count, V
   return tracks;
 }
 
+void write_external_tracks(const ExternalTrackFiles& files, const Tracks& tracks) {
+  NpyArray uv{{tracks.frames, tracks.anchors, 2}, {}};
+  NpyArray visibility{{tracks.frames, tracks.anchors}, tracks.confidence};
+  uv.values.reserve(2 * tracks.uv.size());
+  for (const Eigen::Vector2d& p : tracks.uv) uv.values.insert(uv.values.end(), {p.x(), p.y()});
+  for (const fs::path& file : {files.tracks, files.visibility})
+    if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  write_npy(files.tracks, uv);
+  write_npy(files.visibility, visibility);
+}
+
 }  // namespace gv2r::core

@@ -34,4 +34,9 @@ ExternalTrackFiles external_track_files(const VideoSource& video,
 Tracks read_external_tracks(const ExternalTrackFiles& files, int anchor_count, VideoSource& video,
                             const FrameCallback& on_frame = {});
 
+/// Writes `tracks` in the same format (float32; visibility = alpha), for videos of the camera's
+/// size (video pixels = camera pixels): what read_external_tracks reads back. Creates the
+/// folders. Throws InputError naming the file when it cannot be written.
+void write_external_tracks(const ExternalTrackFiles& files, const Tracks& tracks);
+
 }  // namespace gv2r::core
