@@ -1,4 +1,5 @@
-// `genvid2robot sim snapshot|replay|serve-rm|videogen`: the MuJoCo twin from the command line.
+// `genvid2robot sim snapshot|replay|serve-rm|videogen|oracle-tracks`: the MuJoCo twin from the
+// command line.
 //   sim snapshot --task T --seed N [--perturb LEVEL] --out DIR
 //       writes the first observation as a scene bundle (rgb, depth, camera.json, masks/,
 //       task.json) plus config.yaml.
@@ -16,7 +17,15 @@
 //       DIR/observation/ (the first observation as a scene bundle), DIR/candidates/c<k>.mp4,
 //       DIR/mono_depth/c<k>/NNNN.png, DIR/ground_truth/c<k>.json (evaluation only), the
 //       semantic ORACLE's verdicts DIR/verdicts/c<k>.screen.json and DIR/config.yaml.
+//   sim oracle-tracks --ground-truth DIR --anchors FILE --scene DIR --out DIR [--candidates DIR]
+//       the tracking ORACLE (sim/evaluation/oracle_tracks.hpp, evaluation only): for every
+//       ground_truth/<name>.json, the anchors' true tracks as <name>.tracks.npy and
+//       <name>.visibility.npy in OUT (the CoTracker file format); with --candidates also copies
+//       <name>.mp4 there, so that OUT is a candidate folder for `run --candidates OUT
+//       --set tracking.tracker=external` (or `verify --tracks OUT`); --clean-only skips the
+//       candidates with artifacts (`run --candidates` screens nothing).
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -25,11 +34,14 @@
 #include <thread>
 
 #include "apps/genvid2robot/command_registry.hpp"
+#include "core/anchors/anchor_set.hpp"
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
 #include "core/io/scene_bundle.hpp"
+#include "core/tracking/external_tracks.hpp"
 #include "hardware/realman/realman_settings.hpp"
 #include "sim/backend/sim_backend.hpp"
+#include "sim/evaluation/oracle_tracks.hpp"
 #include "sim/replay/replay.hpp"
 #include "sim/serve/twin_rm_server.hpp"
 #include "sim/twin/twin.hpp"
@@ -50,6 +62,8 @@ struct SimArguments {
   int camera_port = -1;
   double timeout_s = 0.0;
   int count = 4;
+  std::string ground_truth, anchors, scene, candidates;  // oracle-tracks
+  bool clean_only = false;
   ConfigOptions config;
 
   sim::TwinOptions twin_options(const core::Config& resolved) const {
@@ -180,11 +194,48 @@ int run_videogen(const SimArguments& args) {
   return 0;
 }
 
+int run_oracle_tracks(const SimArguments& args) {
+  namespace fs = std::filesystem;
+  const fs::path gt_dir(args.ground_truth), out(args.out);
+  core::require_input(fs::is_directory(gt_dir),
+                      "--ground-truth " + args.ground_truth + ": not a directory");
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(gt_dir))
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  core::require_input(!files.empty(),
+                      "--ground-truth " + args.ground_truth + ": no <name>.json ground truth");
+  const core::AnchorSet anchors = core::read_anchors_json(args.anchors);
+  const core::SceneBundle scene = core::read_scene_bundle(args.scene);
+  int copied = 0, written = 0;
+  for (const fs::path& file : files) {
+    const std::string name = file.stem().string();
+    const nlohmann::json ground_truth = core::read_json_file(file);
+    if (args.clean_only && !ground_truth.value("clean", false)) continue;
+    const core::Tracks tracks = sim::oracle_tracks(ground_truth, anchors, scene.intrinsics);
+    ++written;
+    core::write_external_tracks({out / (name + ".tracks.npy"), out / (name + ".visibility.npy")},
+                                tracks);
+    if (args.candidates.empty()) continue;
+    const fs::path video = fs::path(args.candidates) / (name + ".mp4");
+    core::require_input(fs::is_regular_file(video), "--candidates " + args.candidates + ": no " +
+                                                        name + ".mp4 for " + file.string());
+    fs::copy_file(video, out / video.filename(), fs::copy_options::overwrite_existing);
+    ++copied;
+  }
+  core::require_input(written > 0, "--ground-truth " + args.ground_truth + ": no clean candidate");
+  std::cout << "sim oracle-tracks: " << written << " candidates, " << anchors.size()
+            << " anchors: ORACLE tracks (true motion, evaluation only) -> " << out.string();
+  if (copied > 0) std::cout << " with " << copied << " videos";
+  std::cout << "\n";
+  return 0;
+}
+
 const bool kRegistered = register_command(
     {"sim", [](CLI::App& app) -> std::function<int()> {
        sim::register_backend();
        auto* sim_cmd = app.add_subcommand(
-           "sim", "The MuJoCo digital twin: snapshot, replay, videogen, serve-rm");
+           "sim", "The MuJoCo digital twin: snapshot, replay, videogen, serve-rm, oracle-tracks");
        sim_cmd->require_subcommand(1);
        auto args = std::make_shared<SimArguments>();
        auto* snapshot = sim_cmd->add_subcommand(
@@ -223,7 +274,29 @@ const bool kRegistered = register_command(
            ->required();
        videogen->add_option("--out", args->out, "Output directory")->required();
        args->config.add_to(*videogen);
-       return [args, snapshot, replay, serve, videogen]() -> int {
+       auto* oracle = sim_cmd->add_subcommand(
+           "oracle-tracks",
+           "Tracking ORACLE for evaluation: the anchors' true tracks from the stand-in's ground "
+           "truth, as CoTracker-format files");
+       oracle
+           ->add_option("--ground-truth", args->ground_truth,
+                        "Folder of ground_truth/<name>.json (sim videogen or run output)")
+           ->required();
+       oracle
+           ->add_option("--anchors", args->anchors,
+                        "anchors.json of the run (e.g. <run>/verify/batch0/anchors.json)")
+           ->required();
+       oracle->add_option("--scene", args->scene, "The first observation (camera.json intrinsics)")
+           ->required();
+       oracle->add_option("--out", args->out, "Output folder for <name>.tracks.npy/.visibility.npy")
+           ->required();
+       oracle->add_option("--candidates", args->candidates,
+                          "Also copy <name>.mp4 from this folder into --out");
+       oracle->add_flag("--clean-only", args->clean_only,
+                        "Only the candidates without artifacts (ground truth \"clean\"), e.g. to "
+                        "see planning and execution on clean motion alone");
+       return [args, snapshot, replay, serve, videogen, oracle]() -> int {
+         if (oracle->parsed()) return run_oracle_tracks(*args);
          if (snapshot->parsed()) return run_snapshot(*args);
          if (videogen->parsed()) return run_videogen(*args);
          if (replay->parsed()) return run_replay(*args);

@@ -1,4 +1,5 @@
-// `genvid2robot sim snapshot|replay|videogen` from the command line: outputs, exit codes, messages.
+// `genvid2robot sim snapshot|replay|videogen|oracle-tracks` from the command line: outputs, exit
+// codes, messages.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -11,7 +12,10 @@
 #include <opencv2/videoio.hpp>
 #include <string>
 
+#include "core/anchors/anchor_sampler.hpp"
+#include "core/config/config.hpp"
 #include "core/io/json_file.hpp"
+#include "core/io/npy.hpp"
 #include "core/io/scene_bundle.hpp"
 #include "tests/fixtures/cli.hpp"
 
@@ -70,7 +74,7 @@ TEST(CmdSim, ReplayWritesTheResultAndAVideoAndSaysTheTaskWasNotAchieved) {
 TEST(CmdSim, VideogenWritesCandidatesGroundTruthMonoDepthAndTheObservation) {
   const fs::path out = fresh("sim_videogen");
   const CliResult r = run("sim videogen --task sweeping --seed 2 --perturb mild --count 2 --out " +
-                       out.string() + " --set videogen.frames=8");
+                          out.string() + " --set videogen.frames=8");
   ASSERT_EQ(r.exit_code, 0) << r.output();
   const gv2r::core::SceneBundle bundle = gv2r::core::read_scene_bundle(out / "observation");
   EXPECT_EQ(bundle.task, "sweeping");
@@ -87,6 +91,56 @@ TEST(CmdSim, VideogenWritesCandidatesGroundTruthMonoDepthAndTheObservation) {
   }
   EXPECT_FALSE(fs::exists(out / "candidates" / "c2.mp4"));
   EXPECT_TRUE(fs::exists(out / "config.yaml"));
+}
+
+TEST(CmdSim, OracleTracksWritesTrueTracksBesideTheVideosAndNamesWhatIsMissing) {
+  const fs::path out = fresh("sim_oracle");
+  CliResult r = run("sim videogen --task delivery --seed 1 --count 3 --out " + out.string() +
+                    " --set videogen.frames=8");
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const gv2r::core::SceneBundle bundle = gv2r::core::read_scene_bundle(out / "observation");
+  const auto anchors = gv2r::core::sample_anchors(
+      bundle, gv2r::core::AnchorParams::from_config(gv2r::core::Config()));
+  gv2r::core::write_anchors_json(out / "anchors.json", anchors);
+  const std::string common = "sim oracle-tracks --ground-truth " + (out / "ground_truth").string() +
+                             " --anchors " + (out / "anchors.json").string() + " --scene " +
+                             (out / "observation").string() + " --out " + (out / "oracle").string();
+  r = gv2r::fixtures::run_cli(common + " --candidates " + (out / "candidates").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  EXPECT_NE(r.output().find("ORACLE"), std::string::npos) << r.output();
+  for (const std::string name : {"c0", "c1", "c2"}) {
+    const auto tracks = gv2r::core::read_npy(out / "oracle" / (name + ".tracks.npy"));
+    const auto visibility = gv2r::core::read_npy(out / "oracle" / (name + ".visibility.npy"));
+    const std::vector<int64_t> shape{8, static_cast<int64_t>(anchors.size()), 2};
+    EXPECT_EQ(tracks.shape, shape);
+    EXPECT_EQ(visibility.shape, std::vector<int64_t>(shape.begin(), shape.end() - 1));
+    EXPECT_TRUE(fs::exists(out / "oracle" / (name + ".mp4")));
+  }
+  // Frame 0 of a candidate is where the anchors are in O0.
+  const auto tracks = gv2r::core::read_npy(out / "oracle" / "c0.tracks.npy");
+  EXPECT_NEAR(tracks.values[0], anchors[0].uv.x(), 0.5);
+  EXPECT_NEAR(tracks.values[1], anchors[0].uv.y(), 0.5);
+
+  // --clean-only writes exactly the candidates whose ground truth says clean.
+  r = gv2r::fixtures::run_cli(common + "-clean --clean-only");
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  int clean_count = 0;
+  for (const std::string name : {"c0", "c1", "c2"}) {
+    const bool clean =
+        gv2r::core::read_json_file(out / "ground_truth" / (name + ".json")).value("clean", false);
+    EXPECT_EQ(fs::exists(out / "oracle-clean" / (name + ".tracks.npy")), clean) << name;
+    clean_count += clean;
+  }
+  EXPECT_GE(clean_count, 1);
+  EXPECT_LE(clean_count, 2);  // the seeded artifacts spare some candidates, not all
+  fs::remove(out / "candidates" / "c1.mp4");
+  r = gv2r::fixtures::run_cli(common + " --candidates " + (out / "candidates").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("no c1.mp4"), std::string::npos) << r.output();
+  r = gv2r::fixtures::run_cli("sim oracle-tracks --ground-truth " + (out / "nowhere").string() +
+                              " --anchors a.json --scene s --out o");
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("nowhere: not a directory"), std::string::npos) << r.output();
 }
 
 TEST(CmdSim, BadInputIsExitTwoWithOneLine) {
