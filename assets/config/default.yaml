@@ -26,6 +26,12 @@ tracking:
   min_texture: 0.1           # lk: least structure-tensor eigenvalue (gray^2/px^2, window mean) to track
   reacquire_neighbours: 6     # lk: tracked anchors nearest in O0 that predict where a lost one is
   min_confidence: 0.5         # below this an anchor is invisible in that frame (alpha set to 0)
+  predict_turn: false         # lk: start each alignment with the anchor's affine part extrapolated at
+                              # its last rate of change (a patch turning fast in the image, e.g. a pour)
+  template_update: false      # lk: when the I0 template fails, match the anchor's look in the last frame
+                              # it was tracked into (follows appearance change; may drift)
+  trust_full_matches: false   # lk: a template match at full_template_ncc is accepted even when the
+                              # translation-only forward-backward check fails (fast in-plane turns)
   dis_preset: fast            # dis: ultrafast | fast | medium (cv::DISOpticalFlow presets)
   fit_mode: none              # none | resize | crop: what to do when the video aspect differs
   aspect_tolerance: 0.005     # relative aspect difference up to which a video is simply resized

@@ -33,24 +33,46 @@ inline bool inside(const cv::Mat& image, double u, double v) {
 AnchorTemplate::AnchorTemplate(const FramePyramid& first_frame, const Eigen::Vector2d& uv,
                                int window_px, double min_texture)
     : uv_(uv), window_px_(window_px), radius_(window_px / 2) {
+  build(first_frame, Eigen::Matrix2d::Identity(), uv, min_texture);
+}
+
+AnchorTemplate AnchorTemplate::resampled(const FramePyramid& frame, const AffineWarp& warp,
+                                         double min_texture) const {
+  AnchorTemplate out;
+  out.uv_ = uv_;
+  out.window_px_ = window_px_;
+  out.radius_ = radius_;
+  out.build(frame, warp.A, warp.b, min_texture);
+  return out;
+}
+
+void AnchorTemplate::build(const FramePyramid& frame, const Eigen::Matrix2d& A,
+                           const Eigen::Vector2d& b, double min_texture) {
   const int side = window_px_;
   const int n = side * side;
-  levels_.resize(static_cast<size_t>(first_frame.max_level()) + 1);
+  levels_.assign(static_cast<size_t>(frame.max_level()) + 1, Level{});
   for (size_t l = 0; l < levels_.size(); ++l) {
     Level& level = levels_[l];
-    const cv::Mat& image = first_frame.level(static_cast<int>(l));
+    const cv::Mat& image = frame.level(static_cast<int>(l));
     const double scale = 1.0 / static_cast<double>(1 << l);
-    const double cu = uv.x() * scale, cv_ = uv.y() * scale;
-    // The patch plus a one-pixel ring for central-difference gradients must lie in I0.
+    // Level-l template offset x -> level-l image position A x + b / 2^l (A = I for I0).
+    const Eigen::Vector2d centre = b * scale;
+    // The patch plus a one-pixel ring for central-difference gradients must lie in the image.
     const double reach = radius_ + 1.0;
-    if (!inside(image, cu - reach, cv_ - reach) || !inside(image, cu + reach, cv_ + reach))
-      continue;
+    bool patch_inside = true;
+    for (const double sx : {-reach, reach})
+      for (const double sy : {-reach, reach}) {
+        const Eigen::Vector2d corner = A * Eigen::Vector2d(sx, sy) + centre;
+        patch_inside = patch_inside && inside(image, corner.x(), corner.y());
+      }
+    if (!patch_inside) continue;
     const int ring = side + 2;
     std::vector<float> patch(static_cast<size_t>(ring * ring));
     for (int i = 0; i < ring; ++i)
-      for (int j = 0; j < ring; ++j)
-        patch[static_cast<size_t>(i * ring + j)] =
-            bilinear(image, cu + (j - radius_ - 1), cv_ + (i - radius_ - 1));
+      for (int j = 0; j < ring; ++j) {
+        const Eigen::Vector2d q = A * Eigen::Vector2d(j - radius_ - 1, i - radius_ - 1) + centre;
+        patch[static_cast<size_t>(i * ring + j)] = bilinear(image, q.x(), q.y());
+      }
     level.intensity.resize(n);
     level.steepest.resize(n, 6);
     for (int i = 0; i < side; ++i) {

@@ -52,6 +52,13 @@ class AnchorTemplate {
   AnchorTemplate(const FramePyramid& first_frame, const Eigen::Vector2d& uv, int window_px,
                  double min_texture = 0.1);
 
+  /// The same template with the appearance `frame` shows under `warp` (the patch the frame
+  /// has where `warp` maps the template), for tracking with an updated template; alignments
+  /// against it keep this template's warp coordinates. Not textured when that patch is flat or
+  /// leaves the frame.
+  AnchorTemplate resampled(const FramePyramid& frame, const AffineWarp& warp,
+                           double min_texture = 0.1) const;
+
   /// Refines `warp` (level-0, in/out) so that the frame under it matches the template, from
   /// level `coarsest_level` down to level 0 (0 = full resolution only; needs a close start).
   /// Brightness gain and offset between I0 and the frame are compensated. Fails (converged
@@ -87,6 +94,10 @@ class AnchorTemplate {
                    const TemplateAlignOptions& options, Workspace& workspace, int& iterations,
                    double& ncc) const;
   double correlation_at(int level, int valid, const Workspace& workspace) const;
+  AnchorTemplate() = default;
+  // Samples every level of `frame` under x -> A x + b (b in level-0 pixels).
+  void build(const FramePyramid& frame, const Eigen::Matrix2d& A, const Eigen::Vector2d& b,
+             double min_texture);
 
   Eigen::Vector2d uv_;
   int window_px_ = 0;

@@ -1,8 +1,10 @@
 #include "core/tracking/lk_tracker.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "core/tracking/anchor_template.hpp"
@@ -15,11 +17,13 @@ namespace {
 struct AnchorState {
   AffineWarp warp;                                     // last accepted warp (I0 template -> frame)
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // px per frame, when has_velocity
-  bool has_velocity = false;  // tracked into the previous frame by steps 1-3
-  bool lost = false;          // not tracked into the previous frame
-  bool usable = false;        // its template can be localised at all
-  int failed_searches = 0;    // re-acquisition attempts that failed since it was lost
-  int next_search = 0;        // frame of the next re-acquisition attempt
+  Eigen::Matrix2d turn = Eigen::Matrix2d::Identity();  // A_t A_{t-1}^-1 (predict_turn)
+  std::optional<AnchorTemplate> recent;  // its look in the last tracked frame (template_update)
+  bool has_velocity = false;             // tracked into the previous frame by steps 1-3
+  bool lost = false;                     // not tracked into the previous frame
+  bool usable = false;                   // its template can be localised at all
+  int failed_searches = 0;               // re-acquisition attempts that failed since it was lost
+  int next_search = 0;                   // frame of the next re-acquisition attempt
 };
 
 // Re-acquisition attempts of a lost anchor back off (every frame, then every 2nd, then every
@@ -64,6 +68,17 @@ AffineWarp similarity_prediction(const std::vector<Eigen::Vector2d>& src,
   if (norm > 1e-6) warp.A << dot / norm, -cross / norm, cross / norm, dot / norm;
   warp.b = warp.A * (src_point - src_mean) + dst_mean;
   return warp;
+}
+
+// The change A_now A_before^-1 of an anchor's linear part over one frame, or the identity when
+// it is more than one alignment may change A (then it is no rate to extrapolate).
+Eigen::Matrix2d linear_step(const Eigen::Matrix2d& A_before, const Eigen::Matrix2d& A_now,
+                            const TemplateAlignOptions& options) {
+  if (std::abs(A_before.determinant()) < 1e-6) return Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d step = A_now * A_before.inverse();
+  if ((step - Eigen::Matrix2d::Identity()).norm() > options.max_deformation_change)
+    return Eigen::Matrix2d::Identity();
+  return step;
 }
 
 // Builds `matched` from I0 with the gray mean and standard deviation of `frame`; false (and
@@ -176,9 +191,8 @@ Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoS
       // refined position back into the previous frame, from zero motion, through as many
       // levels as the step from there needs. Accepts when alpha reaches min_confidence (and,
       // when `full_match`, the template matches fully).
-      auto refine_and_check = [&](AffineWarp warp, bool full_match) {
-        const TemplateAlignResult result =
-            anchor_template.align(cur, warp, 0, align_options, workspace);
+      auto refine_and_check = [&](const AnchorTemplate& against, AffineWarp warp, bool full_match) {
+        const TemplateAlignResult result = against.align(cur, warp, 0, align_options, workspace);
         if (diagnostics) diagnostics->template_ncc[row + k] = static_cast<float>(result.ncc);
         if (!result.converged || !inside_image(warp.b, size)) return false;
         if (full_match && result.ncc < params.full_template_ncc) return false;
@@ -195,26 +209,44 @@ Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoS
             std::isfinite(fb_error) ? ramp(fb_error, params.fb_max_error_px, 0.0) : 0.0;
         const double alpha_ncc =
             ramp(result.ncc, params.min_template_ncc, params.full_template_ncc);
-        const double alpha = std::min(alpha_fb, alpha_ncc);
+        // A translation-only window cannot follow a patch turning fast, so with
+        // trust_full_matches a full affine template match stands on its own.
+        const bool trusted = params.trust_full_matches && result.ncc >= params.full_template_ncc;
+        const double alpha = trusted ? alpha_ncc : std::min(alpha_fb, alpha_ncc);
         if (alpha < params.min_confidence) return false;
         // (The step from I0 into frame 0 is an offset between two images, not a motion.)
         s.velocity = t == 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(warp.b - previous);
+        s.turn = params.predict_turn && t > 0 && s.has_velocity
+                     ? linear_step(s.warp.A, warp.A, align_options)
+                     : Eigen::Matrix2d::Identity();
         s.has_velocity = true;
         s.warp = warp;
         s.lost = false;
         good_now[static_cast<size_t>(k)] = 1;
         all_uv[row + k] = s.warp.b;
         all_alpha[row + k] = alpha;
+        if (params.template_update)
+          s.recent = anchor_template.resampled(cur, s.warp, params.min_texture);
         return true;
       };
       // 1. Start from the anchor's own constant-velocity prediction when it has one and the
       // template matches there fully; otherwise (and at frame 0, from I0) from the chained
       // pyramidal LK step out of the previous frame.
-      if (s.has_velocity && refine_and_check({s.warp.A, previous + s.velocity}, true)) continue;
+      const Eigen::Matrix2d A_start = s.turn * s.warp.A;  // turn = I without predict_turn
+      if (s.has_velocity &&
+          refine_and_check(anchor_template, {A_start, previous + s.velocity}, true))
+        continue;
       window.build(*prev, point_of(previous), lk_options);
       cv::Point2f predicted;
-      if (!window.track_into(cur, window.uv(), predicted, lk_options)) continue;
-      refine_and_check({s.warp.A, Eigen::Vector2d(predicted.x, predicted.y)}, false);
+      const bool stepped = window.track_into(cur, window.uv(), predicted, lk_options);
+      const Eigen::Vector2d stepped_to(predicted.x, predicted.y);
+      if (stepped && refine_and_check(anchor_template, {A_start, stepped_to}, false)) continue;
+      // 5. With template_update, the same two starts against the anchor's look in the last
+      // frame it was tracked into (full matches only).
+      if (!s.recent || !s.recent->textured()) continue;
+      if (s.has_velocity && refine_and_check(*s.recent, {A_start, previous + s.velocity}, true))
+        continue;
+      if (stepped) refine_and_check(*s.recent, {A_start, stepped_to}, true);
     }
 
     // 4. Re-acquisition of anchors lost before this frame, against their I0 templates.
@@ -255,6 +287,9 @@ Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoS
       s.lost = false;
       s.has_velocity = false;
       s.velocity.setZero();
+      s.turn.setIdentity();
+      if (params.template_update)
+        s.recent = templates[static_cast<size_t>(k)].resampled(cur, s.warp, params.min_texture);
       s.failed_searches = 0;
       s.next_search = 0;
       all_uv[row + k] = s.warp.b;

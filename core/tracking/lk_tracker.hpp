@@ -24,6 +24,18 @@
 //     every 2nd, then every 4th frame). Neighbours give only the starting point: every position is
 //     the optimum of the anchor's own template match, and no model couples anchors, so the
 //     verifier still sees non-rigid candidates.
+// Three options (config `tracking.*`, all off by default) are for objects that turn fast or
+// change their look, such as a cup tilted past 90 degrees while it pours:
+//  - predict_turn: both starts of step 1 carry the affine part extrapolated at the anchor's
+//    last rate of change (A_{t-1} A_{t-2}^-1 A_{t-1}), so that the alignment starts where a
+//    steadily turning patch will be;
+//  - trust_full_matches: a template match at full_template_ncc is accepted (alpha from ncc)
+//    whatever e_fb says -- the backward check's translation-only window cannot follow a patch
+//    that turns ~10 degrees per frame;
+//  - template_update: when both I0 alignments fail, the same two starts are tried against the
+//    anchor's look in the last frame it was tracked into (AnchorTemplate::resampled), full
+//    matches only. This follows a look that drifts away from I0 and gives up the no-drift
+//    property above: errors can add up over the frames matched this way.
 // Anchors whose I0 patch is too flat to localise (tracking.min_texture), or closer to the
 // border than half a window, are invisible (alpha 0) in every frame. Brightness differences
 // between I0 and the video (gain and offset) are compensated.

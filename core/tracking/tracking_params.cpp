@@ -36,6 +36,9 @@ TrackingParams tracking_params_from_config(const Config& config) {
   p.min_texture = config.get<double>("tracking.min_texture");
   p.reacquire_neighbours = config.get<int>("tracking.reacquire_neighbours");
   p.min_confidence = config.get<double>("tracking.min_confidence");
+  p.predict_turn = config.get<bool>("tracking.predict_turn");
+  p.template_update = config.get<bool>("tracking.template_update");
+  p.trust_full_matches = config.get<bool>("tracking.trust_full_matches");
   p.dis_preset = config.get<std::string>("tracking.dis_preset");
   p.fit_mode = parse_fit_mode(config.get<std::string>("tracking.fit_mode"));
   p.aspect_tolerance = config.get<double>("tracking.aspect_tolerance");

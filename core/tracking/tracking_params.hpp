@@ -33,6 +33,9 @@ struct TrackingParams {
   double min_texture = 0.1;          ///< lk: least mean structure-tensor eigenvalue, gray^2/px^2
   int reacquire_neighbours = 6;      ///< lk: neighbours whose motion predicts a lost anchor
   double min_confidence = 0.5;       ///< alpha below this -> invisible in that frame (alpha 0)
+  bool predict_turn = false;         ///< lk: predict each anchor's affine part at its last rate
+  bool template_update = false;      ///< lk: also match the anchor's look in its last tracked frame
+  bool trust_full_matches = false;   ///< lk: a full template match is not vetoed by the FB check
   std::string dis_preset = "fast";   ///< ultrafast | fast | medium
   FitMode fit_mode = FitMode::none;  ///< video aspect differs from the camera's
   double aspect_tolerance = kDefaultAspectTolerance;  ///< relative, see video_source.hpp

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/video/tracking.hpp>
@@ -362,6 +363,89 @@ TEST(LkTracker, FlatAndBorderAnchorsAreInvisibleEverywhere) {
     EXPECT_EQ(tracks.alpha(t, 4), 0.0);
     for (int k = 0; k < 3; ++k) EXPECT_GT(tracks.alpha(t, k), 0.5);
   }
+}
+
+}  // namespace
+}  // namespace gv2r::core
+
+namespace gv2r::core {
+namespace {
+
+int tracked_in_frame(const Tracks& tracks, int t) {
+  int count = 0;
+  for (int k = 0; k < tracks.anchors; ++k) count += tracks.alpha(t, k) >= 0.5;
+  return count;
+}
+
+// Largest error over the entries the tracker reports as seen.
+double max_seen_error(const Tracks& tracks, const AnchorSet& anchors, const SyntheticVideo& video) {
+  double worst = 0;
+  for (int t = 0; t < tracks.frames; ++t)
+    for (int k = 0; k < tracks.anchors; ++k)
+      if (tracks.alpha(t, k) >= 0.5)
+        worst = std::max(worst,
+                         (tracks.at(t, k) - testing::apply(video.motion[t], anchors[k].uv)).norm());
+  return worst;
+}
+
+TEST(LkTracker, PredictedTurnAndTrustedFullMatchesFollowAnObjectTurningSixteenDegreesPerFrame) {
+  const ObjectScene scene = testing::small_scene();
+  ObjectRenderer renderer(scene);
+  // 16 degrees per frame, 304 degrees in all (a pour's tilt peaks at 14 degrees per frame in
+  // a 60-frame candidate).
+  const SyntheticVideo video =
+      testing::turning_object_video(renderer, scene, 20, 304 * kDeg, cv::Point2d(10, 5));
+  const AnchorSet anchors = renderer.anchors(12, 20, 5);
+  TrackingParams turning = default_params();
+  turning.predict_turn = true;
+  turning.trust_full_matches = true;
+  VideoSource a = source_of(video), b = source_of(video);
+  const Tracks plain = track_lk(video.first, anchors, a, default_params());
+  const Tracks followed = track_lk(video.first, anchors, b, turning);
+  const int last = followed.frames - 1;
+  std::cout << "[lk turn 16 deg/frame] anchors seen in the last frame: default "
+            << tracked_in_frame(plain, last) << ", predict_turn + trust_full_matches "
+            << tracked_in_frame(followed, last) << " of " << anchors.size()
+            << "; worst error of seen entries " << max_seen_error(followed, anchors, video)
+            << " px\n";
+  EXPECT_GE(tracked_in_frame(followed, last), 10);
+  EXPECT_LT(max_seen_error(followed, anchors, video), 2.0);
+  EXPECT_LT(tracked_in_frame(plain, last), tracked_in_frame(followed, last));
+}
+
+TEST(LkTracker, TemplateUpdateFollowsAnAnchorWhoseLookDriftsAwayFromTheFirstFrame) {
+  const ObjectScene scene = testing::small_scene();
+  ObjectRenderer renderer(scene);
+  const cv::Mat look_a = renderer.object_texture().clone();
+  const cv::Mat look_b = testing::procedural_texture(scene.size, scene.seed + 5000);
+  // The object slides 1.5 px per frame while its texture fades from one look to another.
+  SyntheticVideo video;
+  video.first = renderer.render(cv::Matx23d(1, 0, 0, 0, 1, 0));
+  const int frames = 30;
+  for (int t = 0; t < frames; ++t) {
+    const double w = static_cast<double>(t) / (frames - 1);
+    cv::addWeighted(look_a, 1.0 - w, look_b, w, 0.0, renderer.object_texture());
+    const cv::Matx23d M(1, 0, 1.5 * t, 0, 1, 0.5 * t);
+    video.motion.push_back(M);
+    video.frames.push_back(renderer.render(M));
+  }
+  const AnchorSet anchors = renderer.anchors(10, 20, 9);
+  TrackingParams updating = default_params();
+  updating.template_update = true;
+  VideoSource a = source_of(video), b = source_of(video);
+  const Tracks plain = track_lk(video.first, anchors, a, default_params());
+  const Tracks updated = track_lk(video.first, anchors, b, updating);
+  const int last = frames - 1;
+  std::cout << "[lk template update] anchors seen in the last frame (look fully changed): "
+               "default "
+            << tracked_in_frame(plain, last) << ", template_update "
+            << tracked_in_frame(updated, last) << " of " << anchors.size()
+            << "; worst error of seen entries " << max_seen_error(updated, anchors, video)
+            << " px\n";
+  EXPECT_LE(tracked_in_frame(plain, last), 2);  // I0's look is gone
+  EXPECT_GE(tracked_in_frame(updated, last), 5);
+  // It drifts (the price of an updated template), but stays well inside RANSAC's 8 px.
+  EXPECT_LT(max_seen_error(updated, anchors, video), 5.0);
 }
 
 }  // namespace
