@@ -16,6 +16,7 @@
 #include "core/tracking/track_candidate.hpp"
 #include "sim/twin/twin.hpp"
 #include "sim/videogen/video_generator.hpp"
+#include "tests/fixtures/synthetic_rgbd.hpp"
 #include "tests/sim/twin_fixture.hpp"
 #include "tests/sim/videogen_test_support.hpp"
 
@@ -30,15 +31,8 @@ std::vector<double> row_major(const core::Pose& T) {
   return out;
 }
 
-core::Intrinsics small_camera() {
-  core::Intrinsics K;
-  K.width = 320;
-  K.height = 240;
-  K.fx = K.fy = 300.0;
-  K.cx = 159.5;
-  K.cy = 119.5;
-  return K;
-}
+// 320x240, fx = fy = 300, principal point (159.5, 119.5).
+core::Intrinsics small_camera() { return fixtures::vga_intrinsics().scaled_to(320, 240); }
 
 TEST(OracleTracks, ProjectsTheAnchorsThroughTheTrueMotionAndHidesWhatLeavesTheView) {
   core::Pose shifted = core::Pose::Identity();
