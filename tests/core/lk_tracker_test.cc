@@ -365,12 +365,6 @@ TEST(LkTracker, FlatAndBorderAnchorsAreInvisibleEverywhere) {
   }
 }
 
-}  // namespace
-}  // namespace gv2r::core
-
-namespace gv2r::core {
-namespace {
-
 int tracked_in_frame(const Tracks& tracks, int t) {
   int count = 0;
   for (int k = 0; k < tracks.anchors; ++k) count += tracks.alpha(t, k) >= 0.5;
