@@ -48,10 +48,15 @@ TwinOptions twin_options_from_config(const core::Config& config, const std::stri
                           o.image_height <= 4096,
                       "config: sim.image_width/image_height must be within 16..4096 px");
   o.camera.fovy_deg = fovy_deg_for(positive(config, "sim.camera_fy_px"), 480);
-  o.camera.position_m = point_of(config, "sim.camera_position_m");
-  o.camera.target_m = point_of(config, "sim.camera_target_m");
+  // A task with its own mount (sim.camera_mounts.<task>) uses it instead of the default one.
+  const std::string mount = "sim.camera_mounts." + task;
+  const bool own_mount = config.has(mount + ".position_m");
+  const std::string position_key = own_mount ? mount + ".position_m" : "sim.camera_position_m";
+  const std::string target_key = own_mount ? mount + ".target_m" : "sim.camera_target_m";
+  o.camera.position_m = point_of(config, position_key);
+  o.camera.target_m = point_of(config, target_key);
   core::require_input((o.camera.target_m - o.camera.position_m).head<2>().norm() > 1e-3,
-                      "config: sim.camera_target_m must not be straight below or above the camera");
+                      "config: " + target_key + " must not be straight below or above the camera");
   o.physics.timestep_s = positive(config, "sim.timestep_s");
   o.physics.noslip_iterations = config.get<int>("sim.noslip_iterations");
   core::require_input(o.physics.noslip_iterations >= 0,

@@ -22,6 +22,22 @@ TEST(TwinOptions, ReadsTheDefaultConfig) {
   EXPECT_EQ(o.task_params.success.pouring_spheres, 12);
 }
 
+TEST(TwinOptions, ATaskWithItsOwnCameraMountUsesItTheOthersTheDefault) {
+  core::Config config;
+  const TwinOptions lifting = twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1);
+  const TwinOptions pouring = twin_options_from_config(config, "pouring", LayoutLevel::kFixed, 1);
+  EXPECT_TRUE(lifting.camera.position_m.isApprox(Eigen::Vector3d(0.78, -0.34, 0.48)));
+  EXPECT_TRUE(pouring.camera.position_m.isApprox(Eigen::Vector3d(-0.15, -0.45, 0.75)));
+  EXPECT_TRUE(pouring.camera.target_m.isApprox(Eigen::Vector3d(0.40, 0.0, 0.05)));
+  // The default mount's keys do not move pouring's camera; its own do.
+  config.set("sim.camera_position_m=[0.7, -0.3, 0.5]");
+  config.set("sim.camera_mounts.pouring.target_m=[0.3, 0.1, 0.0]");
+  EXPECT_TRUE(twin_options_from_config(config, "pouring", LayoutLevel::kFixed, 1)
+                  .camera.target_m.isApprox(Eigen::Vector3d(0.3, 0.1, 0.0)));
+  EXPECT_TRUE(twin_options_from_config(config, "sweeping", LayoutLevel::kFixed, 1)
+                  .camera.position_m.isApprox(Eigen::Vector3d(0.7, -0.3, 0.5)));
+}
+
 TEST(TwinOptions, RejectsBadValuesNamingTheKey) {
   auto error = [](const std::string& assignment) {
     core::Config config;
