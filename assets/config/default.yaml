@@ -159,7 +159,8 @@ grasp:                        # Phase 4a grasp candidates and selection (core/gr
   ik_restarts: 4              # random restarts of the grasp-pose IK (after ik.home_joints_rad)
   trajectory_aware: true      # beyond the paper: prefer grasps whose whole induced trajectory is
                               # IK-feasible; false = the paper's argmax of S_j
-  trajectory_aware_top_k: 10  # candidates (best S_j first) whose trajectories are checked
+  trajectory_aware_top_k: 25  # candidates (best S_j first) whose trajectories are checked (pouring's
+                              # side grasp from the robot's side ranks ~15th by S_j)
 
 realman:
   # The real RM75 backend (hardware/realman/, docs/real-robot.md). Units: metres, radians,
@@ -203,8 +204,13 @@ sim:                          # the MuJoCo twin (sim/); base frame = table frame
   image_width: 640            # px, rendered RGB-D size (the field of view stays the D435's)
   image_height: 480           # px
   camera_fy_px: 610.65        # D435 colour focal length at 480 rows; fovy = 2 atan(240 / fy)
-  camera_position_m: [0.78, -0.34, 0.48]  # camera centre in the base frame
+  camera_position_m: [0.78, -0.34, 0.48]  # camera centre in the base frame (lifting, delivery, sweeping)
   camera_target_m: [0.38, 0.0, 0.07]      # point on the optical axis (fixed mount looks at it)
+  camera_mounts:              # a task's own fixed mount, replacing the two keys above for that task
+    pouring:                  # over the robot's right shoulder: the grasps a single view verifies come
+                              # from the robot's side, and the pour turns the cup about the view
+      position_m: [-0.15, -0.45, 0.75]
+      target_m: [0.40, 0.0, 0.05]
   timestep_s: 0.002           # physics step
   noslip_iterations: 0        # MuJoCo noslip solver passes (friction grasps slip less; 0.3 kg hold
                               # drift 0.2 mm vs 0.7 mm at 0); costs ~40% of the pouring physics

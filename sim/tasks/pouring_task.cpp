@@ -19,10 +19,13 @@ class PouringTask : public Task {
         "sim.success.pouring_spheres: must be between 10 and 24");
     Random random(Random::derive(params.seed, 2));
     LayoutSampler layout(params.level, params.layout, params.seed);
-    // The handle points 45 deg clockwise of the radial direction from the base (towards the
-    // camera): a side grasp towards the handle keeps the RM75's wrist within reach.
-    const Placement cup_at = layout.place({0.42, -0.10, -1.02}, 0.065);
-    const Placement bowl_at = layout.place({0.42, 0.14, 0.0}, 0.085);
+    // The cup pours towards the bowl about the camera's viewing direction (its mount looks
+    // over the robot's shoulder, sim.camera_mounts.pouring): the tilt then turns the cup in
+    // the image rather than away from it, and a side grasp from the robot's side, whose
+    // approach is the tilt axis, makes the tilt a roll of the wrist. The handle points away
+    // from the bowl.
+    const Placement cup_at = layout.place({0.476, -0.092, -0.885}, 0.065);
+    const Placement bowl_at = layout.place({0.324, 0.093, 0.0}, 0.085);
     scene_.instruction = "pour the balls from the cup into the bowl";
     scene_.manipulated_object = "cup";
 

@@ -2,8 +2,10 @@
 // Pouring: a cup (parts body, rim, handle) holding small spheres stands next to a bowl.
 // Success: at least ceil(pouring_min_fraction * N) of the N spheres have their centre inside
 // the bowl (within its inner radius, between its floor and 2 cm above its rim, in the bowl's
-// frame). Nominal layout (base frame): cup at (0.42, -0.10) with its handle at yaw -1.02 rad
-// (58 deg clockwise of +x, 45 deg off the radial direction), bowl at (0.42, 0.14).
+// frame). Nominal layout (base frame): cup at (0.476, -0.092) with its handle at yaw -0.885
+// rad (pointing away from the bowl), bowl at (0.324, 0.093): the line from cup to bowl is
+// perpendicular to the viewing direction of the pouring camera mount
+// (sim.camera_mounts.pouring, over the robot's right shoulder).
 
 #include <memory>
 

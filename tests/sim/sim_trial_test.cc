@@ -96,9 +96,10 @@ void expect_success(const std::string& task, std::uint64_t seed) {
 namespace gv2r::sim {
 namespace {
 
-// Pouring has no end-to-end success test yet: at every seed tried, its candidates lose their
-// anchors during the carry (rim and handle change appearance as the cup rises) and the
-// 100-125 degree tilt, so none verifies (keypoint_loss). See README "Known limits".
+// Pouring has no end-to-end success test yet: at every seed tried, the built-in tracker loses
+// the cup's anchors during the carry and the 100-125 degree tilt, so no candidate verifies
+// (keypoint_loss; README "Known limits"). The chain after tracking is tested on oracle tracks
+// in pouring_oracle_trial_test.cc.
 TEST(SimTrial, DeliverySucceedsEndToEnd) { expect_success("delivery", 1); }
 TEST(SimTrial, SweepingSucceedsEndToEnd) { expect_success("sweeping", 3); }
 // The lid is lifted by a top-down friction grasp on its knob, found on the observation: the
