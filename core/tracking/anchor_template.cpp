@@ -33,7 +33,7 @@ inline bool inside(const cv::Mat& image, double u, double v) {
 AnchorTemplate::AnchorTemplate(const FramePyramid& first_frame, const Eigen::Vector2d& uv,
                                int window_px, double min_texture)
     : uv_(uv), window_px_(window_px), radius_(window_px / 2) {
-  build(first_frame, Eigen::Matrix2d::Identity(), uv, min_texture);
+  build(first_frame, Eigen::Matrix2d::Identity(), uv, min_texture, first_frame.max_level() + 1);
 }
 
 AnchorTemplate AnchorTemplate::resampled(const FramePyramid& frame, const AffineWarp& warp,
@@ -42,15 +42,15 @@ AnchorTemplate AnchorTemplate::resampled(const FramePyramid& frame, const Affine
   out.uv_ = uv_;
   out.window_px_ = window_px_;
   out.radius_ = radius_;
-  out.build(frame, warp.A, warp.b, min_texture);
+  out.build(frame, warp.A, warp.b, min_texture, 1);  // aligned at full resolution only
   return out;
 }
 
 void AnchorTemplate::build(const FramePyramid& frame, const Eigen::Matrix2d& A,
-                           const Eigen::Vector2d& b, double min_texture) {
+                           const Eigen::Vector2d& b, double min_texture, int level_count) {
   const int side = window_px_;
   const int n = side * side;
-  levels_.assign(static_cast<size_t>(frame.max_level()) + 1, Level{});
+  levels_.assign(static_cast<size_t>(std::min(level_count, frame.max_level() + 1)), Level{});
   for (size_t l = 0; l < levels_.size(); ++l) {
     Level& level = levels_[l];
     const cv::Mat& image = frame.level(static_cast<int>(l));

@@ -54,8 +54,8 @@ class AnchorTemplate {
 
   /// The same template with the appearance `frame` shows under `warp` (the patch the frame
   /// has where `warp` maps the template), for tracking with an updated template; alignments
-  /// against it keep this template's warp coordinates. Not textured when that patch is flat or
-  /// leaves the frame.
+  /// against it keep this template's warp coordinates. Full resolution only (align it with
+  /// coarsest_level 0). Not textured when that patch is flat or leaves the frame.
   AnchorTemplate resampled(const FramePyramid& frame, const AffineWarp& warp,
                            double min_texture = 0.1) const;
 
@@ -95,9 +95,9 @@ class AnchorTemplate {
                    double& ncc) const;
   double correlation_at(int level, int valid, const Workspace& workspace) const;
   AnchorTemplate() = default;
-  // Samples every level of `frame` under x -> A x + b (b in level-0 pixels).
+  // Samples the first `level_count` levels of `frame` under x -> A x + b (b in level-0 px).
   void build(const FramePyramid& frame, const Eigen::Matrix2d& A, const Eigen::Vector2d& b,
-             double min_texture);
+             double min_texture, int level_count);
 
   Eigen::Vector2d uv_;
   int window_px_ = 0;

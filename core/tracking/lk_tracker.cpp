@@ -241,7 +241,7 @@ Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoS
       const bool stepped = window.track_into(cur, window.uv(), predicted, lk_options);
       const Eigen::Vector2d stepped_to(predicted.x, predicted.y);
       if (stepped && refine_and_check(anchor_template, {A_start, stepped_to}, false)) continue;
-      // 5. With template_update, the same two starts against the anchor's look in the last
+      // Then, with template_update, the same two starts against the anchor's look in the last
       // frame it was tracked into (full matches only).
       if (!s.recent || !s.recent->textured()) continue;
       if (s.has_velocity && refine_and_check(*s.recent, {A_start, previous + s.velocity}, true))
