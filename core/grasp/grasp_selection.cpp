@@ -21,6 +21,7 @@ GraspSelectionOptions GraspSelectionOptions::from_config(const Config& config) {
   o.finger_clearance_m = config.get<double>("grasp.finger_clearance_m");
   o.probe_spacing_m = config.get<double>("grasp.probe_spacing_m");
   o.table_clearance_m = config.get<double>("grasp.table_clearance_m");
+  o.arm_table_clearance_m = config.get<double>("grasp.arm_table_clearance_m");
   o.trajectory_aware = config.get<bool>("grasp.trajectory_aware");
   o.trajectory_aware_top_k = config.get<int>("grasp.trajectory_aware_top_k");
   o.ik_restarts = config.get<int>("grasp.ik_restarts");
@@ -32,6 +33,7 @@ GraspSelectionOptions GraspSelectionOptions::from_config(const Config& config) {
   require_input(o.mask_min_fraction >= 0.0 && o.mask_min_fraction <= 1.0,
                 "config: grasp.mask_min_fraction must be in [0, 1]");
   require_input(o.ik_restarts >= 0, "config: grasp.ik_restarts must be >= 0");
+  require_input(o.arm_table_clearance_m >= 0, "config: grasp.arm_table_clearance_m must be >= 0");
   return o;
 }
 
@@ -45,6 +47,18 @@ GraspSelection select_grasp(const GraspScene& scene, const GripperModel& gripper
   const Eigen::VectorXd home = chain.clamp_to_limits(options.home_joints);
   const GripperProbes probes(gripper, options.probe_spacing_m);
   IkWorkspace workspace(chain);
+  // The arm (joint frames 2..7) above the table plane by the clearance; no table, no test.
+  std::vector<Pose> T_base_joint;
+  Pose T_base_tip;
+  const IkAcceptance arm_clears_table = [&](const Eigen::VectorXd& q) {
+    if (!scene.table() || options.arm_table_clearance_m <= 0.0) return true;
+    chain.fk_all(q, T_base_joint, T_base_tip);
+    for (size_t i = 1; i < T_base_joint.size(); ++i)
+      if (scene.table()->signed_distance(T_base_joint[i].translation()) <
+          options.arm_table_clearance_m)
+        return false;
+    return true;
+  };
   GraspSelection selection;
   selection.scored.reserve(candidates.size());
 
@@ -85,12 +99,13 @@ GraspSelection select_grasp(const GraspScene& scene, const GripperModel& gripper
     if (scored.mask_valid) {
       const IkResult grasp_ik =
           solve_ik_multistart(chain, candidate.T_base_tcp, home, options.ik_restarts,
-                              options.ik_seed + j, ik_options, workspace);
+                              options.ik_seed + j, ik_options, workspace, arm_clears_table);
       const IkResult pregrasp_ik =
           solve_ik(chain, scored.T_base_pregrasp, grasp_ik.q, ik_options, workspace);
       scored.q_grasp = grasp_ik.q;
       scored.q_pregrasp = pregrasp_ik.q;
-      scored.reachable = grasp_ik.feasible && pregrasp_ik.feasible;
+      scored.arm_clears_table = arm_clears_table(grasp_ik.q) && arm_clears_table(pregrasp_ik.q);
+      scored.reachable = grasp_ik.feasible && pregrasp_ik.feasible && scored.arm_clears_table;
       scored.manipulability = chain.manipulability(grasp_ik.q);
       scored.E_r = scored.reachable
                        ? std::max(0.0, 1.0 - scored.manipulability / options.manipulability_ref)

@@ -44,6 +44,10 @@ struct GraspSelectionOptions {
   double finger_clearance_m = 0.01;   ///< opening for E_c: width + 2 * clearance
   double probe_spacing_m = 0.008;
   double table_clearance_m = 0.005;
+  /// Grasp and pre-grasp arm configurations keep every joint frame from the second on at least
+  /// this far above the table plane (not in the paper: the gripper probes check the hand, this
+  /// keeps the forearm and wrist off the table); 0 disables.
+  double arm_table_clearance_m = 0.05;
   bool trajectory_aware = true;
   int trajectory_aware_top_k = 10;
   int ik_restarts = 4;  ///< random restarts of the grasp-pose IK
@@ -60,6 +64,7 @@ struct ScoredGrasp {
   int region_points = 0;
   double mask_fraction = 0.0;
   bool mask_valid = false;
+  bool arm_clears_table = false;  ///< see GraspSelectionOptions::arm_table_clearance_m
   double E_m = 1.0, E_r = 1.0, E_c = 1.0;
   double S = 0.0;
   bool reachable = false;       ///< grasp and pre-grasp pass the IK back-check

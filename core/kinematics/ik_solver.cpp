@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "core/common/error.hpp"
@@ -150,9 +151,13 @@ IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
 
 IkResult solve_ik_multistart(const KinematicChain& chain, const Pose& T_base_tip_target,
                              const Eigen::VectorXd& q_seed, int restarts, uint64_t rng_seed,
-                             const IkOptions& options, IkWorkspace& workspace) {
+                             const IkOptions& options, IkWorkspace& workspace,
+                             const IkAcceptance& accept) {
+  const auto accepted = [&](const IkResult& r) { return r.converged && (!accept || accept(r.q)); };
   IkResult best = solve_ik(chain, T_base_tip_target, q_seed, options, workspace);
-  if (best.converged) return best;
+  if (accepted(best)) return best;
+  std::optional<IkResult> first_converged;
+  if (best.converged) first_converged = best;
   std::mt19937_64 rng(rng_seed);
   const Eigen::VectorXd lower = chain.lower_limits(), upper = chain.upper_limits();
   Eigen::VectorXd seed(chain.dof());
@@ -160,13 +165,17 @@ IkResult solve_ik_multistart(const KinematicChain& chain, const Pose& T_base_tip
     for (int i = 0; i < chain.dof(); ++i)
       seed[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
     IkResult result = solve_ik(chain, T_base_tip_target, seed, options, workspace);
-    if (result.converged) return result;
+    if (accepted(result)) return result;
+    if (result.converged) {
+      if (!first_converged) first_converged = result;
+      continue;
+    }
     const bool better =
         (result.feasible && !best.feasible) ||
         (result.feasible == best.feasible && cost(result, options) < cost(best, options));
     if (better) best = std::move(result);
   }
-  return best;
+  return first_converged ? *first_converged : best;
 }
 
 BackCheck back_check(const KinematicChain& chain, const Eigen::VectorXd& q,

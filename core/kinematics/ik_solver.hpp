@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -70,9 +71,14 @@ IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
 /// Cold start: tries `q_seed` first, then up to `restarts` deterministic random seeds (uniform
 /// within the limits, drawn from `rng_seed`). Returns the first converged result; when none
 /// converges, the feasible result with the smallest error, else the best infeasible one.
+/// With `accept` (e.g. "the arm clears the table"), a converged result it rejects does not end
+/// the search: the first converged and accepted result is returned, else the first converged
+/// one (the caller tests `accept` again to know), else the best as above.
+using IkAcceptance = std::function<bool(const Eigen::VectorXd& q)>;
 IkResult solve_ik_multistart(const KinematicChain& chain, const Pose& T_base_tip_target,
                              const Eigen::VectorXd& q_seed, int restarts, uint64_t rng_seed,
-                             const IkOptions& options, IkWorkspace& workspace);
+                             const IkOptions& options, IkWorkspace& workspace,
+                             const IkAcceptance& accept = {});
 
 /// Position and rotation error of FK(q) against a target, and the feasibility verdict.
 struct BackCheck {

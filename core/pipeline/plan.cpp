@@ -35,6 +35,7 @@ nlohmann::json scored_json(const ScoredGrasp& g) {
                       {"mask_fraction", g.mask_fraction},
                       {"mask_valid", g.mask_valid},
                       {"reachable", g.reachable},
+                      {"arm_clears_table", g.arm_clears_table},
                       {"manipulability", g.manipulability},
                       {"trajectory_checked", g.trajectory_checked},
                       {"trajectory_feasible", g.trajectory_feasible}};

@@ -69,6 +69,37 @@ TEST_F(SelectionOnTheBox, ChoosesAMaskValidReachableCollisionFreeGrasp) {
   }
 }
 
+TEST_F(SelectionOnTheBox, ReachableGraspsKeepTheArmAboveTheTable) {
+  const auto candidates = generated();
+  ASSERT_FALSE(candidates.empty());
+  ASSERT_TRUE(scene.table().has_value());
+  const GraspSelection selection =
+      select_grasp(scene, gripper, chain, candidates, options, ik, nullptr);
+  int reachable = 0;
+  std::vector<Pose> frames;
+  Pose tip;
+  for (const ScoredGrasp& g : selection.scored) {
+    if (!g.reachable) continue;
+    ++reachable;
+    EXPECT_TRUE(g.arm_clears_table);
+    for (const Eigen::VectorXd* q : {&g.q_grasp, &g.q_pregrasp}) {
+      chain.fk_all(*q, frames, tip);
+      for (size_t i = 1; i < frames.size(); ++i)
+        EXPECT_GE(scene.table()->signed_distance(frames[i].translation()),
+                  options.arm_table_clearance_m);
+    }
+  }
+  EXPECT_GT(reachable, 0);
+  // A clearance no arm pose over the box can keep: no grasp is reachable.
+  GraspSelectionOptions high = options;
+  high.arm_table_clearance_m = 0.6;
+  const GraspSelection none = select_grasp(scene, gripper, chain, candidates, high, ik, nullptr);
+  for (const ScoredGrasp& g : none.scored) {
+    EXPECT_FALSE(g.reachable);
+    EXPECT_FALSE(g.arm_clears_table && g.mask_valid);
+  }
+}
+
 TEST_F(SelectionOnTheBox, PenalisesCollisionAndUnreachableGrasps) {
   const GraspCandidate good{top_down_at({0.4, 0.0, 0.07}), 0.05, 0.9, "test"};
   // Fingers closed too far: they cut through the box (the width is the pad distance used for E_c).

@@ -130,5 +130,26 @@ TEST_F(IkSolver, MultistartIsDeterministicForASeed) {
   EXPECT_EQ(a.q, b.q);
 }
 
+TEST_F(IkSolver, MultistartWithAnAcceptanceTestSkipsTheSolutionsItRejects) {
+  const Pose target =
+      make_pose(Eigen::Vector3d(0.35, -0.15, 0.15),
+                Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
+  const Eigen::VectorXd home = Eigen::VectorXd::Zero(7);
+  const IkResult plain = solve_ik_multistart(chain, target, home, 8, 3, options, workspace);
+  ASSERT_TRUE(plain.converged);
+  // Reject that solution (and its neighbourhood): another converged one is returned.
+  const auto far_from_plain = [&](const Eigen::VectorXd& q) { return (q - plain.q).norm() > 0.5; };
+  const IkResult other =
+      solve_ik_multistart(chain, target, home, 8, 3, options, workspace, far_from_plain);
+  ASSERT_TRUE(other.converged);
+  EXPECT_GT((other.q - plain.q).norm(), 0.5);
+  EXPECT_LT(translation_distance(chain.fk(other.q), target), 1e-4);
+  // Nothing acceptable: the first converged solution, which the caller can test again.
+  const IkResult none = solve_ik_multistart(chain, target, home, 8, 3, options, workspace,
+                                            [](const Eigen::VectorXd&) { return false; });
+  EXPECT_TRUE(none.converged);
+  EXPECT_EQ(none.q, plain.q);
+}
+
 }  // namespace
 }  // namespace gv2r::core
