@@ -9,6 +9,11 @@
 namespace gv2r::core {
 namespace {
 
+/// The TCP at `p_base` with its approach axis pointing straight down.
+Pose pointing_down_at(const Eigen::Vector3d& p_base) {
+  return make_pose(p_base, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
+}
+
 class IkSolver : public ::testing::Test {
  protected:
   const KinematicChain chain = KinematicChain::from_urdf_file(KinematicChain::default_urdf_path());
@@ -121,9 +126,7 @@ TEST_F(IkSolver, MultistartFindsPosesFarFromTheSeed) {
 }
 
 TEST_F(IkSolver, MultistartIsDeterministicForASeed) {
-  const Pose target =
-      make_pose(Eigen::Vector3d(0.3, -0.2, 0.2),
-                Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
+  const Pose target = pointing_down_at(Eigen::Vector3d(0.3, -0.2, 0.2));
   const Eigen::VectorXd home = Eigen::VectorXd::Zero(7);
   const IkResult a = solve_ik_multistart(chain, target, home, 8, 3, options, workspace);
   const IkResult b = solve_ik_multistart(chain, target, home, 8, 3, options, workspace);
@@ -131,9 +134,7 @@ TEST_F(IkSolver, MultistartIsDeterministicForASeed) {
 }
 
 TEST_F(IkSolver, MultistartWithAnAcceptanceTestSkipsTheSolutionsItRejects) {
-  const Pose target =
-      make_pose(Eigen::Vector3d(0.35, -0.15, 0.15),
-                Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
+  const Pose target = pointing_down_at(Eigen::Vector3d(0.35, -0.15, 0.15));
   const Eigen::VectorXd home = Eigen::VectorXd::Zero(7);
   const IkResult plain = solve_ik_multistart(chain, target, home, 8, 3, options, workspace);
   ASSERT_TRUE(plain.converged);
