@@ -209,10 +209,11 @@ sim:                          # the MuJoCo twin (sim/); base frame = table frame
   camera_position_m: [0.78, -0.34, 0.48]  # camera centre in the base frame (lifting, delivery, sweeping)
   camera_target_m: [0.38, 0.0, 0.07]      # point on the optical axis (fixed mount looks at it)
   camera_mounts:              # a task's own fixed mount, replacing the two keys above for that task
-    pouring:                  # over the robot's right shoulder: the grasps a single view verifies come
-                              # from the robot's side, and the pour turns the cup about the view
-      position_m: [-0.15, -0.45, 0.75]
-      target_m: [0.40, 0.0, 0.05]
+    pouring:                  # low on the robot's right, looking along the pour's tilt axis: the grasps
+                              # a single view verifies come from the robot's side, and the pour turns
+                              # the cup in the image (an in-plane turn a template tracker follows)
+      position_m: [-0.004, -0.568, 0.34]
+      target_m: [0.51, -0.01, 0.10]
   timestep_s: 0.002           # physics step
   noslip_iterations: 0        # MuJoCo noslip solver passes (friction grasps slip less; 0.3 kg hold
                               # drift 0.2 mm vs 0.7 mm at 0); costs ~40% of the pouring physics

@@ -19,13 +19,14 @@ class PouringTask : public Task {
         "sim.success.pouring_spheres: must be between 10 and 24");
     Random random(Random::derive(params.seed, 2));
     LayoutSampler layout(params.level, params.layout, params.seed);
-    // The cup pours towards the bowl about the camera's viewing direction (its mount looks
-    // over the robot's shoulder, sim.camera_mounts.pouring): the tilt then turns the cup in
-    // the image rather than away from it, and a side grasp from the robot's side, whose
-    // approach is the tilt axis, makes the tilt a roll of the wrist. The handle points away
-    // from the bowl.
-    const Placement cup_at = layout.place({0.476, -0.092, -0.885}, 0.065);
-    const Placement bowl_at = layout.place({0.324, 0.093, 0.0}, 0.085);
+    // The cup pours towards the bowl about the camera's viewing direction (its mount stands low
+    // on the robot's right and looks along the tilt axis, sim.camera_mounts.pouring): the
+    // tilt then turns the cup in the image rather than away from it, and a side grasp from
+    // the robot's side, whose approach is the tilt axis, makes the tilt a roll of the wrist.
+    // The handle points away from the bowl. Both stand 0.58 m / 0.43 m out so that the
+    // lifted, tilted cup does not fold the elbow to its limit (joint 4).
+    const Placement cup_at = layout.place({0.576, -0.092, -0.885}, 0.065);
+    const Placement bowl_at = layout.place({0.424, 0.093, 0.0}, 0.085);
     scene_.instruction = "pour the balls from the cup into the bowl";
     scene_.manipulated_object = "cup";
 

@@ -1,11 +1,10 @@
 // Pouring with the tracking ORACLE (sim/evaluation/oracle_tracks.hpp): every stage after
 // tracking -- verification, the side grasp from the robot's side, TCP induction, IK over a
 // tilt past 90 degrees, execution with depth compensation and the physics task check -- on
-// the anchors' true tracks. This is NOT the end-to-end pouring trial (the built-in
-// tracker still loses the cup, README "Known limits"); it keeps the rest of the pouring chain
-// from regressing. The pipeline reads the oracle's tracks only through the external-tracks
-// reader; success is the spheres' physics state. Measured with `sim oracle-tracks` at
-// 480x360: seeds 1 and 2 pour (11 of 12 spheres at seed 1), seed 3 fails IK feasibility.
+// the anchors' true tracks, i.e. without the tracker's errors (the end-to-end pouring trial on
+// the built-in tracker is SimTrial.PouringSucceedsEndToEnd). The pipeline reads the oracle's
+// tracks only through the external-tracks reader; success is the spheres' physics state.
+// Measured with `sim oracle-tracks` at 480x360: seeds 1-7 pour (12 of 12 spheres at seed 1).
 
 #include <gtest/gtest.h>
 

@@ -57,9 +57,10 @@ fs::path out_dir(const std::string& name) {
 
 // ---- One trial per task succeeds, judged by the physics state. -------------------------
 
-void expect_success(const std::string& task, std::uint64_t seed) {
+void expect_success(const std::string& task, std::uint64_t seed,
+                    const core::Config& config = ci_config(), double max_rotation_deg = 5.0) {
   const fs::path out = out_dir(task);
-  const SimTrialOutcome o = trial(task, seed, ci_config(), out, /*video=*/true);
+  const SimTrialOutcome o = trial(task, seed, config, out, /*video=*/true);
   ASSERT_TRUE(o.result.success) << task << ": " << describe(o);
   const auto& j = o.trial_json;
   EXPECT_TRUE(j["failure"].is_null());
@@ -78,7 +79,7 @@ void expect_success(const std::string& task, std::uint64_t seed) {
       j["motion_error"]["rotation_deg_max"].get<double>(),
       j["motion_error"]["translation_mm_max"].get<double>(),
       j["execution_error"]["depth_axis_mm"].get<double>(), j["candidates_drawn"].get<int>());
-  EXPECT_LT(j["motion_error"]["rotation_deg"].get<double>(), 5.0);
+  EXPECT_LT(j["motion_error"]["rotation_deg"].get<double>(), max_rotation_deg);
   EXPECT_LT(j["motion_error"]["translation_mm"].get<double>(), 30.0);
   // The outputs the README promises.
   EXPECT_TRUE(fs::exists(out / "trial.json"));
@@ -96,10 +97,18 @@ void expect_success(const std::string& task, std::uint64_t seed) {
 namespace gv2r::sim {
 namespace {
 
-// Pouring has no end-to-end success test yet: at every seed tried, the built-in tracker loses
-// the cup's anchors during the carry and the 100-125 degree tilt, so no candidate verifies
-// (keypoint_loss; README "Known limits"). The chain after tracking is tested on oracle tracks
-// in pouring_oracle_trial_test.cc.
+// Pouring with the built-in tracker and the shipped pouring overlay
+// (assets/config/pouring.yaml: the LK tracker's template update, turn prediction and trust in
+// full template matches), at 480x360 and the default 60 frames: at 320x240 the cup holds 2
+// anchors, and the tilt past 90 degrees needs the frames. The cup is small in the image (about
+// 30 x 40 px), so its recovered motion is a few degrees off (6.8 deg mean at seed 1); the
+// bound is looser than the other tasks'. Success is the spheres in the bowl.
+TEST(SimTrial, PouringSucceedsEndToEnd) {
+  core::Config config =
+      ci_config({"sim.image_width=480", "sim.image_height=360", "videogen.frames=60"});
+  config.merge_file(fs::path(GV2R_ASSETS_DIR) / "config" / "pouring.yaml");
+  expect_success("pouring", 1, config, 10.0);
+}
 TEST(SimTrial, DeliverySucceedsEndToEnd) { expect_success("delivery", 1); }
 TEST(SimTrial, SweepingSucceedsEndToEnd) { expect_success("sweeping", 3); }
 // The lid is lifted by a top-down friction grasp on its knob, found on the observation: the
