@@ -37,7 +37,7 @@ TEST(ShippedDefinitions, AllParseAndAreNamedLikeTheirFile) {
   const auto definitions = shipped();
   for (const char* name : {"main_comparison", "filter_ablation", "anchor_selection",
                            "candidate_filtering", "layout_perturbation", "depth_compensation",
-                           "runtime_profile", "failure_analysis", "ci_smoke"})
+                           "runtime_profile", "failure_analysis", "ci_smoke", "pouring_comparison"})
     EXPECT_TRUE(definitions.count(name)) << name;
   for (const auto& [stem, definition] : definitions) EXPECT_EQ(definition.name, stem);
 }
@@ -114,6 +114,25 @@ TEST(ShippedDefinitions, GenVid2RobotTrialsAreSharedAcrossDefinitions) {
         return m.id == trial.id && m.seed == trial.seed;
       });
       EXPECT_TRUE(in_main) << name << " " << trial.id.to_string();
+    }
+  }
+}
+
+TEST(ShippedDefinitions, PouringComparisonRunsWithThePouringOverlay) {
+  // pouring_comparison pins the tracker options of assets/config/pouring.yaml (the demo's
+  // overlay) for every variant, on the main comparison's pouring seeds.
+  const auto definitions = shipped();
+  const auto& pouring = definitions.at("pouring_comparison");
+  EXPECT_EQ(pouring.tasks, (std::vector<std::string>{"pouring"}));
+  EXPECT_EQ(pouring.base_seed, definitions.at("main_comparison").base_seed);
+  core::Config overlay;
+  overlay.merge_file(fs::path(GV2R_SOURCE_DIR) / "assets" / "config" / "pouring.yaml");
+  for (const auto& variant : pouring.variants) {
+    const core::Config c = resolve_variant_config(core::Config(), pouring, variant);
+    for (const char* key :
+         {"tracking.predict_turn", "tracking.template_update", "tracking.trust_full_matches"}) {
+      EXPECT_TRUE(overlay.get<bool>(key)) << key;
+      EXPECT_EQ(c.get<bool>(key), overlay.get<bool>(key)) << variant.name << " " << key;
     }
   }
 }
