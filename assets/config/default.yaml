@@ -134,7 +134,7 @@ grasp:                        # Phase 4a grasp candidates and selection (core/gr
                               # turn this far away from the camera, degrees (single-view uncertainty)
   max_approach_elevation_deg: 10.0  # approach may point at most this far above horizontal, degrees
   table_clearance_m: 0.005    # every gripper shape stays this far above the table plane, m
-  arm_table_clearance_m: 0.05 # beyond the paper: grasp and pre-grasp arm poses keep joint frames 2..7
+  arm_table_clearance_m: 0.07 # beyond the paper: grasp and pre-grasp arm poses keep joint frames 2..7
                               # this far above the table plane (forearm, wrist), m; 0 = off
   probe_spacing_m: 0.008      # spacing of the collision probes on the gripper shapes, m
   max_candidates: 40          # candidates kept after non-maximum suppression

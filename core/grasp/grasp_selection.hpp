@@ -47,7 +47,7 @@ struct GraspSelectionOptions {
   /// Grasp and pre-grasp arm configurations keep every joint frame from the second on at least
   /// this far above the table plane (not in the paper: the gripper probes check the hand, this
   /// keeps the forearm and wrist off the table); 0 disables.
-  double arm_table_clearance_m = 0.05;
+  double arm_table_clearance_m = 0.07;
   bool trajectory_aware = true;
   int trajectory_aware_top_k = 10;
   int ik_restarts = 4;  ///< random restarts of the grasp-pose IK

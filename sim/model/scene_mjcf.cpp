@@ -34,7 +34,7 @@ SceneMjcf build_scene_mjcf(const SceneMjcfOptions& options, const TaskScene& tas
   root.add("default").add("geom").set("solref", "0.004 1").set("solimp", "0.95 0.99 0.001");
   XmlNode& asset = root.add("asset");
   TextureSpec table_texture;
-  table_texture.name = "tex/table";
+  table_texture.name = kTableMaterial;
   table_texture.seed = Random::derive(options.seed, 11);
   table_texture.style = TextureStyle::kWood;
   table_texture.base_rgb = {0.72, 0.60, 0.45};
@@ -66,14 +66,12 @@ SceneMjcf build_scene_mjcf(const SceneMjcfOptions& options, const TaskScene& tas
       .set("contype", 0)
       .set("conaffinity", 0);
   // Table: top surface at z = 0. It is drawn as a box and collides as a plane (plane-box
-  // contacts are the most robust MuJoCo has for resting objects). It reaches x = 1.8 and
-  // y = 1.5 so that a low camera (pouring's mount) sees table behind a lifted object, not the
-  // void beyond the floor: the background of an object's silhouette changes otherwise.
+  // contacts are the most robust MuJoCo has for resting objects).
   world.add("geom")
       .set("name", "table")
       .set("type", "box")
-      .set("size", "1.05 1.05 0.02")
-      .set("pos", "0.75 0.45 -0.02")
+      .set("size", "0.65 0.6 0.02")
+      .set("pos", "0.35 0 -0.02")
       .set("material", table_texture.name)
       .set("group", kSceneGeomGroup)
       .set("contype", 0)

@@ -11,8 +11,9 @@
 
 namespace gv2r::sim {
 
-inline constexpr int kSceneGeomGroup = 0;   ///< table, floor, target zones
-inline constexpr int kObjectGeomGroup = 1;  ///< task objects
+inline constexpr int kSceneGeomGroup = 0;                   ///< table, floor, target zones
+inline constexpr const char* kTableMaterial = "tex/table";  ///< the table's texture and material
+inline constexpr int kObjectGeomGroup = 1;                  ///< task objects
 /// Objects are created this much above their nominal position and settle onto the table.
 inline constexpr double kSpawnClearanceM = 0.001;
 /// Height of the square foot under round containers (see ObjectBuilder::container_floor).

@@ -1,6 +1,7 @@
 #include "sim/tasks/pouring_task.hpp"
 
 #include <cmath>
+#include <tuple>
 
 #include "core/common/error.hpp"
 #include "sim/model/mujoco_state.hpp"
@@ -75,6 +76,25 @@ class PouringTask : public Task {
     bowl.wall_ring("body", 16, G::kBowlInnerRadius, G::kBowlWall, bowl_floor, G::kBowlHeight);
     scene_.bodies.push_back(bowl.body());
     scene_.objects.push_back(bowl.object());
+
+    // Drawn only: the table continued beyond its far edges (x > 1.0, y > 0.6, out to x 1.8 /
+    // y 1.5). From pouring's low camera the lifted cup is otherwise seen against the void
+    // beyond the floor, which changes the look of every anchor near its silhouette. Pouring's
+    // own, so that the other tasks' images stay as they were.
+    for (const auto& [name, size, pos] :
+         {std::tuple{"table_far_x", "0.4 1.05 0.02", "1.4 0.45 -0.02"},
+          std::tuple{"table_far_y", "0.65 0.45 0.02", "0.35 1.05 -0.02"}}) {
+      XmlNode geom("geom");
+      geom.set("name", name)
+          .set("type", "box")
+          .set("size", size)
+          .set("pos", pos)
+          .set("material", kTableMaterial)
+          .set("group", kSceneGeomGroup)
+          .set("contype", 0)
+          .set("conaffinity", 0);
+      scene_.bodies.push_back(geom);
+    }
   }
 
   std::string name() const override { return "pouring"; }

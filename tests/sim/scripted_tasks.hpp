@@ -42,10 +42,35 @@ inline void solve_pouring(Twin& twin, bool drop) {
   const double handle = yaw_of(twin.object_pose("cup"));
   // Approach towards the handle (it stays on the far side), kept 25-55 deg off radial so
   // that the wrist stays within reach; pitched down 20 deg so that the wrist clears the table.
-  const double approach_yaw = std::clamp(wrap_angle(handle), radial - 0.96, radial - 0.44);
-  const double pitch = 0.35;
-  const Eigen::Vector3d approach(std::cos(approach_yaw), std::sin(approach_yaw), 0.0);
+  // Near the edge of the reach (the cup ~0.6 m out in perturbed layouts) the first approach
+  // that the arm reaches at the grasp, above it and over the bowl is taken.
+  const double preferred_yaw = std::clamp(wrap_angle(handle), radial - 0.96, radial - 0.44);
   const Eigen::Vector3d grasp(cup.x(), cup.y(), 0.055);
+  auto pour_point = [&](double yaw) {
+    const Eigen::Vector3d tilt_direction(-std::sin(yaw), std::cos(yaw), 0.0);
+    const double sign = tilt_direction.dot(bowl - cup) > 0 ? 1.0 : -1.0;
+    Eigen::Vector3d pour = bowl - sign * tilt_direction * 0.045;
+    pour.z() = 0.13;
+    return pour;
+  };
+  double approach_yaw = preferred_yaw, pitch = 0.35;
+  [&] {
+    for (double p : {0.35, 0.2, 0.5})
+      for (double offset : {0.0, -0.2, 0.2, -0.4, 0.4}) {
+        const double yaw = preferred_yaw + offset;
+        const Eigen::Vector3d a(std::cos(yaw), std::sin(yaw), 0.0);
+        bool reachable = true;
+        for (const Eigen::Vector3d& point :
+             {grasp, Eigen::Vector3d(grasp - 0.01 * a + Eigen::Vector3d(0, 0, 0.11)),
+              pour_point(yaw)})
+          reachable = reachable && ik.solve(side_grasp(point, yaw, p), twin.arm_position());
+        if (reachable) {
+          approach_yaw = yaw, pitch = p;
+          return;
+        }
+      }
+  }();
+  const Eigen::Vector3d approach(std::cos(approach_yaw), std::sin(approach_yaw), 0.0);
   arm.move_joints_to_pose(
       side_grasp(grasp - 0.01 * approach + Eigen::Vector3d(0, 0, 0.11), approach_yaw, pitch), 2.5);
   arm.move_to(side_grasp(grasp, approach_yaw, pitch), 1.5);
@@ -60,9 +85,7 @@ inline void solve_pouring(Twin& twin, bool drop) {
   // Over the bowl, the cup's mouth tilts towards the bowl centre (about the approach axis).
   const Eigen::Vector3d tilt_direction(-std::sin(approach_yaw), std::cos(approach_yaw), 0.0);
   const double sign = tilt_direction.dot(bowl - cup) > 0 ? 1.0 : -1.0;
-  Eigen::Vector3d pour = bowl - sign * tilt_direction * 0.045;
-  pour.z() = 0.13;
-  arm.move_to(side_grasp(pour, approach_yaw, pitch), 2.0);
+  arm.move_to(side_grasp(pour_point(approach_yaw), approach_yaw, pitch), 2.0);
   Eigen::VectorXd q = arm.q();
   q(6) -= sign * 2.1;  // joint 7 turns the gripper about the approach axis
   arm.move_joints(q, 2.0);

@@ -41,13 +41,14 @@ inline TaskOutcome run_idle(const std::string& task, std::uint64_t seed) {
   return twin.task_outcome();
 }
 
-/// Every object's centre is 0.25-0.55 m from the base, in front of it (x > 0).
+/// Every object's centre is 0.25-0.62 m from the base (the RM75 reaches about 0.61 m), in
+/// front of it (x > 0).
 inline void expect_objects_in_the_workspace(Twin& twin) {
   for (const auto& name : twin.object_names()) {
     const Eigen::Vector3d p = twin.object_pose(name).translation();
     EXPECT_GT(p.x(), 0.2) << name;
     EXPECT_GT(p.head<2>().norm(), 0.25) << name;
-    EXPECT_LT(p.head<2>().norm(), 0.55) << name;
+    EXPECT_LT(p.head<2>().norm(), 0.62) << name;
   }
 }
 

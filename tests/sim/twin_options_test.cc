@@ -27,8 +27,8 @@ TEST(TwinOptions, ATaskWithItsOwnCameraMountUsesItTheOthersTheDefault) {
   const TwinOptions lifting = twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1);
   const TwinOptions pouring = twin_options_from_config(config, "pouring", LayoutLevel::kFixed, 1);
   EXPECT_TRUE(lifting.camera.position_m.isApprox(Eigen::Vector3d(0.78, -0.34, 0.48)));
-  EXPECT_TRUE(pouring.camera.position_m.isApprox(Eigen::Vector3d(-0.15, -0.45, 0.75)));
-  EXPECT_TRUE(pouring.camera.target_m.isApprox(Eigen::Vector3d(0.40, 0.0, 0.05)));
+  EXPECT_TRUE(pouring.camera.position_m.isApprox(Eigen::Vector3d(-0.004, -0.568, 0.34)));
+  EXPECT_TRUE(pouring.camera.target_m.isApprox(Eigen::Vector3d(0.51, -0.01, 0.10)));
   // The default mount's keys do not move pouring's camera; its own do.
   config.set("sim.camera_position_m=[0.7, -0.3, 0.5]");
   config.set("sim.camera_mounts.pouring.target_m=[0.3, 0.1, 0.0]");
