@@ -101,9 +101,9 @@ namespace {
 // (assets/config/pouring.yaml: the LK tracker's turn prediction, template update and trust in
 // full template matches), at 480x360 (at 320x240 the cup holds 2 anchors) and the default 60
 // frames. The cup is small in the image (its body about 24 x 52 px at 480x360), so its
-// recovered motion is degrees off: 6.8 deg mean at seed 1 (8.6 deg at the CI's 40 frames, which
-// the tilt past 90 degrees needs more of); the bound is looser than the other tasks'. Success
-// is the spheres in the bowl.
+// recovered motion is degrees off: 5.8 deg mean at seed 1 (60 frames: at the CI's 40 the tilt
+// past 90 degrees gets fewer frames and the error came closer to the bound); the bound is
+// looser than the other tasks'. Success is the spheres in the bowl.
 TEST(SimTrial, PouringSucceedsEndToEnd) {
   core::Config config =
       ci_config({"sim.image_width=480", "sim.image_height=360", "videogen.frames=60"});
