@@ -71,7 +71,8 @@ AffineWarp similarity_prediction(const std::vector<Eigen::Vector2d>& src,
 }
 
 // The change A_now A_before^-1 of an anchor's linear part over one frame, or the identity when
-// it is more than one alignment may change A (then it is no rate to extrapolate).
+// A_before is singular or the change exceeds what one alignment may make (no rate to
+// extrapolate then).
 Eigen::Matrix2d linear_step(const Eigen::Matrix2d& A_before, const Eigen::Matrix2d& A_now,
                             const TemplateAlignOptions& options) {
   if (std::abs(A_before.determinant()) < 1e-6) return Eigen::Matrix2d::Identity();

@@ -2,10 +2,11 @@
 // Pouring: a cup (parts body, rim, handle) holding small spheres stands next to a bowl.
 // Success: at least ceil(pouring_min_fraction * N) of the N spheres have their centre inside
 // the bowl (within its inner radius, between its floor and 2 cm above its rim, in the bowl's
-// frame). Nominal layout (base frame): cup at (0.476, -0.092) with its handle at yaw -0.885
-// rad (pointing away from the bowl), bowl at (0.324, 0.093): the line from cup to bowl is
+// frame). Nominal layout (base frame): cup at (0.576, -0.092) with its handle at yaw -0.885
+// rad (pointing away from the bowl), bowl at (0.424, 0.093): the line from cup to bowl is
 // perpendicular to the viewing direction of the pouring camera mount
-// (sim.camera_mounts.pouring, over the robot's right shoulder).
+// (sim.camera_mounts.pouring, low on the robot's right). The task also draws the table on
+// beyond its far edges (drawn only), which that low camera sees behind the lifted cup.
 
 #include <memory>
 

@@ -46,10 +46,13 @@ inline void solve_pouring(Twin& twin, bool drop) {
   // that the arm reaches at the grasp, above it and over the bowl is taken.
   const double preferred_yaw = std::clamp(wrap_angle(handle), radial - 0.96, radial - 0.44);
   const Eigen::Vector3d grasp(cup.x(), cup.y(), 0.055);
+  // The cup's mouth tilts about the approach axis, towards the bowl (sign of the roll).
+  auto tilt_direction = [](double yaw) {
+    return Eigen::Vector3d(-std::sin(yaw), std::cos(yaw), 0.0);
+  };
+  auto tilt_sign = [&](double yaw) { return tilt_direction(yaw).dot(bowl - cup) > 0 ? 1.0 : -1.0; };
   auto pour_point = [&](double yaw) {
-    const Eigen::Vector3d tilt_direction(-std::sin(yaw), std::cos(yaw), 0.0);
-    const double sign = tilt_direction.dot(bowl - cup) > 0 ? 1.0 : -1.0;
-    Eigen::Vector3d pour = bowl - sign * tilt_direction * 0.045;
+    Eigen::Vector3d pour = bowl - tilt_sign(yaw) * tilt_direction(yaw) * 0.045;
     pour.z() = 0.13;
     return pour;
   };
@@ -83,8 +86,7 @@ inline void solve_pouring(Twin& twin, bool drop) {
     return;
   }
   // Over the bowl, the cup's mouth tilts towards the bowl centre (about the approach axis).
-  const Eigen::Vector3d tilt_direction(-std::sin(approach_yaw), std::cos(approach_yaw), 0.0);
-  const double sign = tilt_direction.dot(bowl - cup) > 0 ? 1.0 : -1.0;
+  const double sign = tilt_sign(approach_yaw);
   arm.move_to(side_grasp(pour_point(approach_yaw), approach_yaw, pitch), 2.0);
   Eigen::VectorXd q = arm.q();
   q(6) -= sign * 2.1;  // joint 7 turns the gripper about the approach axis
