@@ -7,6 +7,7 @@
 #include "apps/genvid2robot/command_registry.hpp"
 #include "core/geometry/pose.hpp"
 #include "core/pipeline/verify_run.hpp"
+#include "core/verify/candidate_statistics.hpp"
 
 namespace gv2r::app {
 namespace {
@@ -24,6 +25,12 @@ void print_summary(const core::VerifyRun& run, const std::string& out) {
         c.name.c_str(), c.accepted ? "ACCEPTED" : "rejected", c.e_mean, c.e_max, c.r_valid,
         c.L_invalid, c.score, c.reject_reason ? "  -- " : "",
         c.reject_reason ? c.reject_reason->c_str() : "");
+    const std::string invalid = core::invalid_frame_summary(c.frames);
+    const core::PoseSpread spread = core::worst_pose_spread(c.frames);
+    std::printf(
+        "%-12s E_smooth %.3f px  worst pose 1-sigma %.2f deg / %.1f mm  invalid frames: %s\n", "",
+        c.smoothness, spread.rotation_std_deg, spread.translation_std_mm,
+        invalid.empty() ? "none" : invalid.c_str());
   }
   if (run.result.selected) {
     const auto& last = run.result.motion.back().dT_base;

@@ -57,6 +57,17 @@ verify:
   eps_max_px: 12.0            # epsilon_max
   eta_valid: 0.8              # eta_v, minimum fraction of valid frames
   max_invalid_run: 10         # L_max, invalid runs must be shorter than this many frames
+  reference_width_px: 640     # the pixel thresholds above and below hold at this image width and
+                              # scale with the width of the tracks' image (the paper's D435 640x480)
+  pose_noise_floor_px: 0.1    # lower bound of the reprojection noise sigma of the pose covariance
+                              # (sigma is the 95 % upper bound from the frame's residuals)
+  max_rotation_std_deg: 2.0   # a frame whose pose is determined worse (1 sigma along its least
+  max_translation_std_mm: 10.0 # determined axis; the anchors' centroid) is invalid: ill-conditioned
+  ambiguity_chi2: 9.0         # a second pose fitting within this chi^2 gap (3 sigma) is ambiguous
+  motion_tolerance_deg: 2.0   # two poses closer than both are the same motion; also the accuracy
+  motion_tolerance_mm: 10.0   # the gate promises for an accepted candidate
+  continuity_ratio: 0.5       # an ambiguous frame takes the pose at most this fraction as far from
+                              # the last verified pose as the other one; else it is invalid
   lambda_max: 0.2             # C_n weights
   lambda_valid: 1.0
   lambda_smooth: 1.0

@@ -1,6 +1,7 @@
 #include "core/verify/candidate_statistics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace gv2r::core {
@@ -31,6 +32,34 @@ CandidateStatistics compute_statistics(const std::vector<FrameEstimate>& frames)
   if (!frames.empty()) stats.r_valid = static_cast<double>(stats.valid_frames) / frames.size();
   if (stats.valid_frames > 0) stats.e_mean = sum / stats.valid_frames;
   return stats;
+}
+
+std::string invalid_frame_summary(const std::vector<FrameEstimate>& frames) {
+  constexpr FrameFault kOrder[] = {FrameFault::lost_anchors, FrameFault::degenerate,
+                                   FrameFault::reprojection, FrameFault::ambiguous,
+                                   FrameFault::ill_conditioned};
+  std::string summary;
+  for (FrameFault fault : kOrder) {
+    const auto n = std::count_if(frames.begin(), frames.end(), [fault](const FrameEstimate& f) {
+      return !f.valid && f.fault == fault;
+    });
+    if (n > 0)
+      summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + to_string(fault);
+  }
+  return summary;
+}
+
+PoseSpread worst_pose_spread(const std::vector<FrameEstimate>& frames) {
+  PoseSpread spread;
+  bool any = false;
+  for (const auto& f : frames) {
+    if (!f.valid || !std::isfinite(f.rotation_std_deg)) continue;
+    spread.rotation_std_deg = std::max(spread.rotation_std_deg, f.rotation_std_deg);
+    spread.translation_std_mm = std::max(spread.translation_std_mm, f.translation_std_mm);
+    any = true;
+  }
+  if (!any) spread.rotation_std_deg = spread.translation_std_mm = std::nan("");
+  return spread;
 }
 
 std::optional<std::string> acceptance_failure(const CandidateStatistics& stats,

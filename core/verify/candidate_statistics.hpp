@@ -22,6 +22,17 @@ struct CandidateStatistics {
 
 CandidateStatistics compute_statistics(const std::vector<FrameEstimate>& frames);
 
+/// Invalid frames counted by fault, in FrameFault order, e.g. "12 lost_anchors, 3 ambiguous"
+/// (empty when every frame is valid).
+std::string invalid_frame_summary(const std::vector<FrameEstimate>& frames);
+
+/// The largest pose standard deviations over the valid frames (NaN when none was estimated).
+struct PoseSpread {
+  double rotation_std_deg = 0.0;
+  double translation_std_mm = 0.0;
+};
+PoseSpread worst_pose_spread(const std::vector<FrameEstimate>& frames);
+
 /// Why the candidate is outside the acceptance set A, or nullopt when it is inside:
 /// e_mean < eps_mean, e_max < eps_max, r_valid > eta_v, L_invalid < L_max (and at least one
 /// valid frame). Every failed condition is named with its value.

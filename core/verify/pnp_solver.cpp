@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "core/verify/ransac_pnp.hpp"
+#include "core/verify/reprojection_jacobian.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -122,19 +123,12 @@ Pose refine_pose(const Intrinsics& K, const Pose& start, const std::vector<Eigen
   };
   double cost = cost_of(T);
   for (int it = 0; it < iterations; ++it) {
-    // Left perturbation T <- exp(xi) T, xi = (omega, v): dp = omega x p + v.
+    // Left perturbation T <- exp(xi) T (reprojection_jacobian.hpp).
     Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
     for (size_t i = 0; i < points.size(); ++i) {
       const Eigen::Vector3d p = T * points[i];
-      const double iz = 1.0 / p.z();
-      Eigen::Matrix<double, 2, 3> Jproj;
-      Jproj << K.fx * iz, 0.0, -K.fx * p.x() * iz * iz, 0.0, K.fy * iz, -K.fy * p.y() * iz * iz;
-      Eigen::Matrix<double, 3, 6> Jpose;
-      Jpose << 0.0, p.z(), -p.y(), 1.0, 0.0, 0.0,  //
-          -p.z(), 0.0, p.x(), 0.0, 1.0, 0.0,       //
-          p.y(), -p.x(), 0.0, 0.0, 0.0, 1.0;
-      const Eigen::Matrix<double, 2, 6> J = Jproj * Jpose;
+      const Eigen::Matrix<double, 2, 6> J = reprojection_jacobian(K, p);
       const Eigen::Vector2d r = K.project(p) - pixels[i];
       H.noalias() += J.transpose() * J;
       g.noalias() += J.transpose() * r;

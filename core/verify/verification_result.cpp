@@ -6,6 +6,76 @@
 
 namespace gv2r::core {
 
+namespace {
+
+constexpr std::pair<FrameFault, const char*> kFaultNames[] = {
+    {FrameFault::none, "none"},
+    {FrameFault::lost_anchors, "lost_anchors"},
+    {FrameFault::degenerate, "degenerate"},
+    {FrameFault::reprojection, "reprojection"},
+    {FrameFault::ambiguous, "ambiguous"},
+    {FrameFault::ill_conditioned, "ill_conditioned"},
+};
+
+// A finite number as itself, anything else (not measured, unbounded) as null.
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+double number_or(const nlohmann::json& j, const char* key, double fallback) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : fallback;
+}
+
+nlohmann::json frame_to_json(const FrameEstimate& f) {
+  return {{"t", f.t},
+          {"valid", f.valid},
+          {"fault", to_string(f.fault)},
+          {"inliers", f.inliers},
+          {"visible", f.visible},
+          {"e", f.valid ? nlohmann::json(f.reprojection_error_px) : nlohmann::json(nullptr)},
+          {"rotation_std_deg", finite_or_null(f.rotation_std_deg)},
+          {"translation_std_mm", finite_or_null(f.translation_std_mm)},
+          {"ambiguity_chi2", finite_or_null(f.ambiguity_chi2)},
+          {"resolved_by_continuity", f.resolved_by_continuity},
+          {"invalid_reason", f.invalid_reason},
+          {"dT_camera", pose_to_row_major(f.dT_camera)}};
+}
+
+FrameEstimate frame_from_json(const nlohmann::json& f, const std::string& what) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  FrameEstimate frame;
+  frame.t = f.at("t").get<int>();
+  frame.valid = f.at("valid").get<bool>();
+  // Optional fields: result.json files written before they existed lack them.
+  if (f.contains("fault"))
+    frame.fault = frame_fault_from_string(f.at("fault").get<std::string>(), what);
+  frame.inliers = f.at("inliers").get<int>();
+  frame.visible = f.value("visible", -1);
+  frame.reprojection_error_px = number_or(f, "e", 0.0);
+  frame.rotation_std_deg = number_or(f, "rotation_std_deg", nan);
+  frame.translation_std_mm = number_or(f, "translation_std_mm", nan);
+  frame.ambiguity_chi2 = number_or(f, "ambiguity_chi2", std::numeric_limits<double>::infinity());
+  frame.resolved_by_continuity = f.value("resolved_by_continuity", false);
+  frame.invalid_reason = f.value("invalid_reason", std::string());
+  frame.dT_camera =
+      pose_from_row_major(f.at("dT_camera").get<std::vector<double>>(), what + ": dT_camera");
+  return frame;
+}
+
+}  // namespace
+
+const char* to_string(FrameFault fault) {
+  for (const auto& [value, name] : kFaultNames)
+    if (value == fault) return name;
+  return "none";
+}
+
+FrameFault frame_fault_from_string(const std::string& name, const std::string& what) {
+  for (const auto& [value, text] : kFaultNames)
+    if (name == text) return value;
+  throw InputError(what + ": frame fault '" + name + "' is unknown");
+}
+
 nlohmann::json to_json(const VerificationResult& result) {
   nlohmann::json anchors = nlohmann::json::array();
   for (const auto& a : result.anchors)
@@ -16,13 +86,7 @@ nlohmann::json to_json(const VerificationResult& result) {
   nlohmann::json candidates = nlohmann::json::array();
   for (const auto& c : result.candidates) {
     nlohmann::json frames = nlohmann::json::array();
-    for (const auto& f : c.frames)
-      frames.push_back({{"t", f.t},
-                        {"valid", f.valid},
-                        {"inliers", f.inliers},
-                        {"visible", f.visible},
-                        {"e", f.reprojection_error_px},
-                        {"dT_camera", pose_to_row_major(f.dT_camera)}});
+    for (const auto& f : c.frames) frames.push_back(frame_to_json(f));
     candidates.push_back(
         {{"name", c.name},
          {"accepted", c.accepted},
@@ -33,6 +97,14 @@ nlohmann::json to_json(const VerificationResult& result) {
          {"r_valid", c.r_valid},
          {"L_invalid", c.L_invalid},
          {"score", c.score},
+         {"score_terms",
+          {{"e_mean_px", c.e_mean},
+           {"e_max_px", c.e_max},
+           {"r_valid", c.r_valid},
+           {"smoothness_px", c.smoothness},
+           {"better",
+            "lower C = e_mean + lambda_max e_max - lambda_v r_valid + lambda_s "
+            "E_smooth (weights in the resolved config's verify section)"}}},
          {"anchor_survival", std::isfinite(c.anchor_survival) ? nlohmann::json(c.anchor_survival)
                                                               : nlohmann::json(nullptr)},
          {"frames", frames}});
@@ -71,20 +143,12 @@ VerificationResult verification_result_from_json(const nlohmann::json& j, const 
       candidate.r_valid = c.at("r_valid").get<double>();
       candidate.L_invalid = c.at("L_invalid").get<int>();
       candidate.score = c.at("score").get<double>();
+      if (c.contains("score_terms"))
+        candidate.smoothness = number_or(c.at("score_terms"), "smoothness_px", 0.0);
       // Optional (result.json files written before it existed); null = not measured.
       if (c.contains("anchor_survival") && c.at("anchor_survival").is_number())
         candidate.anchor_survival = c.at("anchor_survival").get<double>();
-      for (const auto& f : c.at("frames")) {
-        FrameEstimate frame;
-        frame.t = f.at("t").get<int>();
-        frame.valid = f.at("valid").get<bool>();
-        frame.inliers = f.at("inliers").get<int>();
-        frame.visible = f.value("visible", -1);
-        frame.reprojection_error_px = f.at("e").get<double>();
-        frame.dT_camera =
-            pose_from_row_major(f.at("dT_camera").get<std::vector<double>>(), what + ": dT_camera");
-        candidate.frames.push_back(frame);
-      }
+      for (const auto& f : c.at("frames")) candidate.frames.push_back(frame_from_json(f, what));
       result.candidates.push_back(candidate);
     }
     if (!j.at("selected").is_null()) result.selected = j.at("selected").get<std::string>();

@@ -14,9 +14,23 @@
 
 namespace gv2r::core {
 
+/// Why a frame is not valid (none for a valid frame). The verify summary counts them.
+enum class FrameFault {
+  none,
+  lost_anchors,     ///< fewer visible anchors than PnP needs
+  degenerate,       ///< the visible anchors are nearly collinear
+  reprojection,     ///< no pose explains enough anchors within the RANSAC threshold
+  ambiguous,        ///< a second pose explains the anchors as well and continuity cannot choose
+  ill_conditioned,  ///< the pose is determined too loosely by the anchors (PoseUncertainty)
+};
+const char* to_string(FrameFault fault);
+/// Inverse of to_string; throws InputError naming `what` for an unknown name.
+FrameFault frame_fault_from_string(const std::string& name, const std::string& what);
+
 struct FrameEstimate {
   int t = 0;
   bool valid = false;
+  FrameFault fault = FrameFault::none;
   int inliers = 0;
   /// Anchors that survived the visibility handling before PnP (tracking confidence >=
   /// verify.min_confidence and inside the image); -1 = not recorded (e.g. a baseline's frame).
@@ -24,6 +38,14 @@ struct FrameEstimate {
   double reprojection_error_px = 0.0;  ///< e_{n,t}: mean residual over RANSAC inliers
   Pose dT_camera = Pose::Identity();   ///< p_camera(t) = dT_camera * p_camera(0)
   std::string invalid_reason;          ///< empty when valid
+  /// One standard deviation of the pose along its least determined rotation axis (deg) and of
+  /// the anchors' centroid (mm), from pose_uncertainty; NaN where no pose was estimated.
+  double rotation_std_deg = std::numeric_limits<double>::quiet_NaN();
+  double translation_std_mm = std::numeric_limits<double>::quiet_NaN();
+  /// chi^2 gap of the best alternative pose (pose_ambiguity.hpp); infinity when none was found.
+  double ambiguity_chi2 = std::numeric_limits<double>::infinity();
+  /// True when an ambiguous frame was resolved by continuity with the last verified pose.
+  bool resolved_by_continuity = false;
 };
 
 struct CandidateResult {

@@ -10,6 +10,17 @@ RansacSolver parse_ransac_solver(const std::string& text) {
   throw InputError("verify.ransac_solver: '" + text + "' is not a solver (p3p | opencv_epnp)");
 }
 
+VerifyParams VerifyParams::at_image_width(int width) const {
+  VerifyParams scaled = *this;
+  const double s = static_cast<double>(width) / reference_width_px;
+  scaled.ransac_threshold_px *= s;
+  scaled.eps_mean_px *= s;
+  scaled.eps_max_px *= s;
+  scaled.pose_noise_floor_px *= s;
+  scaled.reference_width_px = static_cast<double>(width);
+  return scaled;
+}
+
 VerifyParams VerifyParams::from_config(const Config& config) {
   VerifyParams p;
   p.filter = config.get<bool>("verify.filter");
@@ -37,12 +48,29 @@ VerifyParams VerifyParams::from_config(const Config& config) {
   p.lambda_max = config.get<double>("verify.lambda_max");
   p.lambda_valid = config.get<double>("verify.lambda_valid");
   p.lambda_smooth = config.get<double>("verify.lambda_smooth");
+  p.reference_width_px = config.get<double>("verify.reference_width_px");
+  p.pose_noise_floor_px = config.get<double>("verify.pose_noise_floor_px");
+  p.max_rotation_std_deg = config.get<double>("verify.max_rotation_std_deg");
+  p.max_translation_std_mm = config.get<double>("verify.max_translation_std_mm");
+  p.ambiguity_chi2 = config.get<double>("verify.ambiguity_chi2");
+  p.motion_tolerance_deg = config.get<double>("verify.motion_tolerance_deg");
+  p.motion_tolerance_mm = config.get<double>("verify.motion_tolerance_mm");
+  p.continuity_ratio = config.get<double>("verify.continuity_ratio");
   p.smooth_window = config.get<int>("verify.smooth_window");
   p.smooth_order = config.get<int>("verify.smooth_order");
   p.early_reject = config.get<bool>("verify.early_reject");
   require_input(p.ransac_threshold_px > 0, "verify.ransac_threshold_px: must be positive");
   require_input(p.ransac_iterations > 0, "verify.ransac_iterations: must be positive");
   require_input(p.min_anchors >= 4, "verify.min_anchors: PnP needs at least 4");
+  require_input(p.reference_width_px > 0, "verify.reference_width_px: must be positive");
+  require_input(p.pose_noise_floor_px > 0, "verify.pose_noise_floor_px: must be positive");
+  require_input(p.max_rotation_std_deg > 0, "verify.max_rotation_std_deg: must be positive");
+  require_input(p.max_translation_std_mm > 0, "verify.max_translation_std_mm: must be positive");
+  require_input(p.ambiguity_chi2 >= 0, "verify.ambiguity_chi2: must not be negative");
+  require_input(p.motion_tolerance_deg > 0 && p.motion_tolerance_mm > 0,
+                "verify.motion_tolerance_deg/_mm: must be positive");
+  require_input(p.continuity_ratio > 0 && p.continuity_ratio < 1,
+                "verify.continuity_ratio: must be in (0, 1)");
   require_input(p.smooth_window >= 1 && p.smooth_window % 2 == 1,
                 "verify.smooth_window: must be a positive odd number of frames");
   require_input(p.smooth_order >= 0 && p.smooth_order < p.smooth_window,

@@ -36,12 +36,27 @@ struct VerifyParams {
   double lambda_max = 0.2;           ///< C_n weight of e_max
   double lambda_valid = 1.0;         ///< C_n weight of r_valid
   double lambda_smooth = 1.0;        ///< C_n weight of E_smooth
-  int smooth_window = 9;             ///< Savitzky-Golay window (odd) for the selected motion
+  /// Pixel thresholds (ransac_threshold_px, eps_mean_px, eps_max_px, pose_noise_floor_px) are
+  /// given for images of this width and scale with the width of the tracks' image.
+  double reference_width_px = 640.0;
+  double pose_noise_floor_px = 0.1;      ///< lower bound of the reprojection noise sigma
+  double max_rotation_std_deg = 2.0;     ///< frames whose pose is less determined are invalid
+  double max_translation_std_mm = 10.0;  ///< ... (the anchors' centroid, one sigma)
+  double ambiguity_chi2 = 9.0;  ///< an alternative pose within this chi^2 gap is indistinguishable
+  double motion_tolerance_deg = 2.0;  ///< poses closer than both tolerances are one motion
+  double motion_tolerance_mm = 10.0;
+  /// An ambiguous frame takes the pose whose motion distance from the last verified pose is at
+  /// most this fraction of the other's; otherwise it is invalid.
+  double continuity_ratio = 0.5;
+  int smooth_window = 9;  ///< Savitzky-Golay window (odd) for the selected motion
   int smooth_order = 2;
   /// Stop a candidate's frames once it can no longer enter A (L_invalid >= L_max or too many
   /// invalid frames for eta_v); its statistics then cover the frames seen and reject_reason
   /// says so. Off by default: the paper reports e_mean of rejected candidates too.
   bool early_reject = false;
+
+  /// The same parameters with every pixel threshold scaled to an image `width` pixels wide.
+  VerifyParams at_image_width(int width) const;
 
   /// Reads and checks the `verify` section; throws InputError naming the key.
   static VerifyParams from_config(const Config& config);

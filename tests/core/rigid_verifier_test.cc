@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/config/config.hpp"
+#include "core/verify/candidate_statistics.hpp"
 #include "core/verify/motion_smoothing.hpp"
 #include "core/verify/verification_result.hpp"
 
@@ -97,24 +98,20 @@ TEST(RigidVerifier, RecoversLargeMotionWithoutNoise) {
   }
 }
 
-TEST(RigidVerifier, RecoversMotionUnderPixelNoiseAndOutliers) {
-  // Stated tolerance: 1 px Gaussian noise on every track and 4 of 18 anchors (22 %) replaced by
-  // outliers (20-60 px off) in every frame -> at every frame rotation within 3 deg and the
-  // object's (anchor centroid's) position within 30 mm, median over frames within 8 mm. Depth
-  // along the optical axis is the weakest direction of PnP on a 12 cm object at 0.8-1.05 m
-  // (measured: worst 1.95 deg, worst 23.5 mm, all outliers excluded).
-  const auto anchors = object_anchors(11);
-  const auto truth = trajectory(60, 90.0 * M_PI / 180.0, {0.1, 0.05, 0.2});
+// Tracks of `anchors` under `truth` with Gaussian noise and 4 of 18 anchors (22 %) replaced
+// by outliers 20-60 px off in every frame.
+Tracks tracks_with_outliers(const AnchorSet& anchors, const std::vector<Pose>& truth,
+                            double noise_px) {
   Tracks tracks = project(anchors, truth);
   std::mt19937_64 rng(5);
-  std::normal_distribution<double> noise(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, noise_px);
   std::uniform_real_distribution<double> magnitude(20.0, 60.0), direction(0.0, 2 * M_PI);
   std::uniform_int_distribution<int> pick(0, 17);
   for (int t = 0; t < tracks.frames; ++t) {
     for (int k = 0; k < tracks.anchors; ++k)
       tracks.at(t, k) += Eigen::Vector2d(noise(rng), noise(rng));
     std::vector<int> chosen;
-    while (chosen.size() < 4) {  // 4 of 18 = 22 %
+    while (chosen.size() < 4) {
       const int k = pick(rng);
       if (std::find(chosen.begin(), chosen.end(), k) == chosen.end()) chosen.push_back(k);
     }
@@ -123,30 +120,59 @@ TEST(RigidVerifier, RecoversMotionUnderPixelNoiseAndOutliers) {
       tracks.at(t, k) += Eigen::Vector2d(m * std::cos(d), m * std::sin(d));
     }
   }
-  const auto result = verify_candidate("noisy", anchors, tracks, camera(), defaults());
+  return tracks;
+}
+
+TEST(RigidVerifier, RecoversMotionUnderPixelNoiseAndOutliers) {
+  // 0.3 px Gaussian noise on every track (LK on real texture) and 22 % outliers in every frame
+  // on a 12 cm object at 0.8-1.05 m: the candidate is accepted, the outliers are excluded and
+  // every valid frame is within the gate's 2 deg / 10 mm of the truth. The last frames, farthest
+  // away, may be ill-conditioned at the 0.5 px noise floor.
+  const auto anchors = object_anchors(11);
+  const auto truth = trajectory(60, 90.0 * M_PI / 180.0, {0.1, 0.05, 0.2});
+  const auto result = verify_candidate("noisy", anchors, tracks_with_outliers(anchors, truth, 0.3),
+                                       camera(), defaults());
   ASSERT_TRUE(result.accepted) << *result.reject_reason;
   double worst_rotation_deg = 0, worst_translation_m = 0;
-  std::vector<double> centroid_errors;
   for (size_t t = 0; t < truth.size(); ++t) {
-    ASSERT_TRUE(result.frames[t].valid);
+    if (!result.frames[t].valid) {
+      EXPECT_EQ(result.frames[t].fault, FrameFault::ill_conditioned) << t;
+      EXPECT_GT(t, 40u) << result.frames[t].invalid_reason;
+      continue;
+    }
     worst_rotation_deg = std::max(
         worst_rotation_deg, rotation_distance(result.frames[t].dT_camera, truth[t]) * 180 / M_PI);
     worst_translation_m = std::max(worst_translation_m,
                                    centroid_error_m(anchors, result.frames[t].dT_camera, truth[t]));
-    centroid_errors.push_back(centroid_error_m(anchors, result.frames[t].dT_camera, truth[t]));
     EXPECT_GE(result.frames[t].inliers, 13);
     EXPECT_LE(result.frames[t].inliers, 15);  // the 4 outliers are excluded (at most 1 lucky)
   }
-  EXPECT_LT(worst_rotation_deg, 3.0);
-  EXPECT_LT(worst_translation_m, 0.030);
-  std::nth_element(centroid_errors.begin(), centroid_errors.begin() + centroid_errors.size() / 2,
-                   centroid_errors.end());
-  const double median_m = centroid_errors[centroid_errors.size() / 2];
-  EXPECT_LT(median_m, 0.008);
-  EXPECT_LT(result.e_mean, 2.0);
-  std::cout << "[noise 1px + 22% outliers] worst rotation " << worst_rotation_deg
-            << " deg, worst centroid error " << worst_translation_m * 1000 << " mm, median "
-            << median_m * 1000 << " mm, e_mean " << result.e_mean << " px\n";
+  EXPECT_LT(worst_rotation_deg, 2.0);
+  EXPECT_LT(worst_translation_m, 0.010);
+  EXPECT_LT(result.e_mean, 1.0);
+  std::cout << "[noise 0.3 px + 22% outliers] worst rotation " << worst_rotation_deg
+            << " deg, worst centroid error " << worst_translation_m * 1000 << " mm, e_mean "
+            << result.e_mean << " px\n";
+}
+
+TEST(RigidVerifier, NoiseThatLeavesThePoseLooseIsNotVerified) {
+  // The same object under 1 px noise: depth along the optical axis is then determined only to
+  // about 10 mm (one sigma; errors up to 23.5 mm were measured), beyond the gate's tolerance.
+  // The frames are named ill-conditioned and the candidate is not accepted, although every
+  // frame reprojects at ~1 px.
+  const auto anchors = object_anchors(11);
+  const auto truth = trajectory(60, 90.0 * M_PI / 180.0, {0.1, 0.05, 0.2});
+  const auto result = verify_candidate("noisy", anchors, tracks_with_outliers(anchors, truth, 1.0),
+                                       camera(), defaults());
+  EXPECT_FALSE(result.accepted);
+  int ill = 0;
+  for (const auto& f : result.frames) {
+    if (f.fault != FrameFault::ill_conditioned) continue;
+    ++ill;
+    EXPECT_GT(f.translation_std_mm, 5.0);
+    EXPECT_LT(f.reprojection_error_px, 2.0);
+  }
+  EXPECT_GT(ill, 40);
 }
 
 TEST(RigidVerifier, NonRigidPartMotionIsRejected) {
@@ -301,6 +327,186 @@ TEST(RigidVerifier, RansacSolverComesFromTheConfig) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("verify.ransac_solver"), std::string::npos);
   }
+}
+
+// A box top seen from the camera: `n` anchors on a `width` x 0.75 `width` face tilted 20 deg
+// towards the camera, 1 mm out of plane (depth noise), `distance` ahead.
+AnchorSet box_top_anchors(int n, double width, double distance, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  AnchorSet anchors;
+  for (int i = 0; i < n; ++i) {
+    Anchor a;
+    a.id = i;
+    a.part = "top";
+    a.p_camera = Eigen::Vector3d(0.02, 0.03, distance) +
+                 tilt * Eigen::Vector3d(width * u(rng), 0.75 * width * u(rng), 0.002 * u(rng));
+    a.uv = camera().project(a.p_camera);
+    anchors.push_back(a);
+  }
+  return anchors;
+}
+
+// Lift by 6 cm (up in the image) and tilt by `tilt_deg` about an axis in the face, eased.
+std::vector<Pose> lift_and_tilt(const AnchorSet& anchors, int frames, double tilt_deg) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& a : anchors) c += a.p_camera / static_cast<double>(anchors.size());
+  const Eigen::Vector3d axis =
+      Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitX()) * Eigen::Vector3d(1, 0.3, 0).normalized();
+  std::vector<Pose> poses;
+  for (int t = 0; t < frames; ++t) {
+    double s = static_cast<double>(t) / (frames - 1);
+    s = 3 * s * s - 2 * s * s * s;
+    Pose T = Pose::Identity();
+    T.linear() = Eigen::AngleAxisd(s * tilt_deg * M_PI / 180.0, axis).toRotationMatrix();
+    T.translation() = c - T.linear() * c + s * Eigen::Vector3d(0.0, -0.06, -0.02);
+    poses.push_back(T);
+  }
+  return poses;
+}
+
+// Projected tracks with `noise_px` Gaussian noise; anchors 0-2 lost from frame 46 on.
+Tracks noisy_box_top_tracks(const AnchorSet& anchors, const std::vector<Pose>& truth,
+                            double noise_px, uint64_t seed) {
+  Tracks tracks = project(anchors, truth);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, noise_px);
+  for (int t = 0; t < tracks.frames; ++t)
+    for (int k = 0; k < tracks.anchors; ++k) {
+      tracks.at(t, k) += Eigen::Vector2d(noise(rng), noise(rng));
+      if (t > 45 && k < 3) tracks.alpha(t, k) = 0.0;
+    }
+  return tracks;
+}
+
+// Worst rotation (deg) and centroid (mm) error of the candidate's valid frames and of its
+// smoothed motion at the last frame.
+struct MotionErrors {
+  double frame_deg = 0.0, frame_mm = 0.0, final_deg = 0.0, final_mm = 0.0;
+};
+MotionErrors motion_errors(const AnchorSet& anchors, const CandidateResult& result,
+                           const std::vector<Pose>& truth) {
+  MotionErrors e;
+  for (const auto& f : result.frames) {
+    if (!f.valid) continue;
+    const Pose& T = truth[static_cast<size_t>(f.t)];
+    e.frame_deg = std::max(e.frame_deg, rotation_distance(f.dT_camera, T) * 180.0 / M_PI);
+    e.frame_mm = std::max(e.frame_mm, centroid_error_m(anchors, f.dT_camera, T) * 1000.0);
+  }
+  if (result.accepted) {
+    const auto motion = selected_motion(result, Pose::Identity(), 9, 2);
+    e.final_deg = rotation_distance(motion.back().dT_base, truth.back()) * 180.0 / M_PI;
+    e.final_mm = centroid_error_m(anchors, motion.back().dT_base, truth.back()) * 1000.0;
+  }
+  return e;
+}
+
+TEST(RigidVerifier, FewNearlyCoplanarAnchorsNeverVerifyAWrongMotion) {
+  // The box-top case: 10 anchors on a 12 x 9 cm face 0.9 m away, lifted and tilted 43 deg
+  // over 60 frames, 3 anchors lost for the last 14 frames, 0.3 px tracking noise. Every frame
+  // reprojects at ~0.3 px, yet the pose is determined only to degrees: without the
+  // conditioning rule the candidate was accepted with frames 3.4 deg / 9.6 mm off. Now each
+  // such frame is invalid and named ill-conditioned, and the candidate is not accepted.
+  const auto anchors = box_top_anchors(10, 0.12, 0.9, 1);
+  const auto truth = lift_and_tilt(anchors, 60, 43.0);
+  const auto result = verify_candidate(
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults());
+  const MotionErrors e = motion_errors(anchors, result, truth);
+  if (result.accepted) {
+    EXPECT_LT(e.frame_deg, 2.0);
+    EXPECT_LT(e.frame_mm, 10.0);
+    EXPECT_LT(e.final_deg, 2.0);
+    EXPECT_LT(e.final_mm, 10.0);
+  }
+  EXPECT_FALSE(result.accepted);
+  EXPECT_LT(result.e_mean, 0.5);  // the residual alone would have passed
+  const auto ill = std::count_if(result.frames.begin(), result.frames.end(), [](const auto& f) {
+    return f.fault == FrameFault::ill_conditioned;
+  });
+  EXPECT_GT(ill, 10);
+  for (const auto& f : result.frames)
+    if (f.fault == FrameFault::ill_conditioned) {
+      EXPECT_GT(std::max(f.rotation_std_deg / 1.0, f.translation_std_mm / 5.0), 1.0) << f.t;
+      EXPECT_NE(f.invalid_reason.find("ill-conditioned"), std::string::npos);
+    }
+}
+
+TEST(RigidVerifier, ALargerBoxTopNearbyIsVerifiedWithinTheTolerance) {
+  // The same motion of a 24 x 18 cm face at 0.6 m: determined well enough to verify, and every
+  // valid frame and the smoothed final pose are within 2 deg / 10 mm.
+  const auto anchors = box_top_anchors(10, 0.24, 0.6, 1);
+  const auto truth = lift_and_tilt(anchors, 60, 43.0);
+  const auto result = verify_candidate(
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults());
+  ASSERT_TRUE(result.accepted) << *result.reject_reason;
+  const MotionErrors e = motion_errors(anchors, result, truth);
+  EXPECT_LT(e.frame_deg, 2.0);
+  EXPECT_LT(e.frame_mm, 10.0);
+  EXPECT_LT(e.final_deg, 1.0);
+  EXPECT_LT(e.final_mm, 5.0);
+  for (const auto& f : result.frames)
+    if (f.valid) {
+      EXPECT_LE(f.rotation_std_deg, 1.0);
+      EXPECT_LE(f.translation_std_mm, 5.0);
+    }
+}
+
+TEST(RigidVerifier, PixelThresholdsScaleWithTheImageWidth) {
+  // The same scene seen at 1280x960: pixel residuals double, and so do the thresholds, so the
+  // verdicts and the poses are the same; at 320x240 a residual that passes at 640 fails.
+  const auto anchors = object_anchors(7);
+  const auto truth = trajectory(40, 0.8, {0.05, 0.02, 0.05});
+  Tracks tracks = project(anchors, truth);
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> noise(0.0, 0.5);
+  for (int t = 0; t < tracks.frames; ++t)
+    for (int k = 0; k < tracks.anchors; ++k) tracks.at(t, k) += Eigen::Vector2d(noise(rng), 0.0);
+  const Intrinsics big = camera().scaled_to(1280, 960);
+  Tracks doubled = tracks;
+  for (int t = 0; t < tracks.frames; ++t)
+    for (int k = 0; k < tracks.anchors; ++k)
+      doubled.at(t, k) = 2.0 * (tracks.at(t, k) + Eigen::Vector2d(0.5, 0.5)) -
+                         Eigen::Vector2d(0.5, 0.5);  // pixel centres at integers
+  const auto at640 = verify_candidate("640", anchors, tracks, camera(), defaults());
+  const auto at1280 = verify_candidate("1280", anchors, doubled, big, defaults());
+  ASSERT_TRUE(at640.accepted) << *at640.reject_reason;
+  ASSERT_TRUE(at1280.accepted) << *at1280.reject_reason;
+  EXPECT_NEAR(at1280.e_mean, 2.0 * at640.e_mean, 1e-6);
+  for (size_t t = 0; t < at640.frames.size(); ++t) {
+    EXPECT_EQ(at640.frames[t].valid, at1280.frames[t].valid);
+    EXPECT_LT(rotation_distance(at640.frames[t].dT_camera, at1280.frames[t].dT_camera), 1e-6);
+  }
+  const VerifyParams scaled = defaults().at_image_width(320);
+  EXPECT_DOUBLE_EQ(scaled.eps_mean_px, 2.5);
+  EXPECT_DOUBLE_EQ(scaled.eps_max_px, 6.0);
+  EXPECT_DOUBLE_EQ(scaled.ransac_threshold_px, 4.0);
+  EXPECT_DOUBLE_EQ(scaled.pose_noise_floor_px, 0.25);
+}
+
+TEST(RigidVerifier, FrameFaultsAndPoseSpreadRoundTripThroughResultJson) {
+  const auto anchors = box_top_anchors(10, 0.12, 0.9, 1);
+  const auto truth = lift_and_tilt(anchors, 60, 43.0);
+  VerificationResult whole;
+  whole.candidates.push_back(verify_candidate(
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults()));
+  const nlohmann::json j = to_json(whole);
+  const auto& frames = whole.candidates[0].frames;
+  const auto back = verification_result_from_json(j, "test").candidates[0].frames;
+  ASSERT_EQ(back.size(), frames.size());
+  for (size_t t = 0; t < frames.size(); ++t) {
+    EXPECT_EQ(back[t].fault, frames[t].fault) << t;
+    EXPECT_EQ(back[t].invalid_reason, frames[t].invalid_reason);
+    if (std::isfinite(frames[t].rotation_std_deg)) {
+      EXPECT_DOUBLE_EQ(back[t].rotation_std_deg, frames[t].rotation_std_deg);
+    }
+    // An invalid frame has no reprojection error (null), never a perfect-looking 0.
+    if (!frames[t].valid) {
+      EXPECT_TRUE(j["candidates"][0]["frames"][t]["e"].is_null());
+    }
+  }
+  EXPECT_NE(invalid_frame_summary(frames).find("ill_conditioned"), std::string::npos);
+  EXPECT_EQ(j["candidates"][0]["frames"][50]["fault"], to_string(frames[50].fault));
 }
 
 TEST(RigidVerifier, CollinearAnchorsAreDegenerate) {
