@@ -19,7 +19,7 @@ add_compile_options(-Wall -Wextra)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Exactly the OpenCV modules the code includes (opencv2/<module>.hpp); ${OpenCV_LIBS} then
 # names only these (and what they depend on). No highgui: nothing opens a window.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video calib3d photo)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
