@@ -250,6 +250,7 @@ TEST(RerenderCase, WritesSceneVideosAndTruth) {
   options.object = "cloth_patch";
   options.observation_width = 320;
   options.observation_height = 180;
+  options.candidate_scale = 2;
   options.frames = 4;
   options.kinds = {"lift", "bend"};
   const RerenderCase result = write_rerender_case(out, options);
@@ -258,6 +259,9 @@ TEST(RerenderCase, WritesSceneVideosAndTruth) {
   EXPECT_EQ(scene.rgb.cols, 320);
   ASSERT_EQ(scene.parts.size(), 1u);
   EXPECT_EQ(scene.parts[0].name, "cloth_patch");
+  const SceneBundle full = read_scene_bundle(shared_scene_dir());
+  const Eigen::Vector3d centroid =
+      RgbdRerenderer(full, wateringcan_scene_object_mask(full, "cloth_patch")).centroid();
   const nlohmann::json gt = read_json_file(out / "gt.json");
   ASSERT_EQ(gt["candidates"].size(), 2u);
   for (const auto& candidate : gt["candidates"]) {
@@ -267,10 +271,12 @@ TEST(RerenderCase, WritesSceneVideosAndTruth) {
     const Pose first = pose_from_row_major(candidate["frames"][0]["dT_camera"], "frame 0");
     const Pose last = pose_from_row_major(candidate["frames"][3]["dT_camera"], "frame 3");
     EXPECT_LT(rotation_distance(first, Pose::Identity()), 1e-9);
-    EXPECT_NEAR(rotation_angle(last.linear()), 6 * kDeg, 1e-6);
+    EXPECT_NEAR(rotation_angle(last.linear()), 6 * kDeg, 1e-6);  // lift: 6 deg, 9 cm up
+    EXPECT_NEAR((last * centroid - centroid).norm(), 0.09, 1e-6);
     cv::VideoCapture video((result.candidates_dir / (name + ".mp4")).string());
     ASSERT_TRUE(video.isOpened()) << name;
-    EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_WIDTH), 320);
+    EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_WIDTH), 640);
+    EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_HEIGHT), 360);
     EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), 4);
   }
 }
