@@ -56,6 +56,17 @@ void drop_edge_outliers(const cv::Mat& depth, const cv::Mat& valid, const cv::Ma
     }
 }
 
+// A 5x5 median of the object's depth inside `kept` (the depth first grown 3 px beyond it, so
+// that the edge sees no zeros): removes the sensor's isolated spikes and the staircase of
+// quantised or upsampled depth, which a rotation would turn into jagged edges, and keeps steps.
+void smooth_object_depth(cv::Mat& depth, const cv::Mat& kept, const cv::Rect& roi) {
+  cv::Mat region, grown = depth(roi).clone(), grown_valid = kept(roi).clone(), median;
+  cv::dilate(kept(roi), region, cv::Mat(), {-1, -1}, 3);
+  fill_depth_holes(grown, grown_valid, region);
+  cv::medianBlur(grown, median, 5);
+  median.copyTo(depth(roi), kept(roi));
+}
+
 // The object's depth: holes and flying pixels inside the mask filled from neighbours, those
 // in the edge band dropped from the mask. Returns the kept mask; `depth` is filled in place.
 cv::Mat clean_object_depth(cv::Mat& depth, const cv::Mat& mask, const RerenderParams& params) {
@@ -72,7 +83,7 @@ cv::Mat clean_object_depth(cv::Mat& depth, const cv::Mat& mask, const RerenderPa
   cv::erode(mask, inner, cv::Mat(), {-1, -1}, params.edge_band_px);
   cv::Mat kept = mask.clone();
   kept.setTo(0, (mask & ~inner) & ~valid);  // flying or missing at the edge: not the object
-  const cv::Rect roi = (cv::boundingRect(mask) + cv::Size(2, 2) - cv::Point(1, 1)) &
+  const cv::Rect roi = (cv::boundingRect(mask) + cv::Size(8, 8) - cv::Point(4, 4)) &
                        cv::Rect(0, 0, mask.cols, mask.rows);
   drop_edge_outliers(depth, valid, inner, roi, params.edge_depth_step, kept);
   depth.setTo(0, ~valid);
@@ -80,6 +91,7 @@ cv::Mat clean_object_depth(cv::Mat& depth, const cv::Mat& mask, const RerenderPa
   fill_depth_holes(depth_roi, valid_roi, kept(roi));
   kept.setTo(0, ~valid);  // a hole no neighbour reaches
   depth.setTo(0, ~kept);
+  smooth_object_depth(depth, kept, roi);
   return kept;
 }
 

@@ -9,6 +9,9 @@
 // output cameras share the observation's optical centre and axes and differ only in their
 // intrinsics.
 //
+// The object's depth is cleaned first: holes inside the mask filled from neighbours, flying
+// pixels at its edge dropped, then a 5x5 median (sensor spikes, quantisation staircase).
+//
 // Surface model: neighbouring object pixels whose four depths agree (no depth discontinuity)
 // form a quad of two triangles; each triangle is rasterised in the output camera and carries
 // the source pixel coordinates, so the colour is resampled bilinearly from the real image.
@@ -43,7 +46,7 @@ struct RerenderParams {
   /// Four neighbouring pixels form a surface quad when max - min of their depths is below
   /// this fraction of their depth.
   double max_quad_depth_step = 0.03;
-  int background_dilation_px = 6;  ///< the object's region grown by this before inpainting
+  int background_dilation_px = 3;  ///< the object's region grown by this before inpainting
   double inpaint_scale = 0.25;     ///< resolution (fraction of the source) of the inpainting
 };
 
