@@ -5,8 +5,9 @@
 // Regions are given as fractions of the image size, so any resolution of the frame works.
 //
 //   "can"          the bundle's own part mask "can" (the union of its parts when absent)
-//   "plant"        the plant and its pot: green-dominant pixels and the bright, unsaturated
-//                  pot pixels inside the plant's bounding box, nearer than the cloth behind
+//   "plant"        the plant and its pot: yellow-green leaf pixels inside the plant's box and
+//                  bright neutral-white pot pixels inside the pot's box (the tablecloth's light
+//                  cells are bluish), nearer than the cloth behind, largest connected region
 //                  (a textured, non-convex object)
 //   "cloth_patch"  a quadrilateral of the checked tablecloth in front of the objects (a
 //                  textured planar object, like the top of a box)
