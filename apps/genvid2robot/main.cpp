@@ -1,5 +1,6 @@
 // genvid2robot: turns generated videos into verified robot trajectories.
-// Exit codes: 0 success, 2 bad input or usage, 3 no executable trajectory, 1 internal error.
+// Exit codes: 0 success, 2 bad input or usage, 3 no executable trajectory, 4 hardware fault,
+// 1 internal error.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -15,7 +16,9 @@ int main(int argc, char** argv) {
   setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0);
   CLI::App app{
       "genvid2robot: generated videos -> rigid-geometric verification -> robot trajectories.\n"
-      "Exit codes: 0 success, 2 bad input, 3 no executable trajectory, 1 internal error."};
+      "Exit codes: 0 success, 2 bad input, 3 no executable trajectory or task not achieved, 4 "
+      "hardware fault (the arm was stopped, or the message says to use the emergency stop), 1 "
+      "internal error."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "genvid2robot 0.1.0");
 
@@ -41,6 +44,9 @@ int main(int argc, char** argv) {
   } catch (const gv2r::core::InputError& e) {
     std::cerr << "genvid2robot: error: " << e.what() << "\n";
     return 2;
+  } catch (const gv2r::core::HardwareFault& e) {
+    std::cerr << "genvid2robot: hardware fault: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "genvid2robot: internal error: " << e.what() << "\n";
     return 1;
