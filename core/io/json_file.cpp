@@ -1,5 +1,6 @@
 #include "core/io/json_file.hpp"
 
+#include <cmath>
 #include <fstream>
 
 #include "core/common/error.hpp"
@@ -7,12 +8,18 @@
 namespace gv2r::core {
 
 nlohmann::json read_json_file(const std::filesystem::path& path) {
+  std::error_code error;
+  require_input(!std::filesystem::is_directory(path, error),
+                path.string() + ": is a directory, expected a JSON file");
   std::ifstream in(path);
   require_input(in.good(), path.string() + ": missing or unreadable");
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. out_of_range.406 for a number beyond double ("1e999").
+    throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
   }
 }
 
@@ -30,7 +37,9 @@ void write_json_file(const std::filesystem::path& path, const nlohmann::json& va
 double json_number(const nlohmann::json& object, const std::string& key, const std::string& what) {
   require_input(object.is_object() && object.contains(key), what + ": missing field '" + key + "'");
   require_input(object[key].is_number(), what + ": field '" + key + "' must be a number");
-  return object[key].get<double>();
+  const double value = object[key].get<double>();
+  require_input(std::isfinite(value), what + ": field '" + key + "' must be finite");
+  return value;
 }
 
 }  // namespace gv2r::core

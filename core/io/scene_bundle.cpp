@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
@@ -33,6 +35,15 @@ class Problems {
  private:
   std::vector<std::string> problems_;
 };
+
+// Farther than any RGB-D sensor measures (a saturated 16-bit depth.png reads as 65.5 m).
+constexpr float kMaxSensorDepthM = 20.0f;
+
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
 
 void read_camera_json(const fs::path& path, SceneBundle& bundle, Problems& problems) {
   nlohmann::json camera;
@@ -66,13 +77,28 @@ void read_camera_json(const fs::path& path, SceneBundle& bundle, Problems& probl
     if (!std::isnan(value) && !(std::isfinite(value) && value > 0.0))
       problems.add(what + ": '" + name + "' must be finite and positive");
   }
-  for (const auto& [name, value] :
-       {std::pair{"cx", bundle.intrinsics.cx}, std::pair{"cy", bundle.intrinsics.cy}}) {
-    if (!std::isnan(value) && !std::isfinite(value))
-      problems.add(what + ": '" + name + "' must be finite");
+  // Sizes beyond 2^16 pixels are no camera's and would overflow the pixel arithmetic.
+  constexpr double kMaxSidePx = 65535;
+  for (auto [name, value] : {std::pair{"width", &width}, std::pair{"height", &height}}) {
+    if (std::isfinite(*value) && *value > 0.0 &&
+        (*value != std::floor(*value) || *value > kMaxSidePx)) {
+      problems.add(what + ": '" + name + "' must be an integer in 1.." +
+                   std::to_string(static_cast<int>(kMaxSidePx)));
+      *value = std::nan("");
+    }
   }
-  bundle.intrinsics.width = std::isfinite(width) ? static_cast<int>(width) : 0;
-  bundle.intrinsics.height = std::isfinite(height) ? static_cast<int>(height) : 0;
+  // The principal point lies inside the image: [0, width] x [0, height].
+  for (const auto& [name, value, side] : {std::tuple{"cx", bundle.intrinsics.cx, width},
+                                          std::tuple{"cy", bundle.intrinsics.cy, height}}) {
+    if (std::isnan(value)) continue;
+    if (!std::isfinite(value))
+      problems.add(what + ": '" + name + "' must be finite");
+    else if (std::isfinite(side) && side > 0.0 && !(value >= 0.0 && value <= side))
+      problems.add(what + ": '" + name + "' = " + format_number(value) +
+                   " is outside the image (0.." + format_number(side) + ")");
+  }
+  bundle.intrinsics.width = std::isfinite(width) && width > 0 ? static_cast<int>(width) : 0;
+  bundle.intrinsics.height = std::isfinite(height) && height > 0 ? static_cast<int>(height) : 0;
   if (!camera.contains("T_base_camera") || !camera["T_base_camera"].is_array()) {
     problems.add(what + ": missing array field 'T_base_camera'");
     return;
@@ -136,8 +162,12 @@ SceneBundle read_scene_bundle(const fs::path& dir) {
       (bundle.intrinsics.width != bundle.rgb.cols || bundle.intrinsics.height != bundle.rgb.rows)) {
     problems.add((dir / "camera.json").string() + ": width/height differ from rgb.png");
   }
-  if (depth_raw.type() == CV_16UC1 && std::isfinite(bundle.depth_scale) && bundle.depth_scale > 0)
+  cv::Mat beyond_range;  // valid-looking depth no RGB-D sensor measures: treated as invalid
+  if (depth_raw.type() == CV_16UC1 && std::isfinite(bundle.depth_scale) && bundle.depth_scale > 0) {
     depth_raw.convertTo(bundle.depth_m, CV_32F, bundle.depth_scale);
+    beyond_range = bundle.depth_m > kMaxSensorDepthM;
+    bundle.depth_m.setTo(0.0f, beyond_range);
+  }
 
   std::vector<std::string> task_parts;
   const fs::path task_path = dir / "task.json";
@@ -174,7 +204,12 @@ SceneBundle read_scene_bundle(const fs::path& dir) {
     if (!bundle.depth_m.empty() && bundle.depth_m.size() == mask.size()) {
       const cv::Mat valid = (bundle.depth_m > 0.0f) & mask;
       if (cv::countNonZero(valid) == 0) {
-        problems.add(mask_path.string() + ": no valid depth inside the mask");
+        const bool out_of_range = cv::countNonZero(beyond_range & mask) > 0;
+        problems.add(mask_path.string() +
+                     (out_of_range
+                          ? ": depth inside the mask is beyond " + format_number(kMaxSensorDepthM) +
+                                " m, out of any RGB-D sensor's range (" + depth_path.string() + ")"
+                          : std::string(": no valid depth inside the mask")));
         continue;
       }
     }

@@ -18,7 +18,7 @@ struct PartMask {
 
 struct SceneBundle {
   cv::Mat rgb;      ///< CV_8UC3, OpenCV's BGR channel order in memory
-  cv::Mat depth_m;  ///< CV_32F metres, 0 = invalid
+  cv::Mat depth_m;  ///< CV_32F metres, 0 = invalid (also depth.png values beyond 20 m)
   Intrinsics intrinsics;
   double depth_scale = 0.001;  ///< metres per depth.png unit
   Pose T_base_camera = Pose::Identity();

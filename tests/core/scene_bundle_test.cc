@@ -121,5 +121,56 @@ TEST(SceneBundle, BadIntrinsicsAndNonRigidExtrinsicsAreRejected) {
       << message;
 }
 
+// Rewrites one field of camera.json as raw text (values a JSON library would not write).
+void set_raw_field(const fs::path& dir, const std::string& key, const std::string& raw) {
+  std::string text = read_json_file(dir / "camera.json").dump();
+  const std::string quoted = "\"" + key + "\":";
+  const size_t start = text.find(quoted) + quoted.size();
+  const size_t end = text.find_first_of(",}", start);
+  text.replace(start, end - start, raw);
+  std::ofstream(dir / "camera.json") << text;
+}
+
+TEST(SceneBundle, NumbersBeyondDoubleAreInputErrorsNamingTheFile) {
+  const fs::path dir = copy_real_scene("overflowcamera");
+  set_raw_field(dir, "fx", "1e999");
+  const std::string message = error_of(dir);
+  EXPECT_NE(message.find((dir / "camera.json").string() + ": not valid JSON"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("number overflow parsing '1e999'"), std::string::npos) << message;
+}
+
+TEST(SceneBundle, PrincipalPointOutsideTheImageAndAbsurdSizesAreRejected) {
+  const fs::path dir = copy_real_scene("outsidecamera");
+  set_raw_field(dir, "cx", "5000");
+  std::string message = error_of(dir);
+  EXPECT_NE(message.find("'cx' = 5000 is outside the image"), std::string::npos) << message;
+  set_raw_field(dir, "cx", "100");
+  set_raw_field(dir, "cy", "-1");
+  EXPECT_NE(error_of(dir).find("'cy' = -1 is outside the image"), std::string::npos);
+  set_raw_field(dir, "cy", "100");
+  set_raw_field(dir, "width", "2147483648");
+  message = error_of(dir);
+  EXPECT_NE(message.find("'width' must be an integer in 1..65535"), std::string::npos) << message;
+  set_raw_field(dir, "width", "640.5");
+  EXPECT_NE(error_of(dir).find("'width' must be an integer"), std::string::npos);
+}
+
+TEST(SceneBundle, SaturatedDepthIsOutOfTheSensorsRange) {
+  const fs::path dir = copy_real_scene("saturateddepth");
+  const cv::Mat depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_UNCHANGED);
+  cv::imwrite((dir / "depth.png").string(), cv::Mat(depth.size(), CV_16UC1, cv::Scalar(65535)));
+  const std::string message = error_of(dir);
+  EXPECT_NE(message.find("depth inside the mask is beyond 20 m"), std::string::npos) << message;
+}
+
+TEST(SceneBundle, CameraJsonThatIsADirectoryIsNamed) {
+  const fs::path dir = copy_real_scene("directorycamera");
+  fs::remove(dir / "camera.json");
+  fs::create_directories(dir / "camera.json");
+  const std::string message = error_of(dir);
+  EXPECT_NE(message.find("camera.json: is a directory"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace gv2r::core

@@ -81,6 +81,12 @@ TEST(CameraCalibration, NonRigidTransformIsRefused) {
   EXPECT_NE(error_of(missing).find("missing field 'T_base_camera'"), std::string::npos);
   EXPECT_NE(error_of(write_file("notjson.json", "{oops")).find("not valid JSON"),
             std::string::npos);
+  // A number beyond double is an input error naming the file, not an internal error.
+  const fs::path overflow =
+      write_file("overflow.json",
+                 "{\"T_base_camera\":[1e999,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1],\"method\":\"x\"}");
+  EXPECT_NE(error_of(overflow).find(overflow.string() + ": not valid JSON"), std::string::npos)
+      << error_of(overflow);
   EXPECT_NE(error_of("/nonexistent/calibration.json").find("missing or unreadable"),
             std::string::npos);
   const fs::path empty_method = write_file(
