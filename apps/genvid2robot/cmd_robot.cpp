@@ -2,7 +2,8 @@
 //   robot fk --joints q1,...,q7 [--link NAME]      -> {"T_base_link":[16 numbers row-major]}
 //   robot ik --pose x,y,z,qw,qx,qy,qz [--seed-joints q1,...,q7]
 //                                                  -> joints and FK back-check errors; exit 3
-//                                                     when the pose is not IK-feasible
+//                                                     when the pose is not IK-feasible (out of
+//                                                     reach, or the back-check fails: "reason")
 // Radians in, metres out; poses in the base frame (base_link), the TCP by default.
 
 #include <algorithm>
@@ -114,6 +115,8 @@ int run_ik(const RobotOptions& o) {
       {"converged", result.converged},
       {"position_error_m", result.position_error_m},
       {"rotation_error_rad", result.rotation_error_rad},
+      {"reason",
+       result.feasible ? nlohmann::json(nullptr) : nlohmann::json(result.infeasible_reason)},
       {"T_base_link", row_major(chain.fk(result.q))}};
   std::cout << out.dump() << "\n";
   return result.feasible ? 0 : 3;

@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "core/common/error.hpp"
 
@@ -22,6 +25,38 @@ void pose_error(const Pose& T_target, const Pose& T, Eigen::Matrix<double, 6, 1>
 
 double cost(const IkResult& r, const IkOptions& options) {
   return r.position_error_m + options.rotation_weight_m * r.rotation_error_rad;
+}
+
+std::string format(const char* pattern, double a, double b) {
+  char text[160];
+  std::snprintf(text, sizeof(text), pattern, a, b);
+  return text;
+}
+
+// Why no joint vector can reach the target, when that is clear before any iteration.
+std::optional<std::string> unreachable(const KinematicChain& chain, const Pose& T_target,
+                                       const IkOptions& options) {
+  if (!T_target.matrix().allFinite()) return std::string("the target pose is not finite");
+  const double distance = T_target.translation().stableNorm();  // no overflow for 1e200
+  if (distance > chain.reach_m() + options.backcheck_position_m)
+    return format("the target is %.4g m from the base, beyond the arm's reach of %.3f m", distance,
+                  chain.reach_m());
+  return std::nullopt;
+}
+
+std::string back_check_failure(const KinematicChain& chain, const IkResult& r,
+                               const IkOptions& options) {
+  std::vector<std::string> failed;
+  if (!(r.position_error_m <= options.backcheck_position_m))
+    failed.push_back(
+        format("position error %.4g m > %.4g m", r.position_error_m, options.backcheck_position_m));
+  if (!(r.rotation_error_rad <= options.backcheck_rotation_rad))
+    failed.push_back(format("rotation error %.4g rad > %.4g rad", r.rotation_error_rad,
+                            options.backcheck_rotation_rad));
+  if (!chain.within_limits(r.q)) failed.push_back("a joint outside its limits");
+  std::string reason = "back-check failed:";
+  for (size_t i = 0; i < failed.size(); ++i) reason += (i ? ", " : " ") + failed[i];
+  return reason;
 }
 
 }  // namespace
@@ -66,6 +101,18 @@ IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
   ws.q = q_seed.cwiseMax(ws.lower).cwiseMin(ws.upper);
   IkResult best;
   best.q = ws.q;
+  // Errors that were never measured are not zero.
+  best.position_error_m = best.rotation_error_rad = std::numeric_limits<double>::infinity();
+  if (auto reason = unreachable(chain, T_base_tip_target, options)) {
+    best.infeasible_reason = std::move(*reason);
+    best.target_in_reach = false;
+    // The seed's errors, without overflow for huge targets (stableNorm).
+    const Pose T_seed = chain.fk(ws.q);
+    best.position_error_m = (T_base_tip_target.translation() - T_seed.translation()).stableNorm();
+    if (T_base_tip_target.matrix().allFinite())
+      best.rotation_error_rad = rotation_distance(T_seed, T_base_tip_target);
+    return best;
+  }
   double best_cost = std::numeric_limits<double>::infinity();
   const double w = options.rotation_weight_m;
   const double lambda2_max = options.damping * options.damping;
@@ -146,6 +193,7 @@ IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
   best.feasible = best.position_error_m <= options.backcheck_position_m &&
                   best.rotation_error_rad <= options.backcheck_rotation_rad &&
                   chain.within_limits(best.q);
+  if (!best.feasible) best.infeasible_reason = back_check_failure(chain, best, options);
   return best;
 }
 

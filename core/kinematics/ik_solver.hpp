@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -42,8 +43,13 @@ struct IkResult {
   double position_error_m = 0.0;    ///< |p_target - p_fk(q)|
   double rotation_error_rad = 0.0;  ///< angle of R_target^T R_fk(q)
   /// The back-check: FK of q within backcheck_position_m / backcheck_rotation_rad of the target
-  /// and every joint within its limits.
+  /// and every joint within its limits. Never true for a non-finite target or one beyond
+  /// KinematicChain::reach_m().
   bool feasible = false;
+  std::string infeasible_reason;  ///< why feasible is false, one line; empty when feasible
+  /// false: the target is non-finite or beyond KinematicChain::reach_m(); no iteration ran and
+  /// the errors are those of the seed.
+  bool target_in_reach = true;
 };
 
 /// Mutable scratch space of the solver for one chain (one per thread). Construct once and
@@ -64,7 +70,8 @@ class IkWorkspace {
 };
 
 /// Solves for T_base_tip = target from `q_seed` (clamped to the limits first). The seed must
-/// have chain.dof() entries (assertion).
+/// have chain.dof() entries (assertion). A non-finite or out-of-reach target returns at once,
+/// infeasible, with the seed as q.
 IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
                   const Eigen::VectorXd& q_seed, const IkOptions& options, IkWorkspace& workspace);
 

@@ -167,6 +167,14 @@ Eigen::VectorXd KinematicChain::mid_range() const {
   return 0.5 * (lower_limits() + upper_limits());
 }
 
+double KinematicChain::reach_m() const {
+  // Joints only rotate the offsets that follow them: the tip is never farther from the base
+  // origin than the sum of the offsets' lengths.
+  double reach = tip_.T_joint_link.translation().norm();
+  for (const JointModel& model : models_) reach += model.T_parent_origin.translation().norm();
+  return reach;
+}
+
 void KinematicChain::check_joint_vector(const Eigen::VectorXd& q, const std::string& what) const {
   require_input(q.size() == dof(), what + ": expected " + std::to_string(dof()) +
                                        " joint values, got " + std::to_string(q.size()));

@@ -66,6 +66,9 @@ class KinematicChain {
   Eigen::VectorXd upper_limits() const;
   Eigen::VectorXd velocity_limits() const;  ///< rad/s, from the URDF <limit velocity>
   Eigen::VectorXd mid_range() const;        ///< (lower + upper) / 2
+  /// An upper bound on the tip's distance from the base origin over all joint values (the sum
+  /// of the chain's link offsets), metres. A target farther away is out of reach.
+  double reach_m() const;
 
   /// Throws InputError("<what>: ...") unless q has dof() finite entries.
   void check_joint_vector(const Eigen::VectorXd& q, const std::string& what) const;

@@ -33,6 +33,9 @@ IkFeasibilityReport check_ik_feasibility(const KinematicChain& chain,
     frame.rotation_error_rad = result.rotation_error_rad;
     frame.feasible = result.feasible;
     if (!frame.feasible) {
+      // Not attempted (non-finite or out of reach): the solver says why.
+      if (!result.target_in_reach)
+        frame.causes.push_back("unreachable: " + result.infeasible_reason);
       std::ostringstream cause;
       if (result.position_error_m > options.backcheck_position_m) {
         cause << "position_error: " << result.position_error_m << " m > "

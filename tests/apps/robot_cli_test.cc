@@ -112,6 +112,23 @@ TEST(RobotIkCli, UnreachablePoseIsExitThree) {
   EXPECT_GT(j.at("position_error_m").get<double>(), 0.01);
 }
 
+TEST(RobotIkCli, HugeTargetsAreInfeasibleWithAReason) {
+  for (const std::string pose :
+       {"1e155,0,0.2,0,1,0,0", "1e300,0,0.2,0,1,0,0", "0,1e200,0.2,0,1,0,0"}) {
+    const CliResult r = run_cli("robot ik --pose " + pose);
+    EXPECT_EQ(r.exit_code, 3) << pose << ": " << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j.at("feasible").get<bool>()) << r.out;
+    EXPECT_FALSE(j.at("converged").get<bool>()) << r.out;
+    EXPECT_GT(j.at("position_error_m").get<double>(), 1e100) << r.out;
+    EXPECT_NE(j.at("reason").get<std::string>().find("beyond the arm's reach"), std::string::npos)
+        << r.out;
+  }
+  // Non-finite numbers never reach the solver.
+  expect_one_line_error(run_cli("robot ik --pose nan,0,0.2,0,1,0,0"), "'nan' is not a number");
+  expect_one_line_error(run_cli("robot ik --pose 1e999,0,0.2,0,1,0,0"), "'1e999' is not a number");
+}
+
 TEST(RobotIkCli, BadInputIsExitTwoWithOneLine) {
   expect_one_line_error(run_cli("robot ik --pose 0.35,0,0.1,0,1,0,0.5"), "unit norm");
   expect_one_line_error(run_cli("robot ik --pose 0.35,0,0.1,1,0,0"), "expected 7");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "core/config/config.hpp"
@@ -111,6 +113,45 @@ TEST_F(IkSolver, UnreachablePosesAreInfeasible) {
   const IkResult result = solve_ik_multistart(chain, far, home, 4, 1, options, workspace);
   EXPECT_FALSE(result.feasible);
   EXPECT_GT(result.position_error_m, 0.5);
+}
+
+TEST_F(IkSolver, HugeOrNonFiniteTargetsAreInfeasibleWithAReason) {
+  const Eigen::VectorXd home = Eigen::VectorXd::Zero(7);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  // Their squared distance overflows a double: no error may be reported as 0.
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1e155, 0, 0.2), Eigen::Vector3d(1e300, 0, 0.2),
+                                   Eigen::Vector3d(0, 1e200, 0.2), Eigen::Vector3d(5.0, 0, 0.2)}) {
+    const IkResult result =
+        solve_ik_multistart(chain, pointing_down_at(p), home, 4, 1, options, workspace);
+    EXPECT_FALSE(result.feasible) << p.transpose();
+    EXPECT_FALSE(result.converged);
+    EXPECT_FALSE(result.target_in_reach);
+    EXPECT_GT(result.position_error_m, 4.0) << p.transpose();
+    EXPECT_NE(result.infeasible_reason.find("beyond the arm's reach"), std::string::npos)
+        << result.infeasible_reason;
+  }
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(nan, 0, 0.2), Eigen::Vector3d(0, inf, 0.2)}) {
+    const IkResult result = solve_ik(chain, pointing_down_at(p), home, options, workspace);
+    EXPECT_FALSE(result.feasible);
+    EXPECT_FALSE(result.target_in_reach);
+    EXPECT_EQ(result.infeasible_reason, "the target pose is not finite");
+  }
+  // A reachable pose the back-check refuses says why too.
+  const IkResult far = solve_ik(chain, pointing_down_at({0.9, 0, 0.3}), home, options, workspace);
+  EXPECT_FALSE(far.feasible);
+  EXPECT_TRUE(far.target_in_reach);
+  EXPECT_NE(far.infeasible_reason.find("back-check failed: position error"), std::string::npos)
+      << far.infeasible_reason;
+}
+
+TEST_F(IkSolver, ReachBoundsEveryConfiguration) {
+  std::mt19937_64 rng(5);
+  double farthest = 0.0;
+  for (int i = 0; i < 2000; ++i)
+    farthest = std::max(farthest, chain.fk(random_joints(rng)).translation().norm());
+  EXPECT_LE(farthest, chain.reach_m());
+  EXPECT_LT(chain.reach_m(), 1.5 * farthest);  // a bound, but not a loose one
 }
 
 TEST_F(IkSolver, MultistartFindsPosesFarFromTheSeed) {
