@@ -2,15 +2,16 @@
 // `verify`, or --candidates DIR to run verify first, into <out>/verify/)
 // [+ AnyGrasp/graspnetAPI grasps .npy] -> plan.json (selected grasp, TCP trajectory,
 // joint trajectory with timestamps, per-frame feasibility) and config.yaml. Exit 3 when no
-// feasible plan exists.
+// feasible plan exists; exit 2 when result.json selects a candidate the acceptance gate (the
+// resolved `verify` parameters) does not accept.
 
 #include <cstdio>
 
 #include "apps/genvid2robot/command_registry.hpp"
 #include "core/common/error.hpp"
 #include "core/grasp/anygrasp_reader.hpp"
-#include "core/io/json_file.hpp"
 #include "core/pipeline/plan.hpp"
+#include "core/pipeline/verification_gate.hpp"
 #include "core/pipeline/verify_run.hpp"
 
 namespace gv2r::app {
@@ -89,8 +90,9 @@ const bool kRegistered = register_command(
            std::printf("verify: selected %s\n",
                        verification.selected ? verification.selected->c_str() : "none");
          } else {
-           verification = core::verification_result_from_json(
-               core::read_json_file(options->verification), options->verification);
+           // An edited or stale result.json must not walk past the gate.
+           verification = core::read_verification_for_planning(
+               options->verification, core::VerifyParams::from_config(config));
          }
          const auto chain = core::KinematicChain::from_urdf_file(options->urdf);
          const auto gripper = core::GripperModel::from_urdf_file(options->urdf);

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <tuple>
 
 #include "core/io/json_file.hpp"
 #include "core/io/npy.hpp"
@@ -20,6 +23,23 @@ using namespace gv2r;
 using fixtures::CliResult;
 using fixtures::run_cli;
 
+// A candidate as verify writes it: `frames` frames, all valid (accepted) or all invalid.
+core::CandidateResult candidate(const std::string& name, int frames, bool accepted) {
+  core::CandidateResult c;
+  c.name = name;
+  c.accepted = accepted;
+  if (!accepted) c.reject_reason = "no valid frame";
+  for (int t = 0; t < frames; ++t) {
+    core::FrameEstimate f;
+    f.t = t;
+    f.valid = accepted;
+    f.inliers = accepted ? 12 : 0;
+    f.reprojection_error_px = accepted ? 1.5 : 0.0;
+    c.frames.push_back(f);
+  }
+  return c;
+}
+
 class PlanCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -29,6 +49,7 @@ class PlanCli : public ::testing::Test {
                              fixtures::render_on_table(fixtures::Box{}, fixtures::default_camera(),
                                                        fixtures::vga_intrinsics()));
     core::VerificationResult result;
+    result.candidates = {candidate("c0", 30, true), candidate("c1", 30, false)};
     result.selected = "c0";
     result.motion = fixtures::lift_and_tilt(30, Eigen::Vector3d(0.4, 0.0, 0.04), 0.1, 0.6);
     core::write_json_file(root_ / "result.json", core::to_json(result));
@@ -36,6 +57,11 @@ class PlanCli : public ::testing::Test {
     for (size_t k = 15; k < far.motion.size(); ++k)
       far.motion[k].dT_base.pretranslate(Eigen::Vector3d(0.8, 0.0, 0.0));
     core::write_json_file(root_ / "far.json", core::to_json(far));
+    // A translation no arm reaches (and whose squared norm overflows a double).
+    core::VerificationResult huge = result;
+    for (size_t k = 15; k < huge.motion.size(); ++k)
+      huge.motion[k].dT_base.pretranslate(Eigen::Vector3d(1e200, 0.0, 0.0));
+    core::write_json_file(root_ / "huge.json", core::to_json(huge));
     core::VerificationResult none;
     core::write_json_file(root_ / "none.json", core::to_json(none));
   }
@@ -67,6 +93,81 @@ TEST_F(PlanCli, InfeasibleOrEmptyVerificationIsExitThree) {
   r = run_cli(plan("none.json"));
   EXPECT_EQ(r.exit_code, 3) << r.output();
   EXPECT_NE(r.output().find("no_accepted_candidate"), std::string::npos) << r.output();
+}
+
+TEST_F(PlanCli, AnUnreachableTranslationIsNotIkFeasible) {
+  const CliResult r = run_cli(plan("huge.json"));
+  EXPECT_EQ(r.exit_code, 3) << r.output();
+  EXPECT_NE(r.output().find("workspace_limit"), std::string::npos) << r.output();
+  EXPECT_EQ(r.output().find("30/30 frames IK-feasible"), std::string::npos) << r.output();
+  const auto j = core::read_json_file(root_ / "out" / "plan.json");
+  const auto& frame = j.at("frames").at(20);
+  EXPECT_FALSE(frame.at("feasible").get<bool>());
+  EXPECT_NE(frame.at("causes").dump().find("beyond the arm's reach"), std::string::npos)
+      << frame.dump();
+}
+
+// An edited or stale result.json must not walk past the acceptance gate: each case is exit 2
+// with one line naming the file and what is wrong, and no plan is written.
+TEST_F(PlanCli, AResultTheGateDoesNotAcceptIsRefused) {
+  const auto valid = core::read_json_file(root_ / "result.json");
+  using Edit = std::function<void(nlohmann::json&)>;
+  const std::vector<std::tuple<std::string, Edit, std::string>> cases = {
+      {"rejected", [](auto& j) { j["selected"] = "c1"; }, "which verification rejected"},
+      {"missing", [](auto& j) { j["selected"] = "c7"; }, "not among the candidates (c0, c1)"},
+      {"edited_accepted",
+       [](auto& j) {
+         j["candidates"][1]["accepted"] = true;
+         j["selected"] = "c1";
+       },
+       "does not pass the acceptance gate with its frames: no valid frame"},
+      {"unverified",
+       [](auto& j) {
+         for (auto& m : j["motion"]) m["verified"] = false;
+       },
+       "0 of 30 motion frames verified"},
+      {"reversed",
+       [](auto& j) {
+         for (size_t k = 0; k < j["motion"].size(); ++k) j["motion"][k]["t"] = 29 - k;
+       },
+       "t must be >= 0 and strictly increasing"},
+      {"equal",
+       [](auto& j) {
+         for (auto& m : j["motion"]) m["t"] = 3;
+       },
+       "t must be >= 0 and strictly increasing"},
+      {"negative", [](auto& j) { j["motion"][4]["t"] = -4; },
+       "motion[4].t = -4 must be an integer in 0..2147483647"},
+      {"huge_t", [](auto& j) { j["motion"][29]["t"] = uint64_t{1} << 40; },
+       "motion[29].t = 1099511627776 must be an integer"},
+      {"beyond_frames", [](auto& j) { j["motion"][29]["t"] = 40; },
+       "candidate 'c0' has no frame with this t (30 frames)"},
+  };
+  for (const auto& [name, edit, expected] : cases) {
+    nlohmann::json edited = valid;
+    edit(edited);
+    core::write_json_file(root_ / (name + ".json"), edited);
+    const fs::path out = root_ / ("refused_" + name);
+    const CliResult r = run_cli("plan --scene " + (root_ / "scene").string() + " --verification " +
+                                (root_ / (name + ".json")).string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output();
+    EXPECT_NE(r.err.find((root_ / (name + ".json")).string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << name << ": " << r.err;
+    EXPECT_EQ(std::ranges::count(r.err, '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out / "plan.json")) << name;
+  }
+}
+
+TEST_F(PlanCli, ANumberBeyondDoubleInResultJsonIsBadInput) {
+  std::string text = core::read_json_file(root_ / "result.json").dump();
+  const std::string key = "\"e_mean\":";
+  const size_t start = text.find(key) + key.size();
+  text.replace(start, text.find(',', start) - start, "1e999");
+  std::ofstream(root_ / "overflow.json") << text;
+  const CliResult r = run_cli(plan("overflow.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.err.find("overflow.json: not valid JSON"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("number overflow parsing '1e999'"), std::string::npos) << r.err;
 }
 
 TEST_F(PlanCli, ReadsAnyGraspCandidates) {
