@@ -3,8 +3,18 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 
 namespace gv2r::hw {
+
+/// The advice given whenever a stop could not be confirmed.
+inline constexpr const char* kEmergencyStopAdvice = "STOP THE ARM WITH THE EMERGENCY STOP";
+
+/// What a stop request achieved.
+struct StopReport {
+  bool acknowledged = false;  ///< the arm (or its controller) confirmed that it stopped
+  std::string description;    ///< one line; ends with kEmergencyStopAdvice when not acknowledged
+};
 
 struct JointState {
   double stamp_s = 0.0;
@@ -31,6 +41,12 @@ class Arm {
   virtual double max_stream_speed_rad_s() const { return std::numeric_limits<double>::infinity(); }
   /// Stops all motion now. Never throws.
   virtual void stop() noexcept = 0;
+  /// Stops all motion now and says whether the stop was confirmed. Never throws. By default
+  /// stop() and confirmed: an in-process arm has stopped when stop() returns.
+  virtual StopReport stop_and_confirm() noexcept {
+    stop();
+    return {true, "arm stopped"};
+  }
 };
 
 }  // namespace gv2r::hw

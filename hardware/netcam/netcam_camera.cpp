@@ -77,7 +77,8 @@ Json NetcamClient::read_header(const std::string& command) {
     reply = Json::parse(line);
     const std::string error = reply_error(reply, command);
     if (!error.empty()) fail(command, "the server reports: " + error);
-  } catch (const Json::parse_error&) {
+  } catch (const Json::exception&) {
+    // parse_error, or out_of_range for a number beyond double.
     fail(command, "malformed reply header: " + line.substr(0, 120));
   } catch (const NetcamProtocolError& e) {
     fail(command, e.what());

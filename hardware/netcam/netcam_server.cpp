@@ -85,7 +85,8 @@ std::string NetcamServer::answer(const std::string& text) {
   Json message;
   try {
     message = Json::parse(text);
-  } catch (const Json::parse_error&) {
+  } catch (const Json::exception&) {
+    // parse_error, or out_of_range for a number beyond double: an error reply, never a crash.
     std::lock_guard lock(mutex_);
     received_.push_back("<malformed>");
     return frame_line(error_reply("", "malformed JSON request"));

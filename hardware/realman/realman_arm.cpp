@@ -2,11 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "hardware/realman/realman_error.hpp"
 
 namespace gv2r::hw::realman {
+namespace {
+
+// Reported joints may exceed the URDF limits by this much (encoder and limit-switch slack);
+// farther out is no position the arm can be in.
+constexpr double kReportedJointSlackRad = 0.1;
+
+}  // namespace
 
 RealManArm::RealManArm(std::shared_ptr<RmSession> session, SafetyGuard guard,
                        RealManArmOptions options)
@@ -24,11 +32,27 @@ ArmState RealManArm::arm_state() {
   } catch (const ProtocolError& e) {
     session_->fail("get_current_arm_state", std::string("malformed reply (") + e.what() + ")");
   }
-  if (state.joint_rad.size() != dof())
-    session_->fail("get_current_arm_state",
-                   "the controller reports " + std::to_string(state.joint_rad.size()) +
-                       " joints, the arm model has " + std::to_string(dof()));
+  check_reported_joints("get_current_arm_state", state.joint_rad);
   return state;
+}
+
+void RealManArm::check_reported_joints(const std::string& command,
+                                       const Eigen::VectorXd& joint_rad) {
+  if (joint_rad.size() != dof())
+    session_->fail(command, "the controller reports " + std::to_string(joint_rad.size()) +
+                                " joints, the arm model has " + std::to_string(dof()));
+  const JointLimits& limits = guard_.limits().joints;
+  for (int i = 0; i < dof(); ++i) {
+    const double q = joint_rad[i];
+    if (std::isfinite(q) && q >= limits.lower_rad[i] - kReportedJointSlackRad &&
+        q <= limits.upper_rad[i] + kReportedJointSlackRad)
+      continue;
+    char range[96];
+    std::snprintf(range, sizeof(range), " = %.6g rad, outside its limits [%.4f, %.4f]", q,
+                  limits.lower_rad[i], limits.upper_rad[i]);
+    session_->fail(command, "implausible reply: the controller reports " +
+                                limits.names[static_cast<size_t>(i)] + range);
+  }
 }
 
 JointState RealManArm::joint_state() {
@@ -104,7 +128,17 @@ void RealManArm::stream_joint_target(const Eigen::VectorXd& target_rad) {
   std::vector<ExpectedReply> expected;
   if (options_.stream_replies)
     expected.push_back({"joint_state reply", is_joint_state, session_->options().reply_timeout_s});
-  session_->motion(movej_canfd_command(target_rad, options_.stream_follow), expected);
+  const auto replies =
+      session_->motion(movej_canfd_command(target_rad, options_.stream_follow), expected);
+  if (replies && !replies->empty()) {
+    JointStateReply reply;
+    try {
+      reply = decode_joint_state(replies->front());
+    } catch (const ProtocolError& e) {
+      session_->fail(name, std::string("malformed reply (") + e.what() + ")");
+    }
+    check_reported_joints(name, reply.joint_rad);
+  }
   last_target_rad_ = target_rad;
   streaming_ = true;
   last_stream_send_ = Clock::now();
@@ -113,10 +147,12 @@ void RealManArm::stream_joint_target(const Eigen::VectorXd& target_rad) {
   std::this_thread::sleep_until(next_period_start_);
 }
 
-void RealManArm::stop() noexcept {
+void RealManArm::stop() noexcept { stop_and_confirm(); }
+
+StopReport RealManArm::stop_and_confirm() noexcept {
   streaming_ = false;
   last_target_rad_.reset();
-  session_->stop();
+  return session_->stop();
 }
 
 PlanCheck RealManArm::validate_plan(const std::vector<Eigen::VectorXd>& plan_rad,

@@ -8,6 +8,7 @@
 //                          "device":0,...} (after the {"command":"movej",...} ack)
 //   stream_joint_target -> movej_canfd at stream_period_s(), paced by this client; on Gen 2
 //                          controllers each frame's {"state":"joint_state"} reply is awaited
+//                          and its joints checked (count, finite, within the limits)
 //   joint_state         -> get_current_arm_state
 //   stop                -> set_arm_stop
 
@@ -65,6 +66,8 @@ class RealManArm : public Arm {
   }
   /// set_arm_stop. Never throws.
   void stop() noexcept override;
+  /// set_arm_stop; acknowledged only when the controller answered it. Never throws.
+  StopReport stop_and_confirm() noexcept override;
 
   /// Checks a joint trajectory (streamed at stream_period_s()) before any motion; with
   /// `from_current`, also the approach from the measured joints to plan_rad[0].
@@ -83,6 +86,9 @@ class RealManArm : public Arm {
   using Clock = std::chrono::steady_clock;
   Eigen::VectorXd reference_position();
   [[noreturn]] void refuse(const std::string& command, const std::vector<std::string>& problems);
+  /// Joints the controller reported: the arm's count, finite, within the URDF limits widened
+  /// by a small slack. Anything else is a fault (the arm is stopped, RealmanFault).
+  void check_reported_joints(const std::string& command, const Eigen::VectorXd& joint_rad);
 
   std::shared_ptr<RmSession> session_;
   SafetyGuard guard_;

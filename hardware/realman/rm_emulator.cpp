@@ -132,7 +132,10 @@ void RmEmulator::serve(TcpConnection& connection, int connection_number) {
   current_ = nullptr;
 }
 
-void RmEmulator::emit(const OrderedJson& message) { outbox_.push_back(message.dump() + "\r\n"); }
+void RmEmulator::emit(const OrderedJson& message) {
+  // Error replies quote what the client sent, which need not be valid UTF-8.
+  outbox_.push_back(message.dump(-1, ' ', false, OrderedJson::error_handler_t::replace) + "\r\n");
+}
 
 void RmEmulator::flush_point() {
   if (active_delivery_.mode != EmulatorDelivery::coalesced) write_outbox();
@@ -165,8 +168,11 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
   Json message;
   try {
     message = Json::parse(text);
-  } catch (const Json::parse_error&) {
+  } catch (const Json::exception& e) {
+    // parse_error, or out_of_range for a number beyond double: an error reply, never a crash.
     violation("malformed JSON command: " + text);
+    emit(command_error_message("", std::string("malformed JSON command (") + e.what() + ")"));
+    write_outbox();
     return;
   }
   const std::string name = command_of(message);
@@ -187,6 +193,8 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
   received_cv_.notify_all();
   if (name.empty()) {
     violation("message without a string 'command': " + text);
+    emit(command_error_message("", "message without a string 'command'"));
+    write_outbox();
     return;
   }
 
@@ -206,6 +214,10 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
       case EmulatorFault::malformed_json:
         outbox_.push_back(
             "{\"state\":\"joint_state\",\"joint\":[0,0,0,0,0,0,0],\"arm_err\":0,}\r\n");
+        write_outbox();
+        return;
+      case EmulatorFault::raw_reply:
+        outbox_.push_back(fault.raw_reply + "\r\n");
         write_outbox();
         return;
       case EmulatorFault::arm_error:
@@ -231,9 +243,11 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
   }
   try {
     dispatch(message, name);
-  } catch (const ProtocolError& e) {
+  } catch (const std::exception& e) {
+    // A malformed command (ProtocolError) or one the arm refused: refused, with the reason.
     violation(name + ": " + e.what());
     outbox_.clear();
+    emit(command_error_message(name, e.what()));
   }
   write_outbox();
 }
@@ -339,7 +353,7 @@ void RmEmulator::dispatch(const Json& message, const std::string& name) {
     latched_arm_err_ = 0;
     emit(command_ack_message("clear_system_err", "clear_state", true));
   } else {
-    violation("unknown command '" + name + "'");
+    throw ProtocolError("unknown command '" + name + "'");
   }
 }
 

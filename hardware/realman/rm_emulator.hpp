@@ -16,7 +16,10 @@
 //   - hw::Gripper has no position command: set_gripper_position >= 900 opens, below closes;
 //   - commands are served one at a time: a movej blocks the connection until the arm's
 //     move_to_joints returns (a set_arm_stop sent meanwhile is handled afterwards);
-//   - the arm_err codes are the emulator's own (kStepLimitError, or the injected code).
+//   - the arm_err codes are the emulator's own (kStepLimitError, or the injected code);
+//   - a command it cannot serve (malformed JSON, no "command", an unknown command, a missing
+//     or out-of-range field, a move the arm refuses) is logged as a violation and answered
+//     {"command":<name or "">,"receive_state":false,"error":<reason>}.
 // One client connection at a time; after it closes the next one is accepted.
 
 #include <atomic>
@@ -41,6 +44,7 @@ enum class EmulatorFault {
   close_connection,  ///< close the connection instead of answering the faulted command
   malformed_json,    ///< answer the faulted command with a brace-balanced but invalid object
   arm_error,         ///< answer the faulted command with arm_err (latched until clear_system_err)
+  raw_reply,         ///< answer the faulted command with EmulatorFaultPlan::raw_reply verbatim
 };
 
 struct EmulatorFaultPlan {
@@ -49,6 +53,8 @@ struct EmulatorFaultPlan {
   int after_motion_commands = 0;
   int arm_error_code = 0x1001;   ///< arm_err reported by EmulatorFault::arm_error
   bool accept_reconnect = true;  ///< close_connection: false also stops listening
+  /// raw_reply: the bytes sent (then "\r\n"), e.g. a joint_state with a joint of 1e999.
+  std::string raw_reply{};
 };
 
 enum class EmulatorDelivery {
@@ -104,7 +110,8 @@ class RmEmulator {
   /// Every byte received, in order, across connections.
   std::string received_bytes() const;
   /// Protocol problems seen in what the client sent (unknown command, bad field, malformed
-  /// JSON, a streamed step above 10 degrees).
+  /// JSON, a streamed step above 10 degrees); each was answered with an error reply (the step
+  /// with an arm_err).
   std::vector<std::string> violations() const;
   int connections() const;
   /// Waits until a command named `name` has been received (true) or timeout_s passed.

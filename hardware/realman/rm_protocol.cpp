@@ -276,6 +276,10 @@ OrderedJson command_ack_message(const std::string& command, const std::string& f
   return OrderedJson{{"command", command}, {field, value}};
 }
 
+OrderedJson command_error_message(const std::string& command, const std::string& reason) {
+  return OrderedJson{{"command", command}, {"receive_state", false}, {"error", reason}};
+}
+
 OrderedJson trajectory_state_message(bool succeeded, int device, int trajectory_connect) {
   return OrderedJson{{"state", "current_trajectory_state"},
                      {"trajectory_state", succeeded},

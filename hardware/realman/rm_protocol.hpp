@@ -154,6 +154,9 @@ std::optional<std::string> reported_error(const Json& message);
 // ---- Replies the emulator writes (same shapes as above) ---------------------------------
 
 OrderedJson command_ack_message(const std::string& command, const std::string& field, bool value);
+/// The emulator's refusal of a command it cannot serve:
+/// {"command":command,"receive_state":false,"error":reason}.
+OrderedJson command_error_message(const std::string& command, const std::string& reason);
 OrderedJson trajectory_state_message(bool succeeded, int device, int trajectory_connect);
 OrderedJson current_arm_state_message(const Eigen::VectorXd& joint_rad, const WirePose& pose,
                                       int arm_err, int sys_err);

@@ -126,8 +126,10 @@ Json RmSession::wait_locked(const std::string& command_name, const std::string& 
       Json message;
       try {
         message = Json::parse(*text);
-      } catch (const Json::parse_error&) {
-        fail(command_name, "malformed JSON from the controller: " + excerpt(*text));
+      } catch (const Json::exception& e) {
+        // parse_error, and out_of_range for a number beyond double (e.g. 1e999).
+        fail(command_name, "malformed JSON from the controller (" + std::string(e.what()) +
+                               "): " + excerpt(*text));
       }
       if (const auto error = reported_error(message))
         fail(command_name, "the controller reports " + *error + ": " + excerpt(*text));
@@ -158,23 +160,25 @@ void RmSession::fail(const std::string& command, const std::string& reason) {
   if (!faulted_) fault_ = first;
   faulted_ = true;
   framer_.clear();
-  const std::string outcome = stop_locked();
-  log("[rm] FAULT " + first + "; " + outcome);
-  throw RealmanFault(first + "; " + outcome + "; no further motion command will be sent");
+  const StopReport outcome = stop_locked();
+  log("[rm] FAULT " + first + "; " + outcome.description);
+  throw RealmanFault(first + "; " + outcome.description +
+                     "; no further motion command will be sent");
 }
 
-std::string RmSession::stop() noexcept {
+StopReport RmSession::stop() noexcept {
   std::lock_guard lock(mutex_);
-  const std::string outcome = stop_locked();
-  log("[rm] stop: " + outcome);
+  const StopReport outcome = stop_locked();
+  log("[rm] stop: " + outcome.description);
   return outcome;
 }
 
-bool RmSession::try_send_stop_locked(std::string& outcome) noexcept {
+bool RmSession::try_send_stop_locked(StopReport& outcome) noexcept {
+  outcome.acknowledged = false;
   try {
     connection_->send_all(frame(set_arm_stop_command()), options_.stop_timeout_s);
   } catch (const std::exception& e) {
-    outcome = std::string("set_arm_stop could not be sent (") + e.what() + ")";
+    outcome.description = std::string("set_arm_stop could not be sent (") + e.what() + ")";
     connection_->close();
     return false;
   }
@@ -193,9 +197,10 @@ bool RmSession::try_send_stop_locked(std::string& outcome) noexcept {
       try {
         const Json message = Json::parse(*text);
         if (command_of(message) == "set_arm_stop") {
-          outcome = decode_command_ack(message).accepted
-                        ? "arm stopped (set_arm_stop acknowledged)"
-                        : "set_arm_stop sent but the controller answered false";
+          outcome.acknowledged = decode_command_ack(message).accepted;
+          outcome.description = outcome.acknowledged
+                                    ? "arm stopped (set_arm_stop acknowledged)"
+                                    : "set_arm_stop sent but the controller answered false";
           return true;
         }
       } catch (const std::exception&) {
@@ -203,13 +208,15 @@ bool RmSession::try_send_stop_locked(std::string& outcome) noexcept {
     }
     const double left_s = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (left_s <= 0.0) {
-      outcome = "set_arm_stop sent, no acknowledgement within " + seconds(options_.stop_timeout_s);
+      outcome.description =
+          "set_arm_stop sent, no acknowledgement within " + seconds(options_.stop_timeout_s);
       return true;
     }
     auto received = connection_->receive_some(left_s);
     if (received.status == TcpConnection::ReceiveStatus::closed) {
       // The link was already dead: the stop may not have been delivered.
-      outcome = "set_arm_stop not acknowledged, the connection closed (" + received.error + ")";
+      outcome.description =
+          "set_arm_stop not acknowledged, the connection closed (" + received.error + ")";
       connection_->close();
       return false;
     }
@@ -217,25 +224,29 @@ bool RmSession::try_send_stop_locked(std::string& outcome) noexcept {
   }
 }
 
-std::string RmSession::stop_locked() noexcept {
-  std::string outcome;
+StopReport RmSession::stop_locked() noexcept {
+  StopReport outcome;
   try {
-    if (connection_ && connection_->is_open() && try_send_stop_locked(outcome)) return outcome;
-    // The link is gone: a controller accepts a new connection, so try once on a fresh one.
-    framer_.clear();
-    try {
-      connection_.emplace(
-          TcpConnection::connect(options_.host, options_.port, options_.stop_timeout_s));
-    } catch (const std::exception& e) {
-      connection_.reset();
-      return "set_arm_stop could not be sent (" + std::string(e.what()) +
-             "): STOP THE ARM WITH THE EMERGENCY STOP";
+    bool delivered = connection_ && connection_->is_open() && try_send_stop_locked(outcome);
+    if (!delivered) {
+      // The link is gone: a controller accepts a new connection, so try once on a fresh one.
+      framer_.clear();
+      try {
+        connection_.emplace(
+            TcpConnection::connect(options_.host, options_.port, options_.stop_timeout_s));
+        delivered = try_send_stop_locked(outcome);
+        if (delivered) outcome.description += " on a new connection";
+      } catch (const std::exception& e) {
+        connection_.reset();
+        outcome = {false, "set_arm_stop could not be sent (" + std::string(e.what()) + ")"};
+      }
     }
-    if (try_send_stop_locked(outcome)) return outcome + " on a new connection";
-    return outcome + ": STOP THE ARM WITH THE EMERGENCY STOP";
   } catch (...) {
-    return "set_arm_stop failed unexpectedly: STOP THE ARM WITH THE EMERGENCY STOP";
+    outcome = {false, "set_arm_stop failed unexpectedly"};
   }
+  // Whatever kept the stop from being confirmed, the operator must act.
+  if (!outcome.acknowledged) outcome.description += std::string(": ") + kEmergencyStopAdvice;
+  return outcome;
 }
 
 }  // namespace gv2r::hw::realman

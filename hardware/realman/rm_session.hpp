@@ -5,10 +5,11 @@
 // for all of them:
 //   - dry run (execute == false): motion commands are logged and NOT sent; state queries and
 //     set_arm_stop are sent;
-//   - any reply timeout, lost connection, malformed message, controller error (arm_err /
-//     sys_err != 0), refused command or failed trajectory stops the arm (set_arm_stop on the
-//     open connection, or on a fresh one when the link is lost), latches the fault and throws
-//     RealmanFault naming the command;
+//   - any reply timeout, lost connection, malformed message (invalid JSON, a number beyond
+//     double), controller error (arm_err / sys_err != 0), refused command or failed trajectory
+//     stops the arm (set_arm_stop on the open connection, or on a fresh one when the link is
+//     lost), latches the fault and throws RealmanFault naming the command and whether the
+//     stop was acknowledged (when it was not: "STOP THE ARM WITH THE EMERGENCY STOP");
 //   - after a fault no motion command is ever sent again by this session.
 // Used from one thread at a time (calls are serialised by a mutex).
 
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "hardware/arm.hpp"
 #include "hardware/realman/json_framer.hpp"
 #include "hardware/realman/rm_protocol.hpp"
 #include "hardware/realman/tcp_connection.hpp"
@@ -80,8 +82,9 @@ class RmSession {
   [[noreturn]] void fail(const std::string& command, const std::string& reason);
 
   /// Sends set_arm_stop and waits up to stop_timeout_s for its reply; reconnects once when the
-  /// connection is gone. Does not latch a fault. Never throws; returns what happened.
-  std::string stop() noexcept;
+  /// connection is gone. Does not latch a fault. Never throws; returns what happened
+  /// (acknowledged only on {"command":"set_arm_stop","arm_stop":true}).
+  StopReport stop() noexcept;
 
   /// Logs one line through options().log.
   void log(const std::string& line) const;
@@ -94,9 +97,9 @@ class RmSession {
   Json wait_locked(const std::string& command_name, const std::string& what,
                    const ReplyMatcher& matches, double timeout_s);
   void check_reply_locked(const std::string& command_name, const Json& message);
-  std::string stop_locked() noexcept;
+  StopReport stop_locked() noexcept;
   /// Sends set_arm_stop and waits for its reply. false: the connection is dead (closed here).
-  bool try_send_stop_locked(std::string& outcome) noexcept;
+  bool try_send_stop_locked(StopReport& outcome) noexcept;
 
   SessionOptions options_;
   mutable std::recursive_mutex mutex_;

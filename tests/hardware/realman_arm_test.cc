@@ -337,6 +337,28 @@ INSTANTIATE_TEST_SUITE_P(
                       FaultCase{"arm_error",
                                 {EmulatorFault::arm_error, 6, 4097},
                                 "arm_err=4097",
+                                "arm stopped (set_arm_stop acknowledged)"},
+                      // Replies the client must not ignore: a number beyond double, a joint
+                      // that is not a number, too few joints, a joint no arm can be at.
+                      FaultCase{"joint_overflow",
+                                {EmulatorFault::raw_reply, 6, 0, true,
+                                 R"({"state":"joint_state","joint":[1e999,0,0,0,0,0,0]})"},
+                                "number overflow parsing '1e999'",
+                                "arm stopped (set_arm_stop acknowledged)"},
+                      FaultCase{"joint_not_a_number",
+                                {EmulatorFault::raw_reply, 6, 0, true,
+                                 R"({"state":"joint_state","joint":["x",0,0,0,0,0,0]})"},
+                                "malformed reply (joint_state: field 'joint'",
+                                "arm stopped (set_arm_stop acknowledged)"},
+                      FaultCase{"six_joints",
+                                {EmulatorFault::raw_reply, 6, 0, true,
+                                 R"({"state":"joint_state","joint":[0,0,0,0,0,0]})"},
+                                "reports 6 joints, the arm model has 7",
+                                "arm stopped (set_arm_stop acknowledged)"},
+                      FaultCase{"joint_1e23",
+                                {EmulatorFault::raw_reply, 6, 0, true,
+                                 R"({"state":"joint_state","joint":[1e23,0,0,0,0,0,0]})"},
+                                "implausible reply: the controller reports joint_1",
                                 "arm stopped (set_arm_stop acknowledged)"}),
     [](const auto& info) { return std::string(info.param.name); });
 

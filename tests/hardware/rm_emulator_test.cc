@@ -139,19 +139,51 @@ TEST(RmEmulator, Gen3ModeSendsNoStreamReply) {
   EXPECT_NEAR(arm.position_rad()[0], std::numbers::pi / 180.0, 1e-9);
 }
 
-TEST(RmEmulator, UnknownCommandsAndBadFieldsAreViolationsWithoutReply) {
+TEST(RmEmulator, UnknownCommandsAndBadFieldsAreViolationsAnsweredWithAnError) {
   EmulatedRobot robot;
   RawClient client(robot.emulator.port());
   client.send(R"({"command":"fly_to_the_moon"})");
   client.send(R"({"command":"movej","joint":[0,0,0],"v":20,"r":0,"trajectory_connect":0})");
   client.send(R"({"command":"get_current_arm_state"})");
+  for (const std::string name : {"fly_to_the_moon", "movej"}) {
+    const auto reply = client.next();
+    ASSERT_TRUE(reply.has_value()) << name;
+    EXPECT_EQ((*reply)["command"], name);
+    EXPECT_EQ((*reply)["receive_state"], false);
+    EXPECT_TRUE((*reply)["error"].is_string());
+  }
   const auto reply = client.next();
   ASSERT_TRUE(reply.has_value());
-  EXPECT_EQ((*reply)["state"], "current_arm_state");  // the first two got no reply
+  EXPECT_EQ((*reply)["state"], "current_arm_state");
   const auto violations = robot.emulator.violations();
   ASSERT_EQ(violations.size(), 2u);
   EXPECT_NE(violations[0].find("fly_to_the_moon"), std::string::npos);
   EXPECT_NE(violations[1].find("movej"), std::string::npos);
+  EXPECT_TRUE(robot.arm.commands().empty());
+}
+
+TEST(RmEmulator, MalformedCommandsGetAnErrorReplyAndTheEmulatorKeepsServing) {
+  EmulatedRobot robot;
+  RawClient client(robot.emulator.port());
+  // A number beyond double, invalid JSON, no command, wrong joint counts and types.
+  for (const std::string command :
+       {R"({"command":"get_current_arm_state","x":1e999})", R"({"command":"movej",})",
+        R"({"joint":[0,0,0,0,0,0,0]})",
+        R"({"command":"movej_canfd","joint":[0,0,0,0,0,0,0,0],"follow":false})",
+        R"({"command":"movej_canfd","joint":["a",0,0,0,0,0,0],"follow":false})",
+        R"({"command":"movej_canfd","joint":null,"follow":false})",
+        R"({"command":"movej","joint":[0,0,0,0,0,0,0],"v":1000,"r":0,"trajectory_connect":0})"}) {
+    client.send(command);
+    const auto reply = client.next();
+    ASSERT_TRUE(reply.has_value()) << command;
+    EXPECT_EQ((*reply)["receive_state"], false) << command;
+    EXPECT_TRUE((*reply)["error"].is_string()) << command;
+  }
+  client.send(R"({"command":"get_current_arm_state"})");
+  const auto state = client.next();
+  ASSERT_TRUE(state.has_value());
+  EXPECT_EQ((*state)["state"], "current_arm_state");
+  EXPECT_EQ(robot.emulator.violations().size(), 7u);
   EXPECT_TRUE(robot.arm.commands().empty());
 }
 

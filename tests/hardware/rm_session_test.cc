@@ -85,7 +85,9 @@ TEST(RmSession, ReplyTimeoutStopsTheArmLatchesAndRefusesLaterMotion) {
 TEST(RmSession, StopIsAcknowledgedWithoutLatchingAFault) {
   EmulatedRobot robot;
   RmSession session(fast_session(robot.emulator.port(), true));
-  EXPECT_EQ(session.stop(), "arm stopped (set_arm_stop acknowledged)");
+  const StopReport stop = session.stop();
+  EXPECT_TRUE(stop.acknowledged);
+  EXPECT_EQ(stop.description, "arm stopped (set_arm_stop acknowledged)");
   EXPECT_FALSE(session.faulted());
   EXPECT_EQ(robot.arm.commands().back().kind, "stop");
 }
