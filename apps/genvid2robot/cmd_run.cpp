@@ -10,7 +10,8 @@
 // DIR/execution.mp4, DIR/observation/, DIR/verify/batch<k>/, DIR/plan.json and, in the twin,
 // DIR/videogen/ (the stand-in's candidates and, apart, its ground truth). Exit 0 when the task
 // succeeded (real: the execution completed; dry run: the plan is feasible), 3 when the run
-// produced no executable trajectory or the task failed, 2 on bad input.
+// produced no executable trajectory or the task failed, 2 on bad input, 4 on a hardware fault
+// (the arm was stopped; the message says whether the stop was acknowledged).
 
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "core/common/error.hpp"
 #include "hardware/execution/file_trial.hpp"
 #include "hardware/realman/real_backend.hpp"
+#include "hardware/realman/realman_error.hpp"
 #include "sim/backend/sim_backend.hpp"
 #include "sim/trial/sim_trial.hpp"
 
@@ -89,6 +91,12 @@ void print_summary(const nlohmann::json& trial, const std::filesystem::path& out
                   : "");
 }
 
+// A fault while the arm could be moving is exit 4 (after trial.json and the summary).
+void throw_if_hardware_fault(const hw::TrialResult& result) {
+  if (result.execution && result.execution->failure == "backend_fault")
+    throw core::HardwareFault(result.execution->failure_detail);
+}
+
 // The same pipeline against the RM75 over RealMan's JSON protocol (hardware/realman) with the
 // first observation, videos and verdicts from files.
 int run_real(const RunArguments& args, const core::Config& config, const std::filesystem::path& out,
@@ -136,10 +144,15 @@ int run_real(const RunArguments& args, const core::Config& config, const std::fi
     std::printf("note: trajectory.velocity_scale %.3f -> %.3f (joint-speed cap %.2f rad/s)\n",
                 scale, capped, cap);
   }
-  const hw::FileTrialOutcome outcome =
-      hw::run_file_trial(backend, request, estimator, chain, gripper, planning);
+  hw::FileTrialOutcome outcome;
+  try {
+    outcome = hw::run_file_trial(backend, request, estimator, chain, gripper, planning);
+  } catch (const hw::realman::RealmanFault& e) {
+    throw core::HardwareFault(e.what());  // the session has already sent set_arm_stop
+  }
   planning.write_resolved(out);
   print_summary(outcome.trial_json, out);
+  throw_if_hardware_fault(outcome.result);
   if (!args.execute) {
     const bool feasible = outcome.result.plan && outcome.result.plan->feasible;
     std::printf("dry run (no --execute): nothing moved; %s\n",
@@ -172,6 +185,7 @@ int run(const RunArguments& args) {
       sim::run_sim_trial(request, config, *estimator, chain, gripper);
   config.write_resolved(out);
   print_summary(outcome.trial_json, out);
+  throw_if_hardware_fault(outcome.result);
   return outcome.result.success ? 0 : 3;
 }
 
@@ -183,7 +197,8 @@ const bool kRegistered = register_command(
            "One whole trial: snapshot, anchors, candidate videos, tracking, rigid verification, "
            "grasp, induction, IK, execution with bounded depth compensation, task check -> "
            "trial.json and execution.mp4. Exit 0 on task success, 3 when no executable "
-           "trajectory was found or the task failed.");
+           "trajectory was found or the task failed, 4 on a hardware fault (the arm is "
+           "stopped; the message says whether the stop was acknowledged).");
        cmd->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")->required();
        cmd->add_option("--backend", args->backend,
                        "sim (the MuJoCo twin) | real (RM75 over RealMan JSON/TCP)")

@@ -90,6 +90,13 @@ class Streamer {
   double clock_s_ = 0.0, next_capture_s_ = 0.0;
 };
 
+// A failure while the arm may be moving: stop it and say whether the stop was confirmed.
+void record_fault(Backend& backend, const std::string& what, ExecutionResult& result) {
+  result.stop = backend.arm->stop_and_confirm();
+  result.failure = "backend_fault";
+  result.failure_detail = what + " -- stop after the fault: " + result.stop->description;
+}
+
 }  // namespace
 
 ExecutionOptions ExecutionOptions::from_config(const core::Config& config,
@@ -260,10 +267,11 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
       streamer.hold(options.settle_s);
     }
     result.completed = true;
-  } catch (const std::runtime_error& fault) {
-    backend.arm->stop();
-    result.failure = "backend_fault";
-    result.failure_detail = fault.what();
+  } catch (const std::exception& fault) {
+    // Whatever failed (link, controller, camera, a bug), the arm must not keep moving.
+    record_fault(backend, fault.what(), result);
+  } catch (...) {
+    record_fault(backend, "unknown exception", result);
   }
   return result;
 }

@@ -72,9 +72,12 @@ class ExecutionObserver {
 struct ExecutionResult {
   bool completed = false;  ///< every phase ran
   /// "grasp_failure" (nothing held after closing, or the object was lost before the end of
-  /// the follow phase), or the message of a backend fault.
+  /// the follow phase), or "backend_fault" (an exception while the arm could be moving).
   std::optional<std::string> failure;
+  /// For backend_fault: the exception's message, then what the stop achieved (ending in
+  /// kEmergencyStopAdvice when the stop was not acknowledged).
   std::string failure_detail;
+  std::optional<StopReport> stop;  ///< backend_fault: the stop sent after the fault
   std::vector<ExecutionSample> samples;
   int measured_samples = 0;
   double depth_error_rms_m = 0.0;  ///< camera-measured e_d over the measured samples
@@ -85,8 +88,9 @@ struct ExecutionResult {
 /// Executes a feasible plan (plan.feasible and a selected grasp; InputError otherwise).
 /// `anchors` are the first-frame anchors of the verification (camera frame of O0) and
 /// `first_rgb` the O0 image they were sampled in (the depth measurement finds them in the live
-/// images by their appearance there; empty: read at their projections). Backend faults
-/// (std::runtime_error) stop the arm and are reported in `failure`, not thrown.
+/// images by their appearance there; empty: read at their projections). Any exception once
+/// the first motion command may have been sent stops the arm (Arm::stop_and_confirm) and is
+/// reported as failure "backend_fault", not thrown.
 ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain,
                              const core::Plan& plan, const core::AnchorSet& anchors,
                              const cv::Mat& first_rgb, const ExecutionOptions& options,

@@ -9,16 +9,24 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdio>
+#include <mutex>
+#include <optional>
 #include <regex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "core/kinematics/kinematic_chain.hpp"
 #include "hardware/netcam/netcam_camera.hpp"
+#include "hardware/realman/json_framer.hpp"
+#include "hardware/realman/loopback_listener.hpp"
 #include "hardware/realman/real_backend.hpp"
+#include "hardware/realman/rm_protocol.hpp"
+#include "hardware/realman/tcp_connection.hpp"
 #include "sim/serve/twin_rm_server.hpp"
 
 namespace gv2r::sim {
@@ -132,6 +140,49 @@ TEST(ServeRmCli, RealBackendDrivesTheServedTwinAndSigtermStopsIt) {
   EXPECT_NE(summary.find("task: task not achieved"), std::string::npos) << summary;
 }
 
+// One request on a fresh connection and its first reply line.
+std::string exchange(int port, const std::string& request) {
+  auto connection = hw::realman::TcpConnection::connect("127.0.0.1", port, 2.0);
+  connection.send_all(request + "\r\n", 2.0);
+  std::string reply;
+  while (reply.find('\n') == std::string::npos) {
+    auto received = connection.receive_some(5.0);
+    if (received.status != hw::realman::TcpConnection::ReceiveStatus::data) break;
+    reply += received.bytes;
+  }
+  return reply.substr(0, reply.find('\n'));
+}
+
+TEST(ServeRmCli, MalformedNumbersGetAnErrorReplyAndNeverAbortTheServer) {
+  ServeProcess serve(with_small_images(
+      {"sim", "serve-rm", "--task", "lifting", "--seed", "3", "--port", "0", "--timeout", "60"}));
+  const std::string ready = serve.line();
+  std::smatch ports;
+  ASSERT_TRUE(std::regex_search(ready, ports,
+                                std::regex("RealMan JSON on 127\\.0\\.0\\.1:(\\d+), camera "
+                                           "frames .* on 127\\.0\\.0\\.1:(\\d+)")))
+      << ready;
+  const int rm_port = std::stoi(ports[1]);
+  const int camera_port = std::stoi(ports[2]);
+  const auto rm_reply =
+      nlohmann::json::parse(exchange(rm_port, R"({"command":"get_current_arm_state","x":1e999})"));
+  EXPECT_EQ(rm_reply["receive_state"], false) << rm_reply.dump();
+  EXPECT_NE(rm_reply["error"].get<std::string>().find("number overflow"), std::string::npos);
+  const auto camera_reply =
+      nlohmann::json::parse(exchange(camera_port, R"({"command":"get_camera_info","x":1e999})"));
+  EXPECT_TRUE(camera_reply.contains("error")) << camera_reply.dump();
+  // Both ports still serve.
+  const auto state =
+      nlohmann::json::parse(exchange(rm_port, R"({"command":"get_current_arm_state"})"));
+  EXPECT_EQ(state["state"], "current_arm_state") << state.dump();
+  EXPECT_EQ(nlohmann::json::parse(exchange(camera_port, R"({"command":"get_camera_info"})"))
+                .value("width", 0),
+            160);
+  serve.terminate();
+  const std::string summary = serve.rest();
+  EXPECT_EQ(serve.wait(), 0) << summary;
+}
+
 TEST(ServeRmCli, BadPortIsExitTwoWithOneLine) {
   for (const auto& [port, message] : std::vector<std::pair<std::string, std::string>>{
            {"70000", "--port 70000"}, {"-5", "--port -5"}}) {
@@ -206,6 +257,150 @@ TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
   const auto outcome =
       hw::netcam::netcam_query(query, {{"command", kGetTaskOutcome}, {"settle_s", 0.5}});
   EXPECT_TRUE(outcome["success"].get<bool>()) << outcome.dump();
+  serve.terminate();
+  const std::string summary = serve.rest();
+  EXPECT_EQ(serve.wait(), 0) << summary;
+}
+
+// Forwards one client's RealMan JSON connection to the served twin and, after `after_canfd`
+// movej_canfd commands, replaces the next joint_state reply by one with a joint of 1e999.
+class GarblingProxy {
+ public:
+  GarblingProxy(int upstream_port, int after_canfd)
+      : listener_("127.0.0.1", 0),
+        thread_([this, upstream_port, after_canfd] { run(upstream_port, after_canfd); }) {}
+  ~GarblingProxy() {
+    stopping_ = true;
+    thread_.join();
+  }
+  int port() const { return listener_.port(); }
+  bool garbled() const { return garbled_; }
+  /// Commands the client sent after the garbled reply.
+  std::vector<std::string> commands_after() const {
+    std::lock_guard lock(mutex_);
+    return after_;
+  }
+
+ private:
+  void run(int upstream_port, int after_canfd) {
+    try {
+      std::optional<hw::realman::TcpConnection> client;
+      while (!stopping_ && !client) client = listener_.accept(0.05);
+      if (!client) return;
+      auto server = hw::realman::TcpConnection::connect("127.0.0.1", upstream_port, 2.0);
+      hw::realman::JsonFramer from_client, from_server;
+      int canfd = 0;
+      while (!stopping_ && client->is_open() && server.is_open()) {
+        if (!pump(*client, from_client, [&](const std::string& text) {
+              const std::string name = hw::realman::command_of(nlohmann::json::parse(text));
+              if (name == "movej_canfd") ++canfd;
+              if (garbled_) {
+                std::lock_guard lock(mutex_);
+                after_.push_back(name);
+              }
+              server.send_all(text + "\r\n", 1.0);
+            }))
+          break;
+        if (!pump(server, from_server, [&](const std::string& text) {
+              const bool garble = !garbled_ && canfd >= after_canfd &&
+                                  hw::realman::is_joint_state(nlohmann::json::parse(text));
+              garbled_ = garbled_ || garble;
+              const std::string garbled =
+                  R"({"state":"joint_state","joint":[1e999,0,0,0,0,0,0],"arm_err":0})";
+              client->send_all((garble ? garbled : text) + "\r\n", 1.0);
+            }))
+          break;
+      }
+    } catch (const std::exception&) {
+      // The test sees what arrived before (the proxy only ends its own connections).
+    }
+  }
+  // Reads what is there and hands on each complete message; false when `from` closed.
+  template <typename Forward>
+  static bool pump(hw::realman::TcpConnection& from, hw::realman::JsonFramer& framer,
+                   const Forward& forward) {
+    auto received = from.receive_some(0.002);
+    if (received.status == hw::realman::TcpConnection::ReceiveStatus::closed) return false;
+    if (received.status == hw::realman::TcpConnection::ReceiveStatus::data)
+      framer.feed(received.bytes);
+    while (auto text = framer.next()) forward(*text);
+    return true;
+  }
+
+  hw::realman::LoopbackListener listener_;
+  std::atomic<bool> stopping_{false};
+  std::atomic<bool> garbled_{false};
+  mutable std::mutex mutex_;
+  std::vector<std::string> after_;
+  std::thread thread_;
+};
+
+// A reply with a joint of 1e999 in the middle of the real backend's streaming: the client
+// stops the arm (set_arm_stop reaches the controller, no motion command follows), says the
+// stop was acknowledged and the process exits 4, the hardware-fault code.
+TEST(ServeRmCli, RunBackendRealStopsTheArmAndExitsFourOnAGarbledReply) {
+  const std::string out =
+      std::string(GV2R_TEST_OUTPUT_DIR) + "/run_real_fault_" + std::to_string(getpid());
+  const std::vector<std::string> scene = {"--task", "delivery",
+                                          "--seed", "1",
+                                          "--set",  "sim.image_width=320",
+                                          "--set",  "sim.image_height=240"};
+  auto with_scene = [&](std::vector<std::string> a) {
+    a.insert(a.end(), scene.begin(), scene.end());
+    return a;
+  };
+  ServeProcess videogen(with_scene(
+      {"sim", "videogen", "--count", "5", "--out", out + "/files", "--set", "videogen.frames=40"}));
+  const std::string videogen_output = videogen.rest();
+  ASSERT_EQ(videogen.wait(), 0) << videogen_output;
+  ServeProcess serve(with_scene({"sim", "serve-rm", "--port", "0", "--timeout", "120"}));
+  const std::string ready = serve.line();
+  std::smatch ports;
+  ASSERT_TRUE(std::regex_search(ready, ports,
+                                std::regex("RealMan JSON on 127\\.0\\.0\\.1:(\\d+), camera "
+                                           "frames .* on 127\\.0\\.0\\.1:(\\d+)")))
+      << ready;
+  GarblingProxy proxy(std::stoi(ports[1]), 10);
+  ServeProcess run({"run",
+                    "--task",
+                    "delivery",
+                    "--backend",
+                    "real",
+                    "--robot-host",
+                    "127.0.0.1",
+                    "--robot-port",
+                    std::to_string(proxy.port()),
+                    "--camera",
+                    "sim",
+                    "--camera-port",
+                    ports[2].str(),
+                    "--scene",
+                    out + "/files/observation",
+                    "--candidates",
+                    out + "/files/candidates",
+                    "--verdicts",
+                    out + "/files/verdicts",
+                    "--execute",
+                    "--no-video",
+                    "--out",
+                    out + "/run",
+                    "--set",
+                    "realman.workspace_min_m=[-0.75,-0.75,-0.01]"});
+  const std::string output = run.rest();
+  EXPECT_EQ(run.wait(), 4) << output;
+  ASSERT_TRUE(proxy.garbled()) << output;
+  EXPECT_NE(output.find("genvid2robot: hardware fault: movej_canfd: malformed JSON from the "
+                        "controller"),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("number overflow parsing '1e999'"), std::string::npos) << output;
+  EXPECT_NE(output.find("stop after the fault: arm stopped (set_arm_stop acknowledged)"),
+            std::string::npos)
+      << output;
+  const auto after = proxy.commands_after();
+  ASSERT_FALSE(after.empty());
+  EXPECT_EQ(after.front(), "set_arm_stop");
+  for (const auto& name : after) EXPECT_FALSE(hw::realman::is_motion_command(name)) << name;
   serve.terminate();
   const std::string summary = serve.rest();
   EXPECT_EQ(serve.wait(), 0) << summary;
