@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
+#include <string_view>
 
 #include "core/common/error.hpp"
 
@@ -37,12 +38,42 @@ bool is_frame_image(const fs::path& path) {
                      [&](const char* e) { return ext == e; });
 }
 
+// Natural order: runs of digits compare as numbers, so 2.png < 10.png (zero-padded names keep
+// their lexical order).
+bool natural_less(const std::string& a, const std::string& b) {
+  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (!digit(a[i]) || !digit(b[j])) {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i, ++j;
+      continue;
+    }
+    size_t end_a = i, end_b = j;
+    while (end_a < a.size() && digit(a[end_a])) ++end_a;
+    while (end_b < b.size() && digit(b[end_b])) ++end_b;
+    // Strip leading zeros; then the longer run is the larger number.
+    size_t start_a = i, start_b = j;
+    while (start_a + 1 < end_a && a[start_a] == '0') ++start_a;
+    while (start_b + 1 < end_b && b[start_b] == '0') ++start_b;
+    const std::string_view run_a(a.data() + start_a, end_a - start_a);
+    const std::string_view run_b(b.data() + start_b, end_b - start_b);
+    if (run_a.size() != run_b.size()) return run_a.size() < run_b.size();
+    if (run_a != run_b) return run_a < run_b;
+    if (end_a - i != end_b - j) return end_a - i < end_b - j;  // fewer leading zeros first
+    i = end_a, j = end_b;
+  }
+  return a.size() - i < b.size() - j;
+}
+
 std::vector<fs::path> frame_images_in(const fs::path& dir) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec))
     if (entry.is_regular_file() && is_frame_image(entry.path())) files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
+  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
+    return natural_less(a.filename().string(), b.filename().string());
+  });
   return files;
 }
 

@@ -4,7 +4,8 @@
 //
 // A candidate is `<name>.<ext>` in a container OpenCV decodes through FFmpeg (.mp4 .avi .mov .mkv
 // .webm .m4v) or a folder `<name>/` of frame images (.png .jpg .jpeg .bmp .tif .tiff .webp) in
-// lexical order. Frame 0 is the generated video's first frame and corresponds to O0.
+// natural order (digit runs compare as numbers: 0.png, 1.png, 2.png, ..., 10.png). Frame 0 is the
+// generated video's first frame and corresponds to O0.
 //
 // Size mapping: a video of the camera's size is passed through unchanged. Otherwise, when the
 // aspect ratios agree within `aspect_tolerance` (relative, |a_video / a_camera - 1|, default
@@ -111,7 +112,7 @@ class VideoSource {
   std::string name_;
   std::filesystem::path path_;
   std::unique_ptr<cv::VideoCapture> capture_;
-  std::vector<std::filesystem::path> frame_files_;  // frame folder, lexical order
+  std::vector<std::filesystem::path> frame_files_;  // frame folder, natural order
   std::vector<cv::Mat> memory_frames_;
   size_t next_raw_ = 0;         // folder / memory: index of the next raw frame
   std::vector<cv::Mat> ahead_;  // frames decoded for validation, not yet returned (<= 2)

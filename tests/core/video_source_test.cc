@@ -94,7 +94,7 @@ TEST(VideoSource, ReadsOtherContainers) {
   EXPECT_EQ(t, 6);
 }
 
-TEST(VideoSource, ReadsAFrameFolderInLexicalOrderExactly) {
+TEST(VideoSource, ReadsAFrameFolderInOrderExactly) {
   const fs::path dir = fresh_dir("folder") / "c1";
   auto frames = dot_frames(5, cv::Size(80, 60));
   write_folder(dir, frames);
@@ -113,6 +113,22 @@ TEST(VideoSource, ReadsAFrameFolderInLexicalOrderExactly) {
   ASSERT_EQ(kept.size(), 5u);
   for (size_t t = 0; t < kept.size(); ++t)
     EXPECT_EQ(cv::norm(kept[t], frames[t], cv::NORM_INF), 0.0) << "frame " << t;
+}
+
+TEST(VideoSource, ReadsUnpaddedFrameNumbersInNumericOrder) {
+  const fs::path dir = fresh_dir("unpadded") / "c2";
+  fs::create_directories(dir);
+  const auto frames = dot_frames(12, cv::Size(80, 60));
+  // 0.png ... 11.png: in text order 10.png and 11.png would come right after 1.png.
+  for (size_t t = 0; t < frames.size(); ++t)
+    cv::imwrite((dir / (std::to_string(t) + ".png")).string(), frames[t]);
+  VideoSource video(dir, cv::Size(80, 60), FitMode::none);
+  ASSERT_EQ(video.frame_count().value(), 12);
+  cv::Mat frame;
+  for (size_t t = 0; t < frames.size(); ++t) {
+    ASSERT_TRUE(video.read(frame));
+    EXPECT_EQ(cv::norm(frame, frames[t], cv::NORM_INF), 0.0) << "frame " << t;
+  }
 }
 
 TEST(VideoSource, ResizesAVideoOfTheSameAspectAndMapsItsPixels) {
