@@ -38,6 +38,9 @@ class Problems {
 
 // Farther than any RGB-D sensor measures (a saturated 16-bit depth.png reads as 65.5 m).
 constexpr float kMaxSensorDepthM = 20.0f;
+constexpr const char* kDepthBeyondRange =
+    ": depth.png inside the mask is beyond 20 m, out of any RGB-D sensor's range";
+constexpr const char* kNoValidDepth = ": no valid depth inside the mask";
 
 std::string format_number(double value) {
   char text[32];
@@ -205,11 +208,7 @@ SceneBundle read_scene_bundle(const fs::path& dir) {
       const cv::Mat valid = (bundle.depth_m > 0.0f) & mask;
       if (cv::countNonZero(valid) == 0) {
         const bool out_of_range = cv::countNonZero(beyond_range & mask) > 0;
-        problems.add(mask_path.string() +
-                     (out_of_range
-                          ? ": depth inside the mask is beyond " + format_number(kMaxSensorDepthM) +
-                                " m, out of any RGB-D sensor's range (" + depth_path.string() + ")"
-                          : std::string(": no valid depth inside the mask")));
+        problems.add(mask_path.string() + (out_of_range ? kDepthBeyondRange : kNoValidDepth));
         continue;
       }
     }

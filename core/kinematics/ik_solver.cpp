@@ -44,6 +44,24 @@ std::optional<std::string> unreachable(const KinematicChain& chain, const Pose& 
   return std::nullopt;
 }
 
+// The infeasible result, without iterating, for a target no joint vector reaches; its errors
+// are the seed's (stableNorm: no overflow for huge targets).
+std::optional<IkResult> out_of_reach(const KinematicChain& chain, const Pose& T_target,
+                                     const Eigen::VectorXd& q_seed, const IkOptions& options) {
+  auto reason = unreachable(chain, T_target, options);
+  if (!reason) return std::nullopt;
+  IkResult result;
+  result.q = q_seed;
+  result.infeasible_reason = std::move(*reason);
+  result.target_in_reach = false;
+  const Pose T_seed = chain.fk(q_seed);
+  result.position_error_m = (T_target.translation() - T_seed.translation()).stableNorm();
+  result.rotation_error_rad = T_target.matrix().allFinite()
+                                  ? rotation_distance(T_seed, T_target)
+                                  : std::numeric_limits<double>::infinity();
+  return result;
+}
+
 std::string back_check_failure(const KinematicChain& chain, const IkResult& r,
                                const IkOptions& options) {
   std::vector<std::string> failed;
@@ -99,20 +117,11 @@ IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
   const int n = chain.dof();
   assert(q_seed.size() == n);
   ws.q = q_seed.cwiseMax(ws.lower).cwiseMin(ws.upper);
+  if (auto result = out_of_reach(chain, T_base_tip_target, ws.q, options)) return *result;
   IkResult best;
   best.q = ws.q;
   // Errors that were never measured are not zero.
   best.position_error_m = best.rotation_error_rad = std::numeric_limits<double>::infinity();
-  if (auto reason = unreachable(chain, T_base_tip_target, options)) {
-    best.infeasible_reason = std::move(*reason);
-    best.target_in_reach = false;
-    // The seed's errors, without overflow for huge targets (stableNorm).
-    const Pose T_seed = chain.fk(ws.q);
-    best.position_error_m = (T_base_tip_target.translation() - T_seed.translation()).stableNorm();
-    if (T_base_tip_target.matrix().allFinite())
-      best.rotation_error_rad = rotation_distance(T_seed, T_base_tip_target);
-    return best;
-  }
   double best_cost = std::numeric_limits<double>::infinity();
   const double w = options.rotation_weight_m;
   const double lambda2_max = options.damping * options.damping;

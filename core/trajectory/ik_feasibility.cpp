@@ -33,9 +33,6 @@ IkFeasibilityReport check_ik_feasibility(const KinematicChain& chain,
     frame.rotation_error_rad = result.rotation_error_rad;
     frame.feasible = result.feasible;
     if (!frame.feasible) {
-      // Not attempted (non-finite or out of reach): the solver says why.
-      if (!result.target_in_reach)
-        frame.causes.push_back("unreachable: " + result.infeasible_reason);
       std::ostringstream cause;
       if (result.position_error_m > options.backcheck_position_m) {
         cause << "position_error: " << result.position_error_m << " m > "
@@ -48,6 +45,9 @@ IkFeasibilityReport check_ik_feasibility(const KinematicChain& chain,
               << options.backcheck_rotation_rad << " rad";
         frame.causes.push_back(cause.str());
       }
+      // Not attempted (non-finite or out of reach): the solver says why.
+      if (!result.target_in_reach)
+        frame.causes.push_back("unreachable: " + result.infeasible_reason);
       // A joint held at its limit is the usual reason the error could not be closed.
       for (int i = 0; i < chain.dof(); ++i) {
         const auto& name = chain.joints()[static_cast<size_t>(i)].name;

@@ -137,6 +137,11 @@ void RmEmulator::emit(const OrderedJson& message) {
   outbox_.push_back(message.dump(-1, ' ', false, OrderedJson::error_handler_t::replace) + "\r\n");
 }
 
+void RmEmulator::refuse(const std::string& name, const std::string& reason) {
+  emit(command_error_message(name, reason));
+  write_outbox();
+}
+
 void RmEmulator::flush_point() {
   if (active_delivery_.mode != EmulatorDelivery::coalesced) write_outbox();
 }
@@ -164,6 +169,42 @@ void RmEmulator::write_outbox() {
   }
 }
 
+bool RmEmulator::inject_fault(TcpConnection& connection, const EmulatorFaultPlan& fault,
+                              const std::string& name) {
+  switch (fault.fault) {
+    case EmulatorFault::stop_answering:
+      silent_ = true;
+      return true;
+    case EmulatorFault::close_connection:
+      connection.close();
+      if (!fault.accept_reconnect) listener_.close();
+      return true;
+    case EmulatorFault::malformed_json:
+      outbox_.push_back("{\"state\":\"joint_state\",\"joint\":[0,0,0,0,0,0,0],\"arm_err\":0,}\r\n");
+      write_outbox();
+      return true;
+    case EmulatorFault::raw_reply:
+      outbox_.push_back(fault.raw_reply + "\r\n");
+      write_outbox();
+      return true;
+    case EmulatorFault::arm_error:
+      latched_arm_err_ = fault.arm_error_code;
+      if (name == "movej_canfd") {
+        emit(joint_state_message(arm_.joint_state().position_rad, latched_arm_err_));
+      } else {
+        emit(command_ack_message(is_gripper_motion(name) ? "set_gripper" : name,
+                                 is_gripper_motion(name) ? "state" : "receive_state", true));
+        emit(current_arm_state_message(arm_.joint_state().position_rad, WirePose{},
+                                       latched_arm_err_, 0));
+      }
+      write_outbox();
+      return true;
+    case EmulatorFault::none:
+      break;
+  }
+  return false;
+}
+
 void RmEmulator::handle(TcpConnection& connection, const std::string& text, int connection_number) {
   Json message;
   try {
@@ -171,8 +212,7 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
   } catch (const Json::exception& e) {
     // parse_error, or out_of_range for a number beyond double: an error reply, never a crash.
     violation("malformed JSON command: " + text);
-    emit(command_error_message("", std::string("malformed JSON command (") + e.what() + ")"));
-    write_outbox();
+    refuse("", std::string("malformed JSON command (") + e.what() + ")");
     return;
   }
   const std::string name = command_of(message);
@@ -193,8 +233,7 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
   received_cv_.notify_all();
   if (name.empty()) {
     violation("message without a string 'command': " + text);
-    emit(command_error_message("", "message without a string 'command'"));
-    write_outbox();
+    refuse("", "message without a string 'command'");
     return;
   }
 
@@ -202,41 +241,7 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
     if (name == "set_arm_stop") arm_.stop();  // a stop is always honoured, never answered
     return;
   }
-  if (strike) {
-    switch (fault.fault) {
-      case EmulatorFault::stop_answering:
-        silent_ = true;
-        return;
-      case EmulatorFault::close_connection:
-        connection.close();
-        if (!fault.accept_reconnect) listener_.close();
-        return;
-      case EmulatorFault::malformed_json:
-        outbox_.push_back(
-            "{\"state\":\"joint_state\",\"joint\":[0,0,0,0,0,0,0],\"arm_err\":0,}\r\n");
-        write_outbox();
-        return;
-      case EmulatorFault::raw_reply:
-        outbox_.push_back(fault.raw_reply + "\r\n");
-        write_outbox();
-        return;
-      case EmulatorFault::arm_error:
-        latched_arm_err_ = fault.arm_error_code;
-        if (name == "movej_canfd") {
-          emit(joint_state_message(arm_.joint_state().position_rad, latched_arm_err_));
-        } else {
-          emit(command_ack_message(is_gripper_motion(name) ? "set_gripper" : name,
-                                   is_gripper_motion(name) ? "state" : "receive_state", true));
-          emit(current_arm_state_message(arm_.joint_state().position_rad, WirePose{},
-                                         latched_arm_err_, 0));
-        }
-        write_outbox();
-        return;
-      case EmulatorFault::none:
-        break;
-    }
-  }
-
+  if (strike && inject_fault(connection, fault, name)) return;
   if (active_delivery_.interleave_unsolicited) {
     if (name == "movej") emit(trajectory_state_message(true, kDeviceJoints, 0));
     emit(trajectory_state_message(true, kDeviceLift, 0));

@@ -123,6 +123,11 @@ class RmEmulator {
   void run();
   void serve(TcpConnection& connection, int connection_number);
   void handle(TcpConnection& connection, const std::string& text, int connection_number);
+  /// Answers the command `name` as `fault` says; false when the fault lets it be served.
+  bool inject_fault(TcpConnection& connection, const EmulatorFaultPlan& fault,
+                    const std::string& name);
+  /// Sends the error reply {"command":name,"receive_state":false,"error":reason} now.
+  void refuse(const std::string& name, const std::string& reason);
   void dispatch(const Json& message, const std::string& name);
   void emit(const OrderedJson& message);
   void flush_point();

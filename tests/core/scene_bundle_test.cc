@@ -161,7 +161,7 @@ TEST(SceneBundle, SaturatedDepthIsOutOfTheSensorsRange) {
   const cv::Mat depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_UNCHANGED);
   cv::imwrite((dir / "depth.png").string(), cv::Mat(depth.size(), CV_16UC1, cv::Scalar(65535)));
   const std::string message = error_of(dir);
-  EXPECT_NE(message.find("depth inside the mask is beyond 20 m"), std::string::npos) << message;
+  EXPECT_NE(message.find("depth.png inside the mask is beyond 20 m"), std::string::npos) << message;
 }
 
 TEST(SceneBundle, CameraJsonThatIsADirectoryIsNamed) {
