@@ -60,7 +60,8 @@ const bool kRegistered = register_command(
            "plan",
            "Stage 3: grasp selection (built-in antipodal sampler or --grasps), TCP induction, "
            "IK feasibility, joint smoothing -> plan.json. Exit 0 when the plan is feasible, 3 "
-           "when no feasible plan exists.");
+           "when no feasible plan exists, 2 when result.json selects a candidate the "
+           "acceptance gate does not accept (resolved verify parameters).");
        cmd->add_option("--scene", options->scene, "Scene bundle directory")->required();
        auto* verification =
            cmd->add_option("--verification", options->verification,
