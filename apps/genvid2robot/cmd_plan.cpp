@@ -2,15 +2,16 @@
 // `verify`, or --candidates DIR to run verify first, into <out>/verify/)
 // [+ AnyGrasp/graspnetAPI grasps .npy] -> plan.json (selected grasp, TCP trajectory,
 // joint trajectory with timestamps, per-frame feasibility) and config.yaml. Exit 3 when no
-// feasible plan exists.
+// feasible plan exists; exit 2 when result.json selects a candidate the acceptance gate (the
+// resolved `verify` parameters) does not accept.
 
 #include <cstdio>
 
 #include "apps/genvid2robot/command_registry.hpp"
 #include "core/common/error.hpp"
 #include "core/grasp/anygrasp_reader.hpp"
-#include "core/io/json_file.hpp"
 #include "core/pipeline/plan.hpp"
+#include "core/pipeline/verification_gate.hpp"
 #include "core/pipeline/verify_run.hpp"
 
 namespace gv2r::app {
@@ -59,7 +60,8 @@ const bool kRegistered = register_command(
            "plan",
            "Stage 3: grasp selection (built-in antipodal sampler or --grasps), TCP induction, "
            "IK feasibility, joint smoothing -> plan.json. Exit 0 when the plan is feasible, 3 "
-           "when no feasible plan exists.");
+           "when no feasible plan exists, 2 when result.json selects a candidate the "
+           "acceptance gate does not accept (resolved verify parameters).");
        cmd->add_option("--scene", options->scene, "Scene bundle directory")->required();
        auto* verification =
            cmd->add_option("--verification", options->verification,
@@ -89,8 +91,9 @@ const bool kRegistered = register_command(
            std::printf("verify: selected %s\n",
                        verification.selected ? verification.selected->c_str() : "none");
          } else {
-           verification = core::verification_result_from_json(
-               core::read_json_file(options->verification), options->verification);
+           // An edited or stale result.json must not walk past the gate.
+           verification = core::read_verification_for_planning(
+               options->verification, core::VerifyParams::from_config(config));
          }
          const auto chain = core::KinematicChain::from_urdf_file(options->urdf);
          const auto gripper = core::GripperModel::from_urdf_file(options->urdf);
