@@ -91,9 +91,11 @@ const bool kRegistered = register_command(
            std::printf("verify: selected %s\n",
                        verification.selected ? verification.selected->c_str() : "none");
          } else {
-           // An edited or stale result.json must not walk past the gate.
+           // An edited or stale result.json must not walk past the gate (whose pixel
+           // thresholds hold at the observation's width, as in verify).
            verification = core::read_verification_for_planning(
-               options->verification, core::VerifyParams::from_config(config));
+               options->verification,
+               core::VerifyParams::from_config(config).at_image_width(scene.intrinsics.width));
          }
          const auto chain = core::KinematicChain::from_urdf_file(options->urdf);
          const auto gripper = core::GripperModel::from_urdf_file(options->urdf);

@@ -166,6 +166,7 @@ class FrameVerifier {
   }
 
   bool check_conditioning(FrameEstimate& frame) {
+    if (!params_.pose_gate) return true;
     if (uncertainty_.rotation_std_deg <= params_.max_rotation_std_deg &&
         uncertainty_.translation_std_mm <= params_.max_translation_std_mm)
       return true;

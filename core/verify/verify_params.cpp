@@ -50,6 +50,7 @@ VerifyParams VerifyParams::from_config(const Config& config) {
   p.lambda_smooth = config.get<double>("verify.lambda_smooth");
   p.reference_width_px = config.get<double>("verify.reference_width_px");
   p.pose_noise_floor_px = config.get<double>("verify.pose_noise_floor_px");
+  p.pose_gate = config.get<bool>("verify.pose_gate");
   p.max_rotation_std_deg = config.get<double>("verify.max_rotation_std_deg");
   p.max_translation_std_mm = config.get<double>("verify.max_translation_std_mm");
   p.ambiguity_chi2 = config.get<double>("verify.ambiguity_chi2");

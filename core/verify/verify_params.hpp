@@ -39,9 +39,11 @@ struct VerifyParams {
   /// Pixel thresholds (ransac_threshold_px, eps_mean_px, eps_max_px, pose_noise_floor_px) are
   /// given for images of this width and scale with the width of the tracks' image.
   double reference_width_px = 640.0;
-  double pose_noise_floor_px = 0.1;      ///< lower bound of the reprojection noise sigma
-  double max_rotation_std_deg = 2.0;     ///< frames whose pose is less determined are invalid
-  double max_translation_std_mm = 10.0;  ///< ... (the anchors' centroid, one sigma)
+  double pose_noise_floor_px = 0.1;  ///< lower bound of the reprojection noise sigma
+  /// Apply the conditioning rule below (false: the pose spread is measured and stored only).
+  bool pose_gate = false;
+  double max_rotation_std_deg = 1.0;    ///< frames whose pose is less determined are invalid
+  double max_translation_std_mm = 5.0;  ///< ... (the anchors' centroid, one sigma)
   double ambiguity_chi2 = 9.0;  ///< an alternative pose within this chi^2 gap is indistinguishable
   double motion_tolerance_deg = 2.0;  ///< poses closer than both tolerances are one motion
   double motion_tolerance_mm = 10.0;

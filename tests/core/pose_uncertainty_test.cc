@@ -96,8 +96,9 @@ TEST(PoseUncertainty, FewFarNearlyCoplanarAnchorsAreLooselyDetermined) {
 }
 
 TEST(PoseUncertainty, ResidualsAboveTheFloorSetTheNoise) {
-  // 2 px Gaussian noise on 30 anchors: sigma is estimated from the residual of the fit (sum of
-  // squares over 2n - 6), not the 0.5 px floor, and the spread grows with it.
+  // 2 px Gaussian noise on 30 anchors: sigma is the 95 % upper bound estimated from the residual
+  // of the fit (2n - 6 = 54 degrees of freedom: 2 px x 1.19), not the 0.5 px floor, and the
+  // spread grows with it.
   const auto points = box_points(30, {0.05, 0.05, 0.03}, 0.7, 3);
   const Pose T = motion();
   auto pixels = project_all(T, points);
@@ -107,7 +108,9 @@ TEST(PoseUncertainty, ResidualsAboveTheFloorSetTheNoise) {
   const Pose fit = refine_pose(camera(), T, points, pixels, 20);
   const auto noisy = pose_uncertainty(camera(), fit, points, pixels, 0.5);
   const auto clean = pose_uncertainty(camera(), T, points, project_all(T, points), 0.5);
-  EXPECT_NEAR(noisy.noise_px, 2.0, 0.4);
+  EXPECT_NEAR(noisy.noise_px, 2.0 * std::sqrt(54.0 / chi2_lower_quantile(54.0)), 0.4);
+  EXPECT_NEAR(chi2_lower_quantile(54.0), 38.12, 0.2);  // tables: chi^2_0.05(54) = 38.116
+  EXPECT_NEAR(chi2_lower_quantile(4.0), 0.711, 0.03);
   EXPECT_NEAR(noisy.rotation_std_deg / clean.rotation_std_deg, noisy.noise_px / 0.5, 0.3);
 }
 

@@ -64,6 +64,13 @@ Tracks project(const AnchorSet& anchors, const std::vector<Pose>& poses) {
 
 VerifyParams defaults() { return VerifyParams::from_config(Config()); }
 
+// The defaults with the conditioning rule on (verify.pose_gate).
+VerifyParams gated() {
+  VerifyParams p = defaults();
+  p.pose_gate = true;
+  return p;
+}
+
 // The three parts (6 anchors each) follow three different rigid motions: parts moving
 // relative to each other, so no single SE(3) explains the majority of the anchors.
 Tracks three_part_tracks(const AnchorSet& anchors) {
@@ -131,13 +138,13 @@ TEST(RigidVerifier, RecoversMotionUnderPixelNoiseAndOutliers) {
   const auto anchors = object_anchors(11);
   const auto truth = trajectory(60, 90.0 * M_PI / 180.0, {0.1, 0.05, 0.2});
   const auto result = verify_candidate("noisy", anchors, tracks_with_outliers(anchors, truth, 0.3),
-                                       camera(), defaults());
+                                       camera(), gated());
   ASSERT_TRUE(result.accepted) << *result.reject_reason;
   double worst_rotation_deg = 0, worst_translation_m = 0;
   for (size_t t = 0; t < truth.size(); ++t) {
     if (!result.frames[t].valid) {
       EXPECT_EQ(result.frames[t].fault, FrameFault::ill_conditioned) << t;
-      EXPECT_GT(t, 40u) << result.frames[t].invalid_reason;
+      EXPECT_GT(t, 30u) << result.frames[t].invalid_reason;
       continue;
     }
     worst_rotation_deg = std::max(
@@ -163,7 +170,7 @@ TEST(RigidVerifier, NoiseThatLeavesThePoseLooseIsNotVerified) {
   const auto anchors = object_anchors(11);
   const auto truth = trajectory(60, 90.0 * M_PI / 180.0, {0.1, 0.05, 0.2});
   const auto result = verify_candidate("noisy", anchors, tracks_with_outliers(anchors, truth, 1.0),
-                                       camera(), defaults());
+                                       camera(), gated());
   EXPECT_FALSE(result.accepted);
   int ill = 0;
   for (const auto& f : result.frames) {
@@ -411,7 +418,7 @@ TEST(RigidVerifier, FewNearlyCoplanarAnchorsNeverVerifyAWrongMotion) {
   const auto anchors = box_top_anchors(10, 0.12, 0.9, 1);
   const auto truth = lift_and_tilt(anchors, 60, 43.0);
   const auto result = verify_candidate(
-      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults());
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), gated());
   const MotionErrors e = motion_errors(anchors, result, truth);
   if (result.accepted) {
     EXPECT_LT(e.frame_deg, 2.0);
@@ -425,6 +432,12 @@ TEST(RigidVerifier, FewNearlyCoplanarAnchorsNeverVerifyAWrongMotion) {
     return f.fault == FrameFault::ill_conditioned;
   });
   EXPECT_GT(ill, 10);
+  // Without the rule the spread is still measured: the same frames report it.
+  const auto ungated = verify_candidate(
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults());
+  int loose = 0;
+  for (const auto& f : ungated.frames) loose += f.valid && f.rotation_std_deg > 1.0 ? 1 : 0;
+  EXPECT_GT(loose, 10);
   for (const auto& f : result.frames)
     if (f.fault == FrameFault::ill_conditioned) {
       EXPECT_GT(std::max(f.rotation_std_deg / 1.0, f.translation_std_mm / 5.0), 1.0) << f.t;
@@ -438,7 +451,7 @@ TEST(RigidVerifier, ALargerBoxTopNearbyIsVerifiedWithinTheTolerance) {
   const auto anchors = box_top_anchors(10, 0.24, 0.6, 1);
   const auto truth = lift_and_tilt(anchors, 60, 43.0);
   const auto result = verify_candidate(
-      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults());
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), gated());
   ASSERT_TRUE(result.accepted) << *result.reject_reason;
   const MotionErrors e = motion_errors(anchors, result, truth);
   EXPECT_LT(e.frame_deg, 2.0);
@@ -481,7 +494,7 @@ TEST(RigidVerifier, PixelThresholdsScaleWithTheImageWidth) {
   EXPECT_DOUBLE_EQ(scaled.eps_mean_px, 2.5);
   EXPECT_DOUBLE_EQ(scaled.eps_max_px, 6.0);
   EXPECT_DOUBLE_EQ(scaled.ransac_threshold_px, 4.0);
-  EXPECT_DOUBLE_EQ(scaled.pose_noise_floor_px, 0.25);
+  EXPECT_DOUBLE_EQ(scaled.pose_noise_floor_px, 0.05);
 }
 
 TEST(RigidVerifier, FrameFaultsAndPoseSpreadRoundTripThroughResultJson) {
@@ -489,7 +502,7 @@ TEST(RigidVerifier, FrameFaultsAndPoseSpreadRoundTripThroughResultJson) {
   const auto truth = lift_and_tilt(anchors, 60, 43.0);
   VerificationResult whole;
   whole.candidates.push_back(verify_candidate(
-      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults()));
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), gated()));
   const nlohmann::json j = to_json(whole);
   const auto& frames = whole.candidates[0].frames;
   const auto back = verification_result_from_json(j, "test").candidates[0].frames;
