@@ -216,6 +216,24 @@ void verify_five_videos(benchmark::State& state, const char* solver) {
   state.counters["tracking_ms"] = timings.tracking_s * 1e3;
   state.counters["pnp_ms"] = timings.pnp_s * 1e3;
 }
+// The whole verify as `genvid2robot verify` runs it: anchors.json, result.json and the five
+// overlay videos written too.
+void BM_VerifyFiveVideos_WithOverlays(benchmark::State& state) {
+  auto& f = fixture();
+  VerifyRunOptions options;
+  options.out_dir = fs::temp_directory_path() / "gv2r_verify_bench_out";
+  options.write_overlays = true;
+  VerifyTimings timings;
+  for (auto _ : state) {
+    const VerifyRun run = run_verify(f.scene, f.candidates, f.config, options);
+    timings = run.timings;
+    benchmark::DoNotOptimize(run.result.selected);
+  }
+  state.counters["overlay_ms"] = timings.overlay_s * 1e3;
+  fs::remove_all(options.out_dir);
+}
+BENCHMARK(BM_VerifyFiveVideos_WithOverlays)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
 void BM_VerifyFiveVideos(benchmark::State& state) { verify_five_videos(state, "p3p"); }
 BENCHMARK(BM_VerifyFiveVideos)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 void BM_VerifyFiveVideos_OpenCvRansac(benchmark::State& state) {
@@ -260,6 +278,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
             "BM_DecodeFiveVideos");
       ratio("whole verify (OpenCV RANSAC) / decode", "BM_VerifyFiveVideos_OpenCvRansac",
             "BM_DecodeFiveVideos");
+      ratio("verify with files and overlays / decode  [target <= 2]",
+            "BM_VerifyFiveVideos_WithOverlays", "BM_DecodeFiveVideos");
       for (const std::string arg : {"/0", "/1"}) {
         const std::string which = arg == "/0" ? "rigid c0" : "non-rigid c1";
         const std::string ours = "BM_PnpOneCandidate_Ours" + arg;

@@ -1,6 +1,7 @@
 #include "core/pipeline/verify_run.hpp"
 
 #include <chrono>
+#include <future>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -66,6 +67,11 @@ void write_overlay_video(const fs::path& path, const std::vector<cv::Mat>& frame
   }
 }
 
+// Waits for an overlay video being written (rethrowing its error) and books its time.
+void finish(std::future<double>& overlay, VerifyTimings& timings) {
+  if (overlay.valid()) timings.overlay_s += overlay.get();
+}
+
 }  // namespace
 
 VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& open,
@@ -94,6 +100,7 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     if (options.write_overlays) fs::create_directories(options.out_dir / "overlays");
   }
 
+  std::future<double> pending_overlay;
   for (size_t i = 0; i < count; ++i) {
     t0 = std::chrono::steady_clock::now();
     VideoSource video = open(i);
@@ -111,14 +118,22 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     run.timings.pnp_s += seconds_since(t0);
 
     if (!frames.empty()) {
-      t0 = std::chrono::steady_clock::now();
-      write_overlay_video(options.out_dir / "overlays" / (video.name() + ".mp4"), frames,
-                          run.result.anchors, tracks, run.result.candidates.back(),
-                          scene.intrinsics, verify_params.min_confidence,
-                          video.fps().value_or(30.0));
-      run.timings.overlay_s += seconds_since(t0);
+      // Drawn and encoded beside the next candidate's decoding and tracking (one at a time,
+      // so at most two candidates' frames are held).
+      finish(pending_overlay, run.timings);
+      pending_overlay = std::async(
+          std::launch::async,
+          [path = options.out_dir / "overlays" / (video.name() + ".mp4"),
+           frames = std::move(frames), anchors = run.result.anchors, tracks,
+           candidate = run.result.candidates.back(), K = scene.intrinsics,
+           min_confidence = verify_params.min_confidence, fps = video.fps().value_or(30.0)] {
+            const auto start = std::chrono::steady_clock::now();
+            write_overlay_video(path, frames, anchors, tracks, candidate, K, min_confidence, fps);
+            return seconds_since(start);
+          });
     }
   }
+  finish(pending_overlay, run.timings);
 
   t0 = std::chrono::steady_clock::now();
   const int selected = select_candidate(run.result.candidates, verify_params);

@@ -21,7 +21,9 @@ struct VerifyTimings {
   double anchors_s = 0.0;
   double tracking_s = 0.0;  ///< decoding + tracking of all candidates
   double pnp_s = 0.0;       ///< per-frame PnP/RANSAC, statistics and selection
-  double overlay_s = 0.0;   ///< drawing and encoding the overlay videos
+  /// Drawing and encoding the overlay videos, in a thread of its own beside the next
+  /// candidate's decoding and tracking (so not all of it adds to total_s).
+  double overlay_s = 0.0;
   double total_s = 0.0;
 };
 

@@ -196,6 +196,23 @@ bool hopeless(const FrameEstimate& frame, int invalid_run, int invalid_frames, i
          (frame.valid && frame.reprojection_error_px >= params.eps_max_px);
 }
 
+// A generated video starts at the observation it was conditioned on: a valid frame 0 farther
+// than one motion tolerance from the identity shows another view (e.g. a video framed as a crop
+// of the camera image but read as the whole of it), and its motion would start with a jump.
+std::optional<std::string> start_failure(const std::vector<FrameEstimate>& frames,
+                                         const std::vector<Eigen::Vector3d>& anchor_points,
+                                         const VerifyParams& params) {
+  if (frames.empty() || !frames.front().valid || frames.front().t != 0) return std::nullopt;
+  const Pose& first = frames.front().dT_camera;
+  const Eigen::Vector3d c = centroid_of(anchor_points);
+  if (motion_distance(first, Pose::Identity(), c, params.motion_tolerance_deg,
+                      params.motion_tolerance_mm) <= 1.0)
+    return std::nullopt;
+  return format(
+      "frame 0 is %.1f deg / %.0f mm from the observation (the video does not start at O0)",
+      rotation_distance(first, Pose::Identity()) * 180.0 / M_PI, (first * c - c).norm() * 1000.0);
+}
+
 }  // namespace
 
 bool nearly_collinear(const std::vector<Eigen::Vector3d>& points, double min_sigma_m) {
@@ -246,6 +263,8 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
   result.score = candidate_score(stats, result.smoothness, params);
   if (params.filter) {
     result.reject_reason = acceptance_failure(stats, params);
+    if (const auto start = start_failure(result.frames, verifier.anchor_points(), params))
+      result.reject_reason = result.reject_reason ? *result.reject_reason + "; " + *start : *start;
     if (stopped) result.reject_reason = *stopped + ": " + result.reject_reason.value_or("");
   } else if (stats.valid_frames < 2) {
     result.reject_reason = "fewer than 2 valid frames: no motion to transfer";

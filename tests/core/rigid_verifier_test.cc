@@ -522,6 +522,26 @@ TEST(RigidVerifier, FrameFaultsAndPoseSpreadRoundTripThroughResultJson) {
   EXPECT_EQ(j["candidates"][0]["frames"][50]["fault"], to_string(frames[50].fault));
 }
 
+TEST(RigidVerifier, AVideoThatDoesNotStartAtTheObservationIsRejected) {
+  // Every frame of the video shows the object 8 cm lower than the observation does (a video
+  // framed differently from the camera): a rigid motion, but one that starts with a jump.
+  const auto anchors = object_anchors(7);
+  auto truth = trajectory(40, 0.5, {0.05, 0.0, 0.0});
+  const auto clean =
+      verify_candidate("clean", anchors, project(anchors, truth), camera(), defaults());
+  ASSERT_TRUE(clean.accepted) << *clean.reject_reason;
+  const Pose offset = make_pose({0.0, 0.08, 0.0}, Eigen::Quaterniond::Identity());
+  for (auto& T : truth) T = offset * T;
+  const auto shifted =
+      verify_candidate("shifted", anchors, project(anchors, truth), camera(), defaults());
+  EXPECT_TRUE(shifted.frames[0].valid);
+  EXPECT_FALSE(shifted.accepted);
+  ASSERT_TRUE(shifted.reject_reason.has_value());
+  EXPECT_NE(shifted.reject_reason->find("does not start at O0"), std::string::npos)
+      << *shifted.reject_reason;
+  EXPECT_NE(shifted.reject_reason->find("80 mm"), std::string::npos) << *shifted.reject_reason;
+}
+
 TEST(RigidVerifier, CollinearAnchorsAreDegenerate) {
   std::vector<Eigen::Vector3d> line;
   for (int i = 0; i < 8; ++i) line.emplace_back(0.01 * i, 0.002 * i, 0.8);
