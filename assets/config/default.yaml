@@ -10,6 +10,9 @@ anchors:
   depth_norm_m: 1.0           # d_s, depth normalisation in the feature [u/W, v/H, D/d_s]
   max_samples_per_part: 4000  # thinning: at most this many pixels per part enter KMeans
   min_separation_px: 8.0      # near-duplicate suppression radius
+  trackable_radius_px: 0.0    # ours: >0 moves each anchor to its cluster's most trackable pixel
+                              # (largest min-eigenvalue of the structure tensor) within this radius
+                              # (px at 640 width); 0 = the pixel nearest the centre (the paper)
   kmeans_iterations: 50
   kmeans_attempts: 3
   seed: 0

@@ -77,6 +77,34 @@ AnchorSet draw_uniform(const SceneBundle& scene, const cv::Mat& region, size_t c
   return anchors;
 }
 
+// Minimum eigenvalue of the 7x7 structure tensor of the grey image (CV_32F).
+cv::Mat min_eigenvalue_map(const cv::Mat& bgr) {
+  cv::Mat gray, eigen;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::cornerMinEigenVal(gray, eigen, 7, 3);
+  return eigen;
+}
+
+// Index of the pixel of cluster `label` within `radius` of region[start] whose trackability is
+// the largest (region[start] itself when none is better).
+size_t most_trackable(const std::vector<Pixel>& region, const std::vector<int>& labels, int label,
+                      size_t start, const cv::Mat& trackability, double radius) {
+  size_t best = start;
+  float best_score = trackability.at<float>(region[start].v, region[start].u);
+  const double r2 = radius * radius;
+  for (size_t i = 0; i < region.size(); ++i) {
+    if (labels[i] != label) continue;
+    const double du = region[i].u - region[start].u, dv = region[i].v - region[start].v;
+    if (du * du + dv * dv > r2) continue;
+    const float score = trackability.at<float>(region[i].v, region[i].u);
+    if (score > best_score) {
+      best_score = score;
+      best = i;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 AnchorStrategy parse_anchor_strategy(const std::string& name) {
@@ -98,6 +126,8 @@ AnchorParams AnchorParams::from_config(const Config& config) {
   p.kmeans_iterations = config.get<int>("anchors.kmeans_iterations");
   p.kmeans_attempts = config.get<int>("anchors.kmeans_attempts");
   p.seed = config.get<uint64_t>("anchors.seed");
+  p.trackable_radius_px = config.get<double>("anchors.trackable_radius_px");
+  require_input(p.trackable_radius_px >= 0, "anchors.trackable_radius_px: must not be negative");
   require_input(p.clusters_per_part > 0, "anchors.clusters_per_part: must be positive");
   require_input(p.depth_norm_m > 0, "anchors.depth_norm_m: must be positive");
   return p;
@@ -105,6 +135,8 @@ AnchorParams AnchorParams::from_config(const Config& config) {
 
 AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& params) {
   const double W = scene.rgb.cols, H = scene.rgb.rows;
+  const double radius = params.trackable_radius_px * W / 640.0;
+  const cv::Mat trackability = radius > 0.0 ? min_eigenvalue_map(scene.rgb) : cv::Mat();
   AnchorSet anchors;
   for (size_t m = 0; m < scene.parts.size(); ++m) {
     const auto& part = scene.parts[m];
@@ -118,16 +150,19 @@ AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& 
     // A per-part seed keeps parts independent of each other's order.
     const auto clusters = kmeans(features, params.clusters_per_part, params.kmeans_iterations,
                                  params.kmeans_attempts, params.seed * 1000003ULL + m);
-    for (const auto& centre : clusters.centres) {
+    for (size_t c = 0; c < clusters.centres.size(); ++c) {
       size_t best = 0;
       double best_d = std::numeric_limits<double>::infinity();
       for (size_t i = 0; i < features.size(); ++i) {
-        const double d = (features[i] - centre).squaredNorm();
+        const double d = (features[i] - clusters.centres[c]).squaredNorm();
         if (d < best_d) {
           best_d = d;
           best = i;
         }
       }
+      if (radius > 0.0)
+        best = most_trackable(region, clusters.labels, static_cast<int>(c), best, trackability,
+                              radius);
       const Eigen::Vector2d uv(region[best].u, region[best].v);
       if (far_from_all(anchors, uv, params.min_separation_px))
         anchors.push_back(make_anchor(scene, part.name, region[best].u, region[best].v));

@@ -25,6 +25,11 @@ struct AnchorParams {
   double depth_norm_m = 1.0;        ///< d_s
   int max_samples_per_part = 4000;  ///< thinning bound before KMeans
   double min_separation_px = 8.0;   ///< near-duplicate suppression radius
+  /// Each centre's anchor moves to the most trackable pixel of its own cluster within this
+  /// radius (px at 640 px image width, scaled with the width): the largest minimum eigenvalue
+  /// of the 7x7 structure tensor (cv::cornerMinEigenVal), so that an anchor sits on texture a
+  /// tracker can follow rather than inside a uniform patch. 0: the nearest pixel to the centre.
+  double trackable_radius_px = 0.0;
   int kmeans_iterations = 50;
   int kmeans_attempts = 3;
   uint64_t seed = 0;
@@ -43,7 +48,8 @@ AnchorSet sample_anchors(const SceneBundle& scene, const AnchorParams& params);
 
 /// The semantic strategy alone (exposed for tests): per part, the valid region Omega_m (mask,
 /// depth > 0, distance to the mask edge > eps_b), thinning, KMeans on [u/W, v/H, D/d_s], the
-/// nearest valid pixel to each centre, suppression of near duplicates.
+/// nearest valid pixel to each centre (or the most trackable one of its cluster near it),
+/// suppression of near duplicates.
 AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& params);
 
 }  // namespace gv2r::core

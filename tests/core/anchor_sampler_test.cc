@@ -82,6 +82,37 @@ TEST(AnchorSampler, APartSmallerThanKmGivesOneAnchorPerPixel) {
   EXPECT_THROW(sample_anchors(scene, params), InputError);
 }
 
+TEST(AnchorSampler, ATrackableRadiusMovesTheAnchorOntoTexture) {
+  // One part: a 100 px square of uniform grey with a 12 px checkered patch 20 px right of its
+  // centre. K_m = 1 puts the centre in the uniform middle, where a tracker has nothing to hold;
+  // with a trackable radius (125 px at 640 width = 39 px at this 200 px width) the anchor moves
+  // onto the checkers; the depth and 3-D point are those of the new pixel.
+  SceneBundle scene;
+  scene.rgb = cv::Mat(200, 200, CV_8UC3, cv::Scalar::all(120));
+  for (int v = 94; v < 106; ++v)
+    for (int u = 114; u < 126; ++u)
+      if (((u - 114) / 3 + (v - 94) / 3) % 2 == 0) scene.rgb.at<cv::Vec3b>(v, u) = {20, 20, 20};
+  scene.depth_m = cv::Mat(200, 200, CV_32F, cv::Scalar(0.7f));
+  scene.intrinsics = {200, 200, 250, 250, 100, 100};
+  cv::Mat square = cv::Mat::zeros(200, 200, CV_8U);
+  square(cv::Rect(50, 50, 100, 100)).setTo(255);
+  scene.parts.push_back({"box", square});
+  auto params = defaults();
+  params.clusters_per_part = 1;
+  const AnchorSet nearest = sample_semantic_anchors(scene, params);
+  ASSERT_EQ(nearest.size(), 1u);
+  EXPECT_NEAR(nearest[0].uv.x(), 99.5, 2.0);
+  params.trackable_radius_px = 125.0;
+  const AnchorSet moved = sample_semantic_anchors(scene, params);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_GE(moved[0].uv.x(), 112.0);
+  EXPECT_LE(moved[0].uv.x(), 128.0);
+  EXPECT_GE(moved[0].uv.y(), 92.0);
+  EXPECT_LE(moved[0].uv.y(), 108.0);
+  EXPECT_TRUE(moved[0].p_camera.isApprox(
+      scene.intrinsics.back_project(moved[0].uv.x(), moved[0].uv.y(), 0.7), 1e-6));
+}
+
 TEST(AnchorSampler, UnknownStrategyIsAnInputError) {
   Config config;
   config.set("anchors.strategy=sift");
