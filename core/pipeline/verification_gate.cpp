@@ -5,17 +5,12 @@
 #include <map>
 
 #include "core/common/error.hpp"
+#include "core/common/text_format.hpp"
 #include "core/io/json_file.hpp"
 #include "core/verify/candidate_statistics.hpp"
 
 namespace gv2r::core {
 namespace {
-
-std::string format(const char* pattern, double a, double b) {
-  char text[160];
-  std::snprintf(text, sizeof(text), pattern, a, b);
-  return text;
-}
 
 const CandidateResult& selected_candidate(const VerificationResult& result,
                                           const VerifyParams& params, const std::string& what) {
@@ -94,8 +89,8 @@ void check_motion_rule(const std::vector<MotionSample>& motion, const VerifyPara
   }
   require_input(stats.r_valid > params.eta_valid,
                 what + ": " + counted +
-                    format(" (%.3f), the gate needs more than verify.eta_valid %.3f", stats.r_valid,
-                           params.eta_valid));
+                    format_numbers(" (%.3f), the gate needs more than verify.eta_valid %.3f",
+                                   stats.r_valid, params.eta_valid));
   require_input(stats.L_invalid < params.max_invalid_run,
                 what + ": " + std::to_string(stats.L_invalid) +
                     " consecutive unverified motion frames, the gate allows fewer than "

@@ -4,16 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/text_format.hpp"
+
 namespace gv2r::core {
-namespace {
-
-std::string format(const char* pattern, double a, double b) {
-  char buffer[128];
-  std::snprintf(buffer, sizeof(buffer), pattern, a, b);
-  return buffer;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 CandidateStatistics compute_statistics(const std::vector<FrameEstimate>& frames) {
   CandidateStatistics stats;
@@ -67,14 +61,17 @@ std::optional<std::string> acceptance_failure(const CandidateStatistics& stats,
   if (stats.valid_frames == 0) return std::string("no valid frame");
   std::vector<std::string> failures;
   if (!(stats.e_mean < params.eps_mean_px))
-    failures.push_back(format("e_mean %.2f px >= eps_mean %.2f", stats.e_mean, params.eps_mean_px));
+    failures.push_back(
+        format_numbers("e_mean %.2f px >= eps_mean %.2f", stats.e_mean, params.eps_mean_px));
   if (!(stats.e_max < params.eps_max_px))
-    failures.push_back(format("e_max %.2f px >= eps_max %.2f", stats.e_max, params.eps_max_px));
+    failures.push_back(
+        format_numbers("e_max %.2f px >= eps_max %.2f", stats.e_max, params.eps_max_px));
   if (!(stats.r_valid > params.eta_valid))
-    failures.push_back(format("r_valid %.3f <= eta_v %.3f", stats.r_valid, params.eta_valid));
+    failures.push_back(
+        format_numbers("r_valid %.3f <= eta_v %.3f", stats.r_valid, params.eta_valid));
   if (!(stats.L_invalid < params.max_invalid_run))
     failures.push_back(
-        format("L_invalid %.0f >= L_max %.0f", stats.L_invalid, params.max_invalid_run));
+        format_numbers("L_invalid %.0f >= L_max %.0f", stats.L_invalid, params.max_invalid_run));
   if (failures.empty()) return std::nullopt;
   std::string joined;
   for (const auto& f : failures) joined += (joined.empty() ? "" : "; ") + f;

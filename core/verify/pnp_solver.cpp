@@ -5,6 +5,7 @@
 #include <limits>
 #include <opencv2/calib3d.hpp>
 
+#include "core/common/subset.hpp"
 #include "core/verify/ransac_pnp.hpp"
 #include "core/verify/reprojection_jacobian.hpp"
 
@@ -16,14 +17,6 @@ std::vector<int> inliers_of(const std::vector<double>& errors, double threshold)
   for (size_t i = 0; i < errors.size(); ++i)
     if (errors[i] < threshold) inliers.push_back(static_cast<int>(i));
   return inliers;
-}
-
-template <typename T>
-std::vector<T> subset(const std::vector<T>& values, const std::vector<int>& indices) {
-  std::vector<T> out;
-  out.reserve(indices.size());
-  for (int i : indices) out.push_back(values[static_cast<size_t>(i)]);
-  return out;
 }
 
 // Refines T on the current inliers, re-selects inliers, and refines once more.

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "core/common/subset.hpp"
+#include "core/common/text_format.hpp"
 #include "core/verify/candidate_statistics.hpp"
 #include "core/verify/pnp_solver.hpp"
 #include "core/verify/pose_ambiguity.hpp"
@@ -13,20 +15,6 @@
 
 namespace gv2r::core {
 namespace {
-
-template <typename T>
-std::vector<T> subset(const std::vector<T>& values, const std::vector<int>& indices) {
-  std::vector<T> out;
-  out.reserve(indices.size());
-  for (int i : indices) out.push_back(values[static_cast<size_t>(i)]);
-  return out;
-}
-
-std::string format(const char* pattern, double a, double b) {
-  char buffer[160];
-  std::snprintf(buffer, sizeof(buffer), pattern, a, b);
-  return buffer;
-}
 
 void invalidate(FrameEstimate& frame, FrameFault fault, std::string reason) {
   frame.valid = false;
@@ -157,9 +145,9 @@ class FrameVerifier {
       frame.resolved_by_continuity = true;
     } else {
       invalidate(frame, FrameFault::ambiguous,
-                 format("ambiguous: a pose %.1f tolerances away fits within chi2 %.2f and "
-                        "continuity cannot choose",
-                        alternative.separation, alternative.chi2_gap));
+                 format_numbers("ambiguous: a pose %.1f tolerances away fits within chi2 %.2f and "
+                                "continuity cannot choose",
+                                alternative.separation, alternative.chi2_gap));
       return false;
     }
     return true;
@@ -171,8 +159,8 @@ class FrameVerifier {
         uncertainty_.translation_std_mm <= params_.max_translation_std_mm)
       return true;
     invalidate(frame, FrameFault::ill_conditioned,
-               format("ill-conditioned: pose 1-sigma %.2f deg / %.1f mm",
-                      uncertainty_.rotation_std_deg, uncertainty_.translation_std_mm));
+               format_numbers("ill-conditioned: pose 1-sigma %.2f deg / %.1f mm",
+                              uncertainty_.rotation_std_deg, uncertainty_.translation_std_mm));
     return false;
   }
 
@@ -208,7 +196,7 @@ std::optional<std::string> start_failure(const std::vector<FrameEstimate>& frame
   if (motion_distance(first, Pose::Identity(), c, params.motion_tolerance_deg,
                       params.motion_tolerance_mm) <= 1.0)
     return std::nullopt;
-  return format(
+  return format_numbers(
       "frame 0 is %.1f deg / %.0f mm from the observation (the video does not start at O0)",
       rotation_distance(first, Pose::Identity()) * 180.0 / M_PI, (first * c - c).norm() * 1000.0);
 }

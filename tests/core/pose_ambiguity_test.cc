@@ -7,11 +7,13 @@
 
 #include "core/verify/pnp_solver.hpp"
 #include "core/verify/pose_uncertainty.hpp"
+#include "tests/fixtures/pinhole.hpp"
 
 namespace gv2r::core {
 namespace {
 
-Intrinsics camera() { return {640, 480, 612.41, 610.65, 314.25, 237.78}; }
+Intrinsics camera() { return fixtures::d435_camera(); }
+using fixtures::project_all;
 
 // `n` points on a square patch of half-size `half`, tilted 20 deg, `distance` ahead.
 std::vector<Eigen::Vector3d> patch(int n, double half, double thickness, double distance) {
@@ -23,13 +25,6 @@ std::vector<Eigen::Vector3d> patch(int n, double half, double thickness, double 
     points.push_back(Eigen::Vector3d(0.02, 0.03, distance) +
                      tilt * Eigen::Vector3d(half * u(rng), half * u(rng), thickness * u(rng)));
   return points;
-}
-
-std::vector<Eigen::Vector2d> project_all(const Pose& T,
-                                         const std::vector<Eigen::Vector3d>& points) {
-  std::vector<Eigen::Vector2d> pixels;
-  for (const auto& p : points) pixels.push_back(camera().project(T * p));
-  return pixels;
 }
 
 double sum_of_squares(const Pose& T, const std::vector<Eigen::Vector3d>& points,

@@ -8,11 +8,13 @@
 #include <random>
 
 #include "core/verify/pnp_solver.hpp"
+#include "tests/fixtures/pinhole.hpp"
 
 namespace gv2r::core {
 namespace {
 
-Intrinsics camera() { return {640, 480, 612.41, 610.65, 314.25, 237.78}; }
+Intrinsics camera() { return fixtures::d435_camera(); }
+using fixtures::project_all;
 
 // `n` points in a box of half-sizes `half` (metres) centred `distance` in front of the camera.
 std::vector<Eigen::Vector3d> box_points(int n, const Eigen::Vector3d& half, double distance,
@@ -23,13 +25,6 @@ std::vector<Eigen::Vector3d> box_points(int n, const Eigen::Vector3d& half, doub
   for (int i = 0; i < n; ++i)
     points.emplace_back(half.x() * u(rng), half.y() * u(rng), distance + half.z() * u(rng));
   return points;
-}
-
-std::vector<Eigen::Vector2d> project_all(const Pose& T,
-                                         const std::vector<Eigen::Vector3d>& points) {
-  std::vector<Eigen::Vector2d> pixels;
-  for (const auto& p : points) pixels.push_back(camera().project(T * p));
-  return pixels;
 }
 
 Pose motion() {
