@@ -1,0 +1,87 @@
+// The gate on real imagery: a real RGB-D frame re-rendered under known motions
+// (core/synthetic/rerender_case.hpp), verified as `genvid2robot verify` does. With the
+// conditioning rule on (verify.pose_gate) no candidate is accepted whose recovered motion is
+// beyond the motion tolerance at any valid frame, and no non-rigid or occluded candidate is
+// accepted. The textured plant is the case: with 5 anchors on one part, the rule off accepts
+// rigid motions 2-9 deg off and a 1.4x stretch.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "core/config/config.hpp"
+#include "core/io/json_file.hpp"
+#include "core/io/scene_bundle.hpp"
+#include "core/pipeline/verify_run.hpp"
+#include "core/synthetic/rerender_case.hpp"
+#include "core/verify/pose_uncertainty.hpp"
+
+namespace gv2r::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRealScene = fs::path(GV2R_SHARED_DATA_DIR) / "rigvid-wateringcan" / "scene";
+
+struct Verdicts {
+  int accepted = 0;
+  int wrong = 0;  ///< accepted with a valid frame beyond the tolerance, or not rigid
+  std::string detail;
+};
+
+// Verifies every candidate of the case and compares each accepted one with gt.json.
+Verdicts verify_against_truth(const RerenderCase& c, const fs::path& out, bool pose_gate) {
+  Config config;
+  config.set(std::string("verify.pose_gate=") + (pose_gate ? "true" : "false"));
+  const VerifyRun run =
+      run_verify(read_scene_bundle(c.scene_dir), c.candidates_dir, config, VerifyRunOptions{});
+  std::map<std::string, nlohmann::json> truth;
+  const nlohmann::json gt = read_json_file(out / "gt.json");
+  for (const auto& g : gt.at("candidates")) truth[g.at("name").get<std::string>()] = g;
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& a : run.result.anchors) points.push_back(a.p_camera);
+  const Eigen::Vector3d centroid = centroid_of(points);
+  Verdicts v;
+  for (const auto& candidate : run.result.candidates) {
+    if (!candidate.accepted) continue;
+    ++v.accepted;
+    const auto& g = truth.at(candidate.name);
+    double worst = 0.0;  // in motion tolerances (2 deg / 10 mm)
+    for (const auto& f : candidate.frames) {
+      if (!f.valid) continue;
+      const Pose T = pose_from_row_major(
+          g.at("frames").at(static_cast<size_t>(f.t)).at("dT_camera").get<std::vector<double>>(),
+          "gt.json");
+      worst = std::max(worst, motion_distance(f.dT_camera, T, centroid, 2.0, 10.0));
+    }
+    const bool wrong = worst > 1.0 || !g.at("rigid").get<bool>();
+    v.wrong += wrong ? 1 : 0;
+    v.detail += candidate.name + " worst " + std::to_string(worst) + " tolerances" +
+                (wrong ? " WRONG; " : "; ");
+  }
+  return v;
+}
+
+TEST(RealFrameGate, NoWrongMotionOfThePlantIsAcceptedWithThePoseGate) {
+  if (!fs::exists(kRealScene))
+    GTEST_SKIP() << "the real frame rigvid-wateringcan/scene is not in GV2R_SHARED_DATA_DIR ("
+                 << GV2R_SHARED_DATA_DIR << ")";
+  const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "real_frame_gate_plant";
+  RerenderCaseOptions options;
+  options.scene_dir = kRealScene;
+  options.object = "plant";
+  options.frames = 40;
+  options.kinds = {"lift", "turn", "approach", "stretch", "bend", "occluded"};
+  const RerenderCase c = write_rerender_case(out, options);
+  const Verdicts gated = verify_against_truth(c, out, true);
+  EXPECT_EQ(gated.wrong, 0) << gated.detail;
+  const Verdicts ungated = verify_against_truth(c, out, false);
+  std::cout << "[plant, 40 frames] pose gate on: " << gated.accepted << " accepted, " << gated.wrong
+            << " wrong; off: " << ungated.accepted << " accepted, " << ungated.wrong << " wrong ("
+            << ungated.detail << ")\n";
+}
+
+}  // namespace
+}  // namespace gv2r::core
