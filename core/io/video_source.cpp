@@ -262,7 +262,17 @@ bool VideoSource::read_raw(cv::Mat& raw) {
       } catch (const cv::Exception&) {
         ok = false;
       }
-      if (!ok || decoded.empty()) return false;
+      if (!ok || decoded.empty()) {
+        // A frame that fails to decode ends OpenCV's stream early or is skipped: either way
+        // fewer frames arrive than the container states (a truncated or corrupted file).
+        if (container_frame_count_ && static_cast<int>(next_raw_) < *container_frame_count_)
+          throw InputError(path_.string() + ": stream shorter than its container says: " +
+                           std::to_string(next_raw_) + " of " +
+                           std::to_string(*container_frame_count_) +
+                           " frames decode (truncated or corrupted file)");
+        return false;
+      }
+      ++next_raw_;
       break;
     }
     case Kind::frame_folder: {

@@ -62,7 +62,8 @@ class VideoSource {
   /// Opens a video file or frame folder and decodes its first two frames (to validate it).
   /// `camera_size` is the size of the observation's images. Throws InputError naming the
   /// file when it cannot be opened, holds no frame, holds only one frame, has unreadable or
-  /// differently sized frame images, or has another aspect ratio and `fit` is `none`.
+  /// differently sized frame images, has another aspect ratio and `fit` is `none`, or (video
+  /// files) its first frames fail to decode although the container states more.
   VideoSource(const std::filesystem::path& path, cv::Size camera_size, FitMode fit,
               double aspect_tolerance = kDefaultAspectTolerance);
   /// Opens a listed candidate (same rules).
@@ -82,13 +83,15 @@ class VideoSource {
   /// Decodes the next frame into `frame_bgr` (CV_8UC3, BGR, camera size). Each frame gets its
   /// own buffer, so frames the caller keeps stay valid. Returns false at the end of the
   /// video. Throws InputError naming the file when a frame image of a folder cannot be read
-  /// or has another size.
+  /// or has another size, and when a video file ends before the frame count its container
+  /// states ("stream shorter than its container says": truncated, or frames in the middle
+  /// that fail to decode).
   bool read(cv::Mat& frame_bgr);
 
   /// Number of frames when known before reading to the end: exact for frame folders and
   /// in-memory frames, the container's count for video files (normally exact for mp4; may be
-  /// an estimate for streams without an index). After read() returned false, the exact count
-  /// is frames_read().
+  /// an estimate for streams without an index). A video file that decodes fewer frames than
+  /// this is refused by read(); after read() returned false, the exact count is frames_read().
   std::optional<int> frame_count() const;
   /// Frames returned by read() so far (the index of the next frame).
   int frames_read() const { return frames_read_; }
@@ -114,7 +117,7 @@ class VideoSource {
   std::unique_ptr<cv::VideoCapture> capture_;
   std::vector<std::filesystem::path> frame_files_;  // frame folder, natural order
   std::vector<cv::Mat> memory_frames_;
-  size_t next_raw_ = 0;         // folder / memory: index of the next raw frame
+  size_t next_raw_ = 0;         // index of the next raw frame (video file: frames decoded)
   std::vector<cv::Mat> ahead_;  // frames decoded for validation, not yet returned (<= 2)
   size_t ahead_next_ = 0;
   int frames_read_ = 0;

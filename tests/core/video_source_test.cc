@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <string>
+#include <utility>
 
 #include "core/common/error.hpp"
 #include "tests/fixtures/input_error.hpp"
@@ -92,6 +95,60 @@ TEST(VideoSource, ReadsOtherContainers) {
     ++t;
   }
   EXPECT_EQ(t, 6);
+}
+
+// `frames` as an MJPG AVI; returns the file's bytes.
+std::string write_mjpg_avi(const fs::path& path, const std::vector<cv::Mat>& frames) {
+  {
+    cv::VideoWriter writer(path.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10,
+                           frames[0].size());
+    EXPECT_TRUE(writer.isOpened()) << path;
+    for (const auto& frame : frames) writer.write(frame);
+  }
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void overwrite(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Reads `path` to its end; returns the InputError message ("" when none) and the frames read.
+std::pair<std::string, int> read_to_end(const fs::path& path) {
+  int frames = 0;
+  const std::string message = error_of([&] {
+    VideoSource video(path, cv::Size(160, 120), FitMode::none);
+    cv::Mat frame;
+    while (video.read(frame)) ++frames;
+  });
+  return {message, frames};
+}
+
+TEST(VideoSource, ATruncatedVideoIsRefusedNotShortened) {
+  const fs::path path = fresh_dir("truncated") / "c0.avi";
+  const std::string bytes = write_mjpg_avi(path, dot_frames(30, cv::Size(160, 120)));
+  ASSERT_EQ(read_to_end(path), std::make_pair(std::string(), 30));
+  overwrite(path, bytes.substr(0, bytes.size() * 6 / 10));  // 60 % of the file
+  const auto [message, frames] = read_to_end(path);
+  EXPECT_NE(message.find("c0.avi: stream shorter than its container says: "), std::string::npos)
+      << message;
+  EXPECT_NE(message.find(" of 30 frames"), std::string::npos) << message;
+  EXPECT_LT(frames, 30);
+}
+
+TEST(VideoSource, FramesThatFailToDecodeInTheMiddleAreAnError) {
+  const fs::path path = fresh_dir("corrupted") / "c1.avi";
+  std::string bytes = write_mjpg_avi(path, dot_frames(30, cv::Size(160, 120)));
+  cv::RNG rng(7);
+  const size_t begin = bytes.size() / 2 - 10000;
+  for (size_t i = begin; i < begin + 20000; ++i) bytes[i] = static_cast<char>(rng.uniform(0, 256));
+  overwrite(path, bytes);
+  const auto [message, frames] = read_to_end(path);
+  EXPECT_NE(message.find("c1.avi: stream shorter than its container says: "), std::string::npos)
+      << message;
+  EXPECT_NE(message.find(" of 30 frames"), std::string::npos) << message;
+  EXPECT_LT(frames, 30);
 }
 
 TEST(VideoSource, ReadsAFrameFolderInOrderExactly) {
