@@ -1,8 +1,11 @@
 #include "core/io/npy.hpp"
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <regex>
 #include <stdexcept>
@@ -16,10 +19,10 @@ int64_t NpyArray::size() const {
   return std::accumulate(shape.begin(), shape.end(), int64_t{1}, std::multiplies<int64_t>());
 }
 
-NpyArray read_npy(const std::filesystem::path& path) {
-  const std::string what = path.string();
-  std::ifstream in(path, std::ios::binary);
-  require_input(in.good(), what + ": missing or unreadable");
+namespace {
+
+// Reads the magic, version and header dictionary text; leaves `in` at the first data byte.
+std::string read_header_text(std::ifstream& in, const std::string& what) {
   char magic[6];
   in.read(magic, 6);
   require_input(in.good() && std::memcmp(magic, "\x93NUMPY", 6) == 0, what + ": not a .npy file");
@@ -41,47 +44,78 @@ NpyArray read_npy(const std::filesystem::path& path) {
   std::string header(header_len, '\0');
   in.read(header.data(), header_len);
   require_input(in.good(), what + ": truncated header");
+  return header;
+}
 
-  std::smatch m;
-  require_input(std::regex_search(header, m, std::regex("'descr'\\s*:\\s*'([^']*)'")),
-                what + ": header has no 'descr'");
-  const std::string descr = m[1];
-  // One-byte types have no byte order ('|'); numpy writes bool as '|b1' and uint8 as '|u1'.
-  NpyDtype dtype;
-  if (descr == "<f4" || descr == "=f4") {
-    dtype = NpyDtype::float32;
-  } else if (descr == "<f8" || descr == "=f8") {
-    dtype = NpyDtype::float64;
-  } else if (descr == "|b1" || descr == "<b1" || descr == "=b1" || descr == "?") {
-    dtype = NpyDtype::bool8;
-  } else if (descr == "|u1" || descr == "<u1" || descr == "=u1") {
-    dtype = NpyDtype::uint8;
-  } else {
-    throw InputError(what + ": dtype '" + descr +
-                     "' is not float32, float64 (little-endian), bool or uint8");
+// One-byte types have no byte order ('|'); numpy writes bool as '|b1' and uint8 as '|u1'.
+NpyDtype parse_descr(const std::string& descr, const std::string& what) {
+  if (descr == "<f4" || descr == "=f4") return NpyDtype::float32;
+  if (descr == "<f8" || descr == "=f8") return NpyDtype::float64;
+  if (descr == "|b1" || descr == "<b1" || descr == "=b1" || descr == "?") return NpyDtype::bool8;
+  if (descr == "|u1" || descr == "<u1" || descr == "=u1") return NpyDtype::uint8;
+  throw InputError(what + ": dtype '" + descr +
+                   "' is not float32, float64 (little-endian), bool or uint8");
+}
+
+// The dimensions of a header's 'shape' tuple ("20, 17", "4," or "" for a scalar): each a
+// non-negative decimal integer that fits int64; a sign, a letter or an overflow is refused.
+std::vector<int64_t> parse_shape(const std::string& dims, const std::string& what) {
+  std::vector<std::string> tokens(1);
+  for (const char c : dims) {
+    if (c == ',') {
+      tokens.emplace_back();
+    } else if (c != ' ' && c != '\t') {
+      tokens.back() += c;
+    }
   }
-  const size_t item = dtype == NpyDtype::float32 ? 4 : dtype == NpyDtype::float64 ? 8 : 1;
-  require_input(std::regex_search(header, m, std::regex("'fortran_order'\\s*:\\s*(True|False)")),
-                what + ": header has no 'fortran_order'");
-  require_input(m[1] == "False", what + ": Fortran-ordered arrays are not supported (use C order)");
-  require_input(std::regex_search(header, m, std::regex("'shape'\\s*:\\s*\\(([^)]*)\\)")),
-                what + ": header has no 'shape'");
-  NpyArray array;
-  array.dtype = dtype;
-  const std::string dims = m[1];
-  const std::regex number("[0-9]+");
-  for (auto it = std::sregex_iterator(dims.begin(), dims.end(), number);
-       it != std::sregex_iterator(); ++it)
-    array.shape.push_back(std::stoll(it->str()));
+  if (tokens.size() > 1 && tokens.back().empty()) tokens.pop_back();  // "(4,)"
+  std::vector<int64_t> shape;
+  if (tokens.size() == 1 && tokens[0].empty()) return shape;  // "()"
+  for (const std::string& token : tokens) {
+    int64_t dim = -1;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), dim);
+    require_input(!token.empty() && std::isdigit(static_cast<unsigned char>(token[0])) &&
+                      ec == std::errc() && end == token.data() + token.size(),
+                  what + ": shape (" + dims + ") has a dimension '" + token +
+                      "' that is not a non-negative integer");
+    shape.push_back(dim);
+  }
+  return shape;
+}
 
-  const int64_t count = array.size();
-  std::vector<char> raw(static_cast<size_t>(count) * item);
-  in.read(raw.data(), static_cast<std::streamsize>(raw.size()));
-  require_input(in.gcount() == static_cast<std::streamsize>(raw.size()),
-                what + ": data shorter than its shape says");
-  array.values.resize(static_cast<size_t>(count));
-  for (int64_t i = 0; i < count; ++i) {
-    double& value = array.values[static_cast<size_t>(i)];
+// Bytes of data the shape implies; InputError when they overflow int64.
+uint64_t data_size(const std::vector<int64_t>& shape, size_t item, const std::string& what) {
+  const auto limit = static_cast<uint64_t>(std::numeric_limits<int64_t>::max());
+  uint64_t bytes = item;
+  for (const int64_t dim : shape) {
+    const auto d = static_cast<uint64_t>(dim);
+    require_input(d == 0 || bytes <= limit / d, what + ": the shape's data size overflows");
+    bytes *= d;
+  }
+  return bytes;
+}
+
+// Requires the bytes from the stream's position to the file's end to be exactly `data_bytes`,
+// before anything is allocated: a corrupted header must not ask for gigabytes.
+void require_data_bytes(std::ifstream& in, uint64_t data_bytes, const std::string& shape_text,
+                        NpyDtype dtype, const std::string& what) {
+  const auto data_begin = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto file_end = in.tellg();
+  in.seekg(data_begin);
+  require_input(data_begin >= 0 && file_end >= data_begin && in.good(),
+                what + ": cannot determine the data size");
+  const auto remaining = static_cast<uint64_t>(file_end - data_begin);
+  require_input(remaining == data_bytes,
+                what + ": shape (" + shape_text + ") of " + npy_dtype_name(dtype) + " needs " +
+                    std::to_string(data_bytes) + " bytes of data but the file holds " +
+                    std::to_string(remaining) + " (data " +
+                    (remaining < data_bytes ? "shorter" : "longer") + " than its shape says)");
+}
+
+void convert_values(const std::vector<char>& raw, NpyDtype dtype, std::vector<double>& values) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    double& value = values[i];
     switch (dtype) {
       case NpyDtype::float32: {
         float f;
@@ -93,13 +127,47 @@ NpyArray read_npy(const std::filesystem::path& path) {
         std::memcpy(&value, raw.data() + i * 8, 8);
         break;
       case NpyDtype::bool8:
-        value = raw[static_cast<size_t>(i)] != 0 ? 1.0 : 0.0;
+        value = raw[i] != 0 ? 1.0 : 0.0;
         break;
       case NpyDtype::uint8:
-        value = static_cast<unsigned char>(raw[static_cast<size_t>(i)]);
+        value = static_cast<unsigned char>(raw[i]);
         break;
     }
   }
+}
+
+}  // namespace
+
+NpyArray read_npy(const std::filesystem::path& path) {
+  const std::string what = path.string();
+  std::ifstream in(path, std::ios::binary);
+  require_input(in.good(), what + ": missing or unreadable");
+  const std::string header = read_header_text(in, what);
+
+  std::smatch m;
+  require_input(std::regex_search(header, m, std::regex("'descr'\\s*:\\s*'([^']*)'")),
+                what + ": header has no 'descr'");
+  NpyArray array;
+  array.dtype = parse_descr(m[1], what);
+  const size_t item = array.dtype == NpyDtype::float32   ? 4
+                      : array.dtype == NpyDtype::float64 ? 8
+                                                         : 1;
+  require_input(std::regex_search(header, m, std::regex("'fortran_order'\\s*:\\s*(True|False)")),
+                what + ": header has no 'fortran_order'");
+  require_input(m[1] == "False", what + ": Fortran-ordered arrays are not supported (use C order)");
+  require_input(std::regex_search(header, m, std::regex("'shape'\\s*:\\s*\\(([^)]*)\\)")),
+                what + ": header has no 'shape'");
+  const std::string shape_text = m[1];
+  array.shape = parse_shape(shape_text, what);
+  const uint64_t data_bytes = data_size(array.shape, item, what);
+  require_data_bytes(in, data_bytes, shape_text, array.dtype, what);
+
+  std::vector<char> raw(static_cast<size_t>(data_bytes));
+  in.read(raw.data(), static_cast<std::streamsize>(raw.size()));
+  require_input(in.gcount() == static_cast<std::streamsize>(raw.size()),
+                what + ": data shorter than its shape says");
+  array.values.resize(static_cast<size_t>(data_bytes / item));
+  convert_values(raw, array.dtype, array.values);
   return array;
 }
 

@@ -21,8 +21,10 @@ struct NpyArray {
   int64_t size() const;
 };
 
-/// Reads a .npy file. Throws InputError naming the file when it is missing, truncated, not
-/// float32/float64/bool/uint8, Fortran-ordered, or big-endian.
+/// Reads a .npy file. Throws InputError naming the file when it is missing, not
+/// float32/float64/bool/uint8, Fortran-ordered or big-endian, when a dimension of its shape is
+/// not a non-negative integer (a sign, a letter, beyond int64), or when the data size the shape
+/// implies is not exactly the bytes after the header (checked before anything is allocated).
 NpyArray read_npy(const std::filesystem::path& path);
 
 /// Writes a little-endian C-order .npy (version 1.0) as float32 (`as_float32`) or float64.

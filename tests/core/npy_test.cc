@@ -2,12 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 #include <tuple>
+#include <utility>
 
 #include "core/common/error.hpp"
+#include "tests/fixtures/input_error.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -68,6 +72,69 @@ TEST(Npy, RejectsOtherDtypesOrderAndTruncation) {
   write_header("{'descr': '<f4', 'fortran_order': False, 'shape': (4, 4), }", 16);
   EXPECT_THROW(read_npy(path), InputError);
   EXPECT_THROW(read_npy(out_path("does-not-exist.npy")), InputError);
+}
+
+// A version-1.0 file with header dictionary `dict` and `payload_bytes` zero bytes of data.
+void write_raw_npy(const fs::path& path, const std::string& dict, size_t payload_bytes) {
+  std::string header = dict;
+  header.append((64 - (10 + header.size() + 1) % 64) % 64, ' ');
+  header += '\n';
+  std::ofstream out(path, std::ios::binary);
+  out.write("\x93NUMPY\x01\x00", 8);
+  const char len[2] = {static_cast<char>(header.size()), 0};
+  out.write(len, 2);
+  out << header << std::string(payload_bytes, '\0');
+}
+
+std::string shape_dict(const std::string& shape) {
+  return "{'descr': '<f8', 'fortran_order': False, 'shape': (" + shape + "), }";
+}
+
+TEST(Npy, AShapeBeyondTheFileIsRefusedBeforeAllocating) {
+  const auto path = out_path("huge-shape.npy");
+  write_raw_npy(path, shape_dict("20000000, 17"), 136);
+  ASSERT_EQ(fs::file_size(path), 264u);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = fixtures::input_error_of([&] { read_npy(path); });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(message.find("huge-shape.npy: shape (20000000, 17) of float64 needs 2720000000 "
+                         "bytes of data but the file holds 136"),
+            std::string::npos)
+      << message;
+  EXPECT_LT(seconds, 0.5);  // nothing of the declared 2.7 GB was allocated and zeroed
+
+  write_raw_npy(path, shape_dict("2, 17"), 2 * 17 * 8 + 8);  // longer than its shape
+  EXPECT_NE(fixtures::input_error_of([&] { read_npy(path); }).find("longer than its shape says"),
+            std::string::npos);
+  write_raw_npy(path, shape_dict("2, 17"), 2 * 17 * 8);
+  EXPECT_EQ(read_npy(path).shape, (std::vector<int64_t>{2, 17}));
+}
+
+TEST(Npy, NegativeNonNumericAndOverflowingDimensionsAreRefused) {
+  const auto path = out_path("bad-shape.npy");
+  for (const auto& [shape, token] : {std::pair<std::string, std::string>{"-1, 17", "-1"},
+                                     {"+1, 17", "+1"},
+                                     {"x, 17", "x"},
+                                     {"1.5, 17", "1.5"},
+                                     {"1, , 17", ""},
+                                     {"99999999999999999999, 17", "99999999999999999999"}}) {
+    write_raw_npy(path, shape_dict(shape), 17 * 8);
+    const std::string message = fixtures::input_error_of([&] { read_npy(path); });
+    EXPECT_NE(message.find("bad-shape.npy: shape (" + shape + ") has a dimension '" + token +
+                           "' that is not a non-negative integer"),
+              std::string::npos)
+        << shape << ": " << message;
+  }
+  // Each dimension fits int64 but their product does not.
+  write_raw_npy(path, shape_dict("4294967296, 4294967296"), 8);
+  EXPECT_NE(fixtures::input_error_of([&] { read_npy(path); }).find("data size overflows"),
+            std::string::npos);
+  // A scalar and an empty array are valid.
+  write_raw_npy(path, shape_dict(""), 8);
+  EXPECT_EQ(read_npy(path).values.size(), 1u);
+  write_raw_npy(path, shape_dict("0, 17"), 0);
+  EXPECT_EQ(read_npy(path).shape, (std::vector<int64_t>{0, 17}));
 }
 
 TEST(Npy, ReadsNumpyBoolAndUint8) {
