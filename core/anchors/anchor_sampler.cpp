@@ -100,6 +100,12 @@ AnchorParams AnchorParams::from_config(const Config& config) {
   p.seed = config.get<uint64_t>("anchors.seed");
   require_input(p.clusters_per_part > 0, "anchors.clusters_per_part: must be positive");
   require_input(p.depth_norm_m > 0, "anchors.depth_norm_m: must be positive");
+  require_input(p.boundary_margin_px >= 0, "anchors.boundary_margin_px: must not be negative");
+  require_input(p.max_samples_per_part >= p.clusters_per_part,
+                "anchors.max_samples_per_part: must be at least anchors.clusters_per_part");
+  require_input(p.min_separation_px >= 0, "anchors.min_separation_px: must not be negative");
+  require_input(p.kmeans_iterations >= 1, "anchors.kmeans_iterations: must be at least 1");
+  require_input(p.kmeans_attempts >= 1, "anchors.kmeans_attempts: must be at least 1");
   return p;
 }
 

@@ -62,6 +62,25 @@ VerifyParams VerifyParams::from_config(const Config& config) {
   p.early_reject = config.get<bool>("verify.early_reject");
   require_input(p.ransac_threshold_px > 0, "verify.ransac_threshold_px: must be positive");
   require_input(p.ransac_iterations > 0, "verify.ransac_iterations: must be positive");
+  require_input(p.ransac_confidence > 0 && p.ransac_confidence < 1,
+                "verify.ransac_confidence: must be in (0, 1)");
+  require_input(p.warm_start_min_inlier_ratio >= 0 && p.warm_start_min_inlier_ratio <= 1,
+                "verify.warm_start_min_inlier_ratio: must be in [0, 1]");
+  require_input(p.min_confidence >= 0 && p.min_confidence <= 1,
+                "verify.min_confidence: must be in [0, 1]");
+  require_input(p.degeneracy_min_sigma_m >= 0,
+                "verify.degeneracy_min_sigma_m: must not be negative");
+  require_input(p.min_inlier_ratio >= 0 && p.min_inlier_ratio <= 1,
+                "verify.min_inlier_ratio: must be in [0, 1]");
+  require_input(p.min_anchor_survival >= 0 && p.min_anchor_survival <= 1,
+                "verify.min_anchor_survival: must be in [0, 1]");
+  require_input(p.eps_mean_px > 0, "verify.eps_mean_px: must be positive");
+  require_input(p.eps_max_px > 0, "verify.eps_max_px: must be positive");
+  require_input(p.eta_valid > 0 && p.eta_valid < 1, "verify.eta_valid: must be in (0, 1)");
+  require_input(p.max_invalid_run >= 1, "verify.max_invalid_run: must be at least 1");
+  require_input(p.lambda_max >= 0, "verify.lambda_max: must not be negative");
+  require_input(p.lambda_valid >= 0, "verify.lambda_valid: must not be negative");
+  require_input(p.lambda_smooth >= 0, "verify.lambda_smooth: must not be negative");
   require_input(p.min_anchors >= 4, "verify.min_anchors: PnP needs at least 4");
   require_input(p.reference_width_px > 0, "verify.reference_width_px: must be positive");
   require_input(p.pose_noise_floor_px > 0, "verify.pose_noise_floor_px: must be positive");
