@@ -137,6 +137,40 @@ std::vector<std::string> part_order(const fs::path& dir,
   return ordered;
 }
 
+// The part mask at `path` as 0/255, or an empty Mat after adding what is wrong with it.
+cv::Mat read_part_mask(const fs::path& path, const SceneBundle& bundle, const cv::Mat& beyond_range,
+                       Problems& problems) {
+  cv::Mat mask = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  if (mask.empty()) {
+    problems.add(path.string() + ": unreadable image");
+    return {};
+  }
+  if (!bundle.rgb.empty() && mask.size() != bundle.rgb.size()) {
+    problems.add(path.string() + ": size differs from rgb.png");
+    return {};
+  }
+  mask = mask > 0;
+  const int pixels = cv::countNonZero(mask);
+  if (pixels == 0) {
+    problems.add(path.string() + ": mask is empty");
+    return {};
+  }
+  if (pixels < kMinPartMaskPixels) {
+    problems.add(path.string() + ": mask too small to sample anchors: " + std::to_string(pixels) +
+                 " of at least " + std::to_string(kMinPartMaskPixels) + " pixels");
+    return {};
+  }
+  if (!bundle.depth_m.empty() && bundle.depth_m.size() == mask.size()) {
+    const cv::Mat valid = (bundle.depth_m > 0.0f) & mask;
+    if (cv::countNonZero(valid) == 0) {
+      const bool out_of_range = cv::countNonZero(beyond_range & mask) > 0;
+      problems.add(path.string() + (out_of_range ? kDepthBeyondRange : kNoValidDepth));
+      return {};
+    }
+  }
+  return mask;
+}
+
 }  // namespace
 
 SceneBundle read_scene_bundle(const fs::path& dir) {
@@ -188,31 +222,13 @@ SceneBundle read_scene_bundle(const fs::path& dir) {
 
   const auto names = part_order(dir, task_parts);
   if (names.empty()) problems.add((dir / "masks").string() + ": no part mask (masks/<part>.png)");
+  for (const auto& name : task_parts)
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      problems.add(task_path.string() + ": part '" + name + "' has no mask file (masks/" + name +
+                   ".png)");
   for (const auto& name : names) {
-    const fs::path mask_path = dir / "masks" / (name + ".png");
-    cv::Mat mask = cv::imread(mask_path.string(), cv::IMREAD_GRAYSCALE);
-    if (mask.empty()) {
-      problems.add(mask_path.string() + ": unreadable image");
-      continue;
-    }
-    if (!bundle.rgb.empty() && mask.size() != bundle.rgb.size()) {
-      problems.add(mask_path.string() + ": size differs from rgb.png");
-      continue;
-    }
-    mask = mask > 0;
-    if (cv::countNonZero(mask) == 0) {
-      problems.add(mask_path.string() + ": mask is empty");
-      continue;
-    }
-    if (!bundle.depth_m.empty() && bundle.depth_m.size() == mask.size()) {
-      const cv::Mat valid = (bundle.depth_m > 0.0f) & mask;
-      if (cv::countNonZero(valid) == 0) {
-        const bool out_of_range = cv::countNonZero(beyond_range & mask) > 0;
-        problems.add(mask_path.string() + (out_of_range ? kDepthBeyondRange : kNoValidDepth));
-        continue;
-      }
-    }
-    bundle.parts.push_back({name, mask});
+    cv::Mat mask = read_part_mask(dir / "masks" / (name + ".png"), bundle, beyond_range, problems);
+    if (!mask.empty()) bundle.parts.push_back({name, mask});
   }
   problems.throw_if_any();
   return bundle;

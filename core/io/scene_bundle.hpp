@@ -30,8 +30,12 @@ struct SceneBundle {
   cv::Mat object_mask() const;
 };
 
+/// Fewest pixels of a part mask: a smaller part leaves nothing to sample anchors from.
+inline constexpr int kMinPartMaskPixels = 20;
+
 /// Reads and validates a bundle. Every problem found is reported at once in one InputError
-/// line that names the file and what is wrong.
+/// line that names the file and what is wrong (among them: a part task.json lists without its
+/// masks/<part>.png, a mask of fewer than kMinPartMaskPixels pixels or without valid depth).
 SceneBundle read_scene_bundle(const std::filesystem::path& dir);
 
 /// Writes a bundle (rgb.png, depth.png, camera.json, masks/, task.json when task is set).

@@ -435,10 +435,11 @@ core::SceneBundle Twin::observation() {
   bundle.task = task_->name();
   bundle.instruction = task_->scene().instruction;
   for (auto& part : part_masks(frame, task_->scene().manipulated_object)) {
-    // The bundle reader rejects masks without pixels or without valid depth: such a part is
-    // not visible in this observation and is left out.
+    // The bundle reader rejects masks too small to sample anchors from or without valid
+    // depth: such a part is (nearly) not visible in this observation and is left out.
     const cv::Mat valid = part.mask & (bundle.depth_m > 0.0f);
-    if (cv::countNonZero(valid) > 0) bundle.parts.push_back(std::move(part));
+    if (cv::countNonZero(part.mask) >= core::kMinPartMaskPixels && cv::countNonZero(valid) > 0)
+      bundle.parts.push_back(std::move(part));
   }
   return bundle;
 }

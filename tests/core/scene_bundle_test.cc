@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
 
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
@@ -107,6 +112,35 @@ TEST(SceneBundle, BadMasksAreRejected) {
     cv::imwrite((dir / "depth.png").string(), depth);
     EXPECT_NE(error_of(dir).find("no valid depth inside the mask"), std::string::npos);
   }
+}
+
+TEST(SceneBundle, ATaskPartWithoutAMaskFileIsNamed) {
+  const fs::path dir = copy_real_scene("taskpartnomask");
+  auto task = read_json_file(dir / "task.json");
+  task["parts"] = {"can", "spout"};
+  write_json_file(dir / "task.json", task);
+  EXPECT_EQ(error_of(dir),
+            (dir / "task.json").string() + ": part 'spout' has no mask file (masks/spout.png)");
+}
+
+TEST(SceneBundle, AMaskTooSmallToSampleAnchorsIsNamed) {
+  const fs::path dir = copy_real_scene("masktiny");
+  const cv::Mat can = cv::imread((dir / "masks" / "can.png").string(), cv::IMREAD_GRAYSCALE);
+  std::vector<cv::Point> inside;
+  cv::findNonZero(can, inside);
+  ASSERT_GT(inside.size(), 20u);
+  const cv::Point middle = inside[inside.size() / 2];
+  const int x0 = std::min(middle.x, can.cols - 20);  // a row of up to 20 pixels fits
+  for (const int pixels : {1, 19}) {
+    cv::Mat tiny = cv::Mat::zeros(can.size(), CV_8U);
+    for (int i = 0; i < pixels; ++i) tiny.at<uchar>(middle.y, x0 + i) = 255;
+    cv::imwrite((dir / "masks" / "can.png").string(), tiny);
+    EXPECT_EQ(error_of(dir), (dir / "masks" / "can.png").string() +
+                                 ": mask too small to sample anchors: " + std::to_string(pixels) +
+                                 " of at least 20 pixels");
+  }
+  cv::imwrite((dir / "masks" / "can.png").string(), can);
+  EXPECT_EQ(error_of(dir), "");
 }
 
 TEST(SceneBundle, BadIntrinsicsAndNonRigidExtrinsicsAreRejected) {
