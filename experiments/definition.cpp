@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/config/yaml_keys.hpp"
 #include "experiments/metrics.hpp"
 #include "experiments/trial_identity.hpp"
 
@@ -362,6 +363,7 @@ ExperimentDefinition parse_definition(const std::string& yaml_text, const std::s
     throw core::InputError(origin + ": not valid YAML (line " + std::to_string(e.mark.line + 1) +
                            ": " + e.msg + ")");
   }
+  core::require_unique_keys(root, origin);
   Problems problems;
   ExperimentDefinition definition;
   if (!check_map(root, "",

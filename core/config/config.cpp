@@ -1,10 +1,12 @@
 #include "core/config/config.hpp"
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/common/error.hpp"
 #include "core/config/default_config.hpp"
+#include "core/config/yaml_keys.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -29,7 +31,29 @@ void merge_checked(YAML::Node dst, const YAML::Node& src, const std::string& pre
   }
 }
 
+void require_unique_keys_under(const YAML::Node& node, const std::string& prefix,
+                               const std::string& origin) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i)
+      require_unique_keys_under(node[i], prefix + "[" + std::to_string(i) + "]", origin);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& item : node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : "?";
+    const std::string full = prefix.empty() ? key : prefix + "." + key;
+    require_input(seen.insert(key).second, origin + ": duplicate key '" + full + "' (line " +
+                                               std::to_string(item.first.Mark().line + 1) + ")");
+    require_unique_keys_under(item.second, full, origin);
+  }
+}
+
 }  // namespace
+
+void require_unique_keys(const YAML::Node& node, const std::string& origin) {
+  require_unique_keys_under(node, "", origin);
+}
 
 std::vector<std::string> split_dotted_key(const std::string& dotted_key) {
   std::vector<std::string> parts;
@@ -56,6 +80,7 @@ void Config::merge_yaml(const std::string& yaml_text, const std::string& origin)
   } catch (const YAML::Exception& e) {
     throw InputError(origin + ": not valid YAML (" + e.msg + ")");
   }
+  require_unique_keys(user, origin);
   if (user.IsNull()) return;  // an empty file changes nothing
   merge_checked(root_, user, "", origin);
 }

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include "core/common/error.hpp"
+#include "tests/fixtures/input_error.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -37,6 +42,28 @@ TEST(Config, UnknownKeysAndBadValuesAreInputErrors) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("anchors.seeed"), std::string::npos);
   }
+}
+
+TEST(Config, DuplicateKeysAreInputErrorsNamingTheKeyAndLine) {
+  Config config;
+  const auto error_of = [&](const std::string& yaml) {
+    return fixtures::input_error_of([&] { config.merge_yaml(yaml, "user.yaml"); });
+  };
+  EXPECT_EQ(error_of("verify:\n  eps_mean_px: 3\n  eps_mean_px: 4\n"),
+            "user.yaml: duplicate key 'verify.eps_mean_px' (line 3)");
+  EXPECT_EQ(error_of("verify: {filter: false}\nanchors: {seed: 2}\nverify: {filter: true}\n"),
+            "user.yaml: duplicate key 'verify' (line 3)");
+  EXPECT_DOUBLE_EQ(config.get<double>("verify.eps_mean_px"), 5.0);  // nothing was merged
+  EXPECT_TRUE(config.get<bool>("verify.filter"));
+
+  const std::filesystem::path path = std::filesystem::path(GV2R_TEST_OUTPUT_DIR) / "dup.yaml";
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << "tracking:\n  window_px: 15\n  tracker: lk\n  window_px: 31\n";
+  EXPECT_EQ(fixtures::input_error_of([&] { config.merge_file(path); }),
+            path.string() + ": duplicate key 'tracking.window_px' (line 4)");
+  // The same key in two sections is no duplicate.
+  config.merge_yaml("verify: {min_confidence: 0.4}\ntracking: {min_confidence: 0.6}\n", "ok.yaml");
+  EXPECT_DOUBLE_EQ(config.get<double>("verify.min_confidence"), 0.4);
 }
 
 TEST(Config, ResolvedYamlRoundTrips) {

@@ -114,6 +114,17 @@ TEST(Definition, UnknownKeysAnywhereNameTheKey) {
             "bad.yaml: unknown key 'tables[0].bold'");
 }
 
+TEST(Definition, DuplicateKeysAnywhereNameTheKey) {
+  EXPECT_EQ(parse_error(replaced(small_definition_yaml(), "base_seed: 100\n",
+                                 "base_seed: 100\nbase_seed: 7\n")),
+            "bad.yaml: duplicate key 'base_seed' (line 6)");
+  EXPECT_EQ(parse_error(replaced(small_definition_yaml(), "{verify.filter: false}",
+                                 "{verify.filter: false, verify.filter: true}")),
+            "bad.yaml: duplicate key 'variants[1].overrides.verify.filter' (line 10)");
+  EXPECT_EQ(parse_error(replaced(small_definition_yaml(), "label: Good,", "label: Good, name: x,")),
+            "bad.yaml: duplicate key 'variants[0].name' (line 7)");
+}
+
 TEST(Definition, ZeroTrialsNamesTheKey) {
   EXPECT_EQ(
       parse_error(replaced(small_definition_yaml(), "trials_per_task: 2", "trials_per_task: 0")),
