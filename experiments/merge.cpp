@@ -45,10 +45,13 @@ std::vector<TrialRecord> combine_trial_records(const std::vector<RecordSource>& 
       const auto first = deterministic_fields(combined[it->second.first]);
       const auto second = deterministic_fields(record);
       for (std::size_t i = 0; i < first.size(); ++i) {
-        core::require_input(first[i] == second[i],
-                            "trial " + record.id().to_string() + " differs between " +
-                                it->second.second + " and " + source.name + " (column '" +
-                                columns[i] + "': '" + first[i] + "' vs '" + second[i] + "')");
+        const std::string where =
+            it->second.second == source.name
+                ? " appears twice in " + source.name + " with different results"
+                : " differs between " + it->second.second + " and " + source.name;
+        core::require_input(first[i] == second[i], "trial " + record.id().to_string() + where +
+                                                       " (column '" + columns[i] + "': '" +
+                                                       first[i] + "' vs '" + second[i] + "')");
       }
     }
   }

@@ -21,7 +21,8 @@ struct RecordSource {
 /// All records, each trial identity once. Duplicates whose deterministic fields (everything
 /// but the timings, see trials_csv.hpp) agree collapse to the first seen; duplicates that
 /// disagree are an error: core::InputError "trial <id> differs between <a> and <b> (column
-/// '<c>': '<x>' vs '<y>')". Order: first appearance.
+/// '<c>': '<x>' vs '<y>')" ("appears twice in <a> with different results" when both come from
+/// the same source). Order: first appearance.
 std::vector<TrialRecord> combine_trial_records(const std::vector<RecordSource>& sources);
 
 struct MergeSummary {

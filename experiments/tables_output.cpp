@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "experiments/merge.hpp"
 #include "experiments/table_builder.hpp"
 #include "experiments/table_render.hpp"
 #include "experiments/trials_csv.hpp"
@@ -69,10 +70,18 @@ std::vector<std::filesystem::path> regenerate_tables(const std::filesystem::path
   const auto definition_path = definition_file.empty() ? dir / "definition.yaml" : definition_file;
   const ExperimentDefinition definition =
       read_definition_file(definition_path, DefinitionChecks{nullptr, false});
-  const TrialsCsv csv = read_trials_csv(csv_path);
+  TrialsCsv csv = read_trials_csv(csv_path);
   if (csv.dropped_partial_line)
     log << "warning: " << csv_path.string() << " ends in a torn row (a crash); it was ignored\n";
-  return write_tables(dir, definition, csv.records, chart, log);
+  // A trial appended twice (e.g. by hand-merged files) is one trial: counted once when both
+  // rows agree, refused when they do not.
+  const std::size_t rows = csv.records.size();
+  const std::vector<TrialRecord> records =
+      combine_trial_records({{csv_path.string(), std::move(csv.records)}});
+  if (records.size() < rows)
+    log << "warning: " << csv_path.string() << " repeats " << rows - records.size()
+        << " trial row(s) with the same result; each trial is counted once\n";
+  return write_tables(dir, definition, records, chart, log);
 }
 
 }  // namespace gv2r::exp

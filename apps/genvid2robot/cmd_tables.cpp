@@ -21,7 +21,7 @@ const bool kRegistered = register_command(
        auto* cmd = app.add_subcommand(
            "tables",
            "Regenerate an experiment's tables (Markdown, CSV, LaTeX, success-rate chart) from "
-           "DIR/trials.csv");
+           "DIR/trials.csv (a trial's repeated row counts once; rows that disagree: exit 2)");
        cmd->add_option("dir", options->dir, "Experiment output folder")->required();
        cmd->add_option("--definition", options->definition,
                        "Table layout from this definition instead of DIR/definition.yaml "

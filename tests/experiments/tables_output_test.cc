@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
 
 #include "core/common/error.hpp"
 #include "experiments/runner.hpp"
@@ -43,6 +44,52 @@ TEST(TablesOutput, RegeneratedFromTrialsCsvAlone) {
             std::string::npos);
   EXPECT_NE(testing::read_text(out / "lifting_only.md").find("2 of 2 planned trials"),
             std::string::npos);
+}
+
+TEST(TablesOutput, ARepeatedTrialRowIsCountedOnceOrRefusedWhenItDiffers) {
+  const MethodRegistry registry = testing::fake_registry();
+  const auto definition = testing::small_definition(registry);
+  const fs::path out = testing::fresh_dir("tables_repeated_row");
+  std::ostringstream log;
+  RunOptions options;
+  options.out_dir = out;
+  options.progress = ProgressStyle::none;
+  options.log = &log;
+  options.base_config.set("experiments.gnuplot=\"\"");
+  run_experiment(definition, registry, options);
+  const std::string success = testing::read_text(out / "success.md");
+  ASSERT_NE(success.find("8 of 8 planned trials"), std::string::npos) << success;
+
+  const std::string csv = testing::read_text(out / "trials.csv");
+  const auto second_row = csv.find('\n') + 1;
+  const std::string row = csv.substr(second_row, csv.find('\n', second_row) + 1 - second_row);
+  testing::write_text(out / "trials.csv", csv + row);
+  const ChartOptions no_chart{"", 100, 100};
+  std::ostringstream repeated_log;
+  regenerate_tables(out, "", no_chart, repeated_log);
+  EXPECT_EQ(testing::read_text(out / "success.md"), success);  // still 8 of 8
+  EXPECT_NE(repeated_log.str().find("trials.csv repeats 1 trial row(s) with the same result; "
+                                    "each trial is counted once"),
+            std::string::npos)
+      << repeated_log.str();
+
+  // The same trial with another result: which row is right is unknown.
+  std::string changed = row;
+  std::size_t begin = 0;  // of the 9th cell, candidates_drawn
+  for (int comma = 0; comma < 8; ++comma) begin = changed.find(',', begin) + 1;
+  const std::size_t end = changed.find(',', begin);
+  changed.replace(begin, end - begin,
+                  std::to_string(std::stoi(changed.substr(begin, end - begin)) + 1));
+  testing::write_text(out / "trials.csv", csv + changed);
+  try {
+    regenerate_tables(out, "", no_chart, repeated_log);
+    FAIL() << "expected InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(" appears twice in " + (out / "trials.csv").string() +
+                                         " with different results (column 'candidates_drawn'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(TablesOutput, MissingTrialsCsvIsAnInputError) {
