@@ -1,5 +1,8 @@
 #include "apps/genvid2robot/command_registry.hpp"
 
+#include "core/common/error.hpp"
+#include "core/pipeline/config_check.hpp"
+
 namespace gv2r::app {
 
 std::vector<Command>& command_registry() {
@@ -23,8 +26,11 @@ void ConfigOptions::add_to(CLI::App& command) {
 
 core::Config ConfigOptions::resolve() const {
   core::Config config;
-  if (!config_file.empty()) config.merge_file(config_file);
-  for (const auto& assignment : overrides) config.set(assignment);
+  std::vector<std::string> problems;
+  if (!config_file.empty()) config.merge_file(config_file, problems);
+  for (const auto& assignment : overrides) config.set(assignment, problems);
+  for (auto& problem : core::config_problems(config)) problems.push_back(std::move(problem));
+  if (!problems.empty()) throw core::InputError(core::join_problems(problems));
   return config;
 }
 

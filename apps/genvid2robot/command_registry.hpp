@@ -29,7 +29,10 @@ struct ConfigOptions {
   std::string config_file;
   std::vector<std::string> overrides;
   void add_to(CLI::App& command);
-  /// Defaults, then the file, then the overrides, in that order. Throws InputError.
+  /// Defaults, then the file, then the overrides, in that order, then the enumeration and
+  /// range checks (core/pipeline/config_check.hpp). Throws one InputError listing every
+  /// problem (unknown keys with the closest known key, values of the wrong kind, names not
+  /// accepted, values out of range).
   core::Config resolve() const;
 };
 

@@ -57,7 +57,7 @@ verify:
   eps_max_px: 12.0            # epsilon_max
   eta_valid: 0.8              # eta_v, minimum fraction of valid frames
   max_invalid_run: 10         # L_max, invalid runs must be shorter than this many frames
-  reference_width_px: 640     # the pixel thresholds above and below hold at this image width and
+  reference_width_px: 640.0   # the pixel thresholds above and below hold at this image width and
                               # scale with the width of the tracks' image (the paper's D435 640x480)
   pose_noise_floor_px: 0.1    # lower bound of the reprojection noise sigma of the pose covariance
                               # (sigma is the 95 % upper bound from the frame's residuals)

@@ -4,32 +4,57 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/config/config_schema.hpp"
 #include "core/config/default_config.hpp"
 
 namespace gv2r::core {
 namespace {
 
-// Overlays `src` onto `dst` (both maps); every key of src must already exist in dst.
-void merge_checked(YAML::Node dst, const YAML::Node& src, const std::string& prefix,
-                   const std::string& origin) {
-  require_input(src.IsMap(), origin + ": " + (prefix.empty() ? "document" : prefix) +
-                                 " must be a mapping of keys to values");
+// Overlays `src` onto `dst` (both maps) and records every problem instead of stopping at the
+// first: a key not in `defaults` (with the closest default key), a mapping where a value
+// belongs or the reverse, a value not of the default's kind. Bad values are not merged.
+void merge_checked(YAML::Node dst, const YAML::Node& defaults, const YAML::Node& src,
+                   const std::string& prefix, const std::string& origin,
+                   std::vector<std::string>& problems) {
+  if (!src.IsMap()) {
+    problems.push_back(origin + ": " + (prefix.empty() ? "document" : prefix) +
+                       " must be a mapping of keys to values");
+    return;
+  }
   for (const auto& item : src) {
     const std::string key = item.first.as<std::string>();
     const std::string full = prefix.empty() ? key : prefix + "." + key;
-    require_input(dst[key].IsDefined(), origin + ": unknown key '" + full + "'");
-    YAML::Node target = dst[key];
-    if (target.IsMap()) {
-      merge_checked(target, item.second, full, origin);
+    if (!defaults.IsMap() || !defaults[key].IsDefined()) {
+      problems.push_back(origin + ": unknown key '" + full + "' (did you mean " +
+                         closest_key(full) + "?)");
+      continue;
+    }
+    const YAML::Node default_value = defaults[key];
+    if (default_value.IsMap()) {
+      merge_checked(dst[key], default_value, item.second, full, origin, problems);
+    } else if (item.second.IsMap()) {
+      problems.push_back(origin + ": key '" + full + "' takes a value, not a mapping");
+    } else if (const auto problem = value_problem(full, default_value, item.second)) {
+      problems.push_back(origin + ": " + *problem);
     } else {
-      require_input(!item.second.IsMap(),
-                    origin + ": key '" + full + "' takes a value, not a mapping");
       dst[key] = YAML::Clone(item.second);
     }
   }
 }
 
+void throw_problems(const std::vector<std::string>& problems) {
+  if (!problems.empty()) throw InputError(join_problems(problems));
+}
+
 }  // namespace
+
+std::string join_problems(const std::vector<std::string>& problems) {
+  std::string text = problems.size() == 1
+                         ? std::string()
+                         : "config: " + std::to_string(problems.size()) + " problems: ";
+  for (std::size_t i = 0; i < problems.size(); ++i) text += (i > 0 ? "; " : "") + problems[i];
+  return text;
+}
 
 std::vector<std::string> split_dotted_key(const std::string& dotted_key) {
   std::vector<std::string> parts;
@@ -42,28 +67,53 @@ std::vector<std::string> split_dotted_key(const std::string& dotted_key) {
 Config::Config() : root_(YAML::Load(kDefaultConfigYaml)) {}
 
 void Config::merge_file(const std::filesystem::path& path) {
+  std::vector<std::string> problems;
+  merge_file(path, problems);
+  throw_problems(problems);
+}
+
+void Config::merge_file(const std::filesystem::path& path, std::vector<std::string>& problems) {
   std::ifstream in(path);
-  require_input(in.good(), path.string() + ": cannot open config file");
+  if (!in.good()) {
+    problems.push_back(path.string() + ": cannot open config file");
+    return;
+  }
   std::stringstream text;
   text << in.rdbuf();
-  merge_yaml(text.str(), path.string());
+  merge_yaml(text.str(), path.string(), problems);
 }
 
 void Config::merge_yaml(const std::string& yaml_text, const std::string& origin) {
+  std::vector<std::string> problems;
+  merge_yaml(yaml_text, origin, problems);
+  throw_problems(problems);
+}
+
+void Config::merge_yaml(const std::string& yaml_text, const std::string& origin,
+                        std::vector<std::string>& problems) {
   YAML::Node user;
   try {
     user = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw InputError(origin + ": not valid YAML (" + e.msg + ")");
+    problems.push_back(origin + ": not valid YAML (" + e.msg + ")");
+    return;
   }
   if (user.IsNull()) return;  // an empty file changes nothing
-  merge_checked(root_, user, "", origin);
+  merge_checked(root_, YAML::Load(kDefaultConfigYaml), user, "", origin, problems);
 }
 
 void Config::set(const std::string& assignment) {
+  std::vector<std::string> problems;
+  set(assignment, problems);
+  throw_problems(problems);
+}
+
+void Config::set(const std::string& assignment, std::vector<std::string>& problems) {
   const auto eq = assignment.find('=');
-  require_input(eq != std::string::npos && eq > 0,
-                "--set " + assignment + ": expected section.key=value");
+  if (eq == std::string::npos || eq == 0) {
+    problems.push_back("--set " + assignment + ": expected section.key=value");
+    return;
+  }
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   const auto parts = split_dotted_key(key);
@@ -71,8 +121,9 @@ void Config::set(const std::string& assignment) {
   YAML::Node value_node;
   try {
     value_node = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    throw InputError("--set " + assignment + ": value is not valid YAML");
+  } catch (const YAML::Exception&) {
+    problems.push_back("--set " + assignment + ": value is not valid YAML");
+    return;
   }
   YAML::Node overlay = value_node;
   for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
@@ -80,7 +131,7 @@ void Config::set(const std::string& assignment) {
     wrapper[*it] = overlay;
     overlay = wrapper;
   }
-  merge_checked(root_, overlay, "", "--set " + assignment);
+  merge_checked(root_, YAML::Load(kDefaultConfigYaml), overlay, "", "--set", problems);
 }
 
 YAML::Node Config::lookup(const std::string& dotted_key) const {

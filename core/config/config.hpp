@@ -26,12 +26,20 @@ class Config {
   Config(Config&&) = default;
   Config& operator=(Config&&) = default;
 
-  /// Merges a YAML file over the current values. Throws InputError naming the file and key.
+  /// Merges a YAML file over the current values. Throws InputError naming the file and key
+  /// of every problem: an unknown key (with the closest known one), or a value that is not of
+  /// the kind of its default (config_schema.hpp).
   void merge_file(const std::filesystem::path& path);
   /// Merges YAML text (same rules as merge_file); `origin` names it in error messages.
   void merge_yaml(const std::string& yaml_text, const std::string& origin);
   /// Applies one "section.key=value" override. Throws InputError on unknown key or bad value.
   void set(const std::string& assignment);
+  /// The same three, appending each problem to `problems` instead of throwing; the values
+  /// without a problem are merged.
+  void merge_file(const std::filesystem::path& path, std::vector<std::string>& problems);
+  void merge_yaml(const std::string& yaml_text, const std::string& origin,
+                  std::vector<std::string>& problems);
+  void set(const std::string& assignment, std::vector<std::string>& problems);
 
   /// Typed access by dotted key ("verify.eps_mean_px"). Throws InputError when the key is
   /// missing or the value does not convert.
@@ -45,6 +53,8 @@ class Config {
     }
   }
   bool has(const std::string& dotted_key) const;
+  /// A copy of the value (or section) at a dotted key. Throws InputError when it is missing.
+  YAML::Node value_at(const std::string& dotted_key) const { return lookup(dotted_key); }
 
   /// The whole resolved tree as YAML text (written next to outputs as config.yaml).
   std::string to_yaml() const;
@@ -60,6 +70,9 @@ class Config {
   [[noreturn]] static void throw_bad_value(const std::string& key, const YAML::Node& node);
   YAML::Node root_;
 };
+
+/// Problems as one line: the problem itself, or "config: N problems: a; b; ...".
+std::string join_problems(const std::vector<std::string>& problems);
 
 /// Splits "a.b.c" into {"a","b","c"}.
 std::vector<std::string> split_dotted_key(const std::string& dotted_key);
