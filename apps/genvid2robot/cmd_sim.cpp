@@ -4,7 +4,8 @@
 //       writes the first observation as a scene bundle (rgb, depth, camera.json, masks/,
 //       task.json) plus config.yaml.
 //   sim replay --task T --seed N [--perturb LEVEL] --joints FILE --out DIR [--no-video]
-//       executes a joint trajectory (format: sim/replay/joint_trajectory.hpp) and writes
+//       executes a joint trajectory (plan.json, or the format of sim/replay/joint_trajectory.hpp)
+//       and writes
 //       result.json, replay.mp4 and config.yaml; exit 0 when the task succeeded, 3 when not.
 //   sim serve-rm --task T [--seed N] [--perturb LEVEL] --port P [--camera-port C]
 //       [--timeout S]
@@ -244,7 +245,11 @@ const bool kRegistered = register_command(
        auto* replay = sim_cmd->add_subcommand(
            "replay", "Execute a joint trajectory on the twin; write result.json and replay.mp4");
        add_scene_options(*replay, *args);
-       replay->add_option("--joints", args->joints, "Joint trajectory JSON")->required();
+       replay
+           ->add_option("--joints", args->joints,
+                        "Joint trajectory JSON: plan.json from `plan`, or {joint_names, "
+                        "points [{t, q, gripper}]} (sim/replay/joint_trajectory.hpp)")
+           ->required();
        replay->add_flag("--no-video", args->no_video, "Do not render replay.mp4");
        auto* serve = sim_cmd->add_subcommand(
            "serve-rm",

@@ -6,6 +6,7 @@
 #include "core/grasp/antipodal_sampler.hpp"
 #include "core/grasp/grasp_scene.hpp"
 #include "core/io/json_file.hpp"
+#include "core/trajectory/joint_trajectory_file.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -131,20 +132,18 @@ nlohmann::json plan_to_json(const Plan& plan, int listed_candidates) {
   j["infeasible_frames"] = plan.trajectory.ik.infeasible_indices();
 
   const SmoothedTrajectory& smoothed = plan.trajectory.smoothed;
-  nlohmann::json q = nlohmann::json::array();
-  for (const auto& joints : smoothed.trajectory.q) q.push_back(vector_json(joints));
-  j["joint_trajectory"] = {
-      {"time_s", smoothed.trajectory.time_s},
-      {"q", q},
-      {"waypoint_time_s", smoothed.waypoint_time_s},
-      {"duration_s", smoothed.trajectory.time_s.empty() ? 0.0 : smoothed.trajectory.time_s.back()},
-      {"max_velocity_ratio", smoothed.max_velocity_ratio},
-      {"within_duration", plan.trajectory.within_duration},
-      {"back_check",
-       {{"feasible", smoothed.feasible},
-        {"max_position_error_m", smoothed.max_position_error_m},
-        {"max_rotation_error_rad", smoothed.max_rotation_error_rad},
-        {"infeasible_samples", smoothed.infeasible_samples}}}};
+  nlohmann::json trajectory = joint_trajectory_to_json(plan.joint_names, smoothed.trajectory);
+  trajectory.update(
+      {{"waypoint_time_s", smoothed.waypoint_time_s},
+       {"duration_s", smoothed.trajectory.time_s.empty() ? 0.0 : smoothed.trajectory.time_s.back()},
+       {"max_velocity_ratio", smoothed.max_velocity_ratio},
+       {"within_duration", plan.trajectory.within_duration},
+       {"back_check",
+        {{"feasible", smoothed.feasible},
+         {"max_position_error_m", smoothed.max_position_error_m},
+         {"max_rotation_error_rad", smoothed.max_rotation_error_rad},
+         {"infeasible_samples", smoothed.infeasible_samples}}}});
+  j["joint_trajectory"] = trajectory;
   j["timings_s"] = {
       {"grasp", plan.timings.grasp_s}, {"ik", plan.timings.ik_s}, {"total", plan.timings.total_s}};
   return j;

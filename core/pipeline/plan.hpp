@@ -55,8 +55,9 @@ Plan make_plan(const SceneBundle& scene, const VerificationResult& verification,
 /// one or null: T_base_tcp, T_base_pregrasp, width_m, s, S, E_m, E_r, E_c, q_grasp, ...),
 /// "grasp_candidates" (counts and the best `listed_candidates`), "tcp_trajectory" [{t,
 /// T_base_tcp, verified}], "frames" [{index, t, feasible, position_error_m, rotation_error_rad,
-/// q, causes}], "infeasible_frames", "joint_trajectory" {time_s, q, waypoint_time_s,
-/// duration_s, max_velocity_ratio, back_check {...}}, "timings_s"}. Poses are 16 numbers,
+/// q, causes}], "infeasible_frames", "joint_trajectory" {joint_names, points [{t, q}] (the schema
+/// of core/trajectory/joint_trajectory_file.hpp), waypoint_time_s, duration_s,
+/// max_velocity_ratio, back_check {...}}, "timings_s"}. Poses are 16 numbers,
 /// row-major; radians, metres, seconds.
 nlohmann::json plan_to_json(const Plan& plan, int listed_candidates = 10);
 

@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
+#include "core/trajectory/joint_trajectory_file.hpp"
 
 namespace gv2r::sim {
 namespace {
@@ -30,17 +31,14 @@ Eigen::VectorXd JointTrajectory::sample(double t_s) const {
 
 JointTrajectory read_joint_trajectory(const std::filesystem::path& path,
                                       const RobotDescription& robot) {
-  const nlohmann::json doc = core::read_json_file(path);
   const std::string file = path.string();
+  const nlohmann::json doc = core::joint_trajectory_document(core::read_json_file(path), file);
   const size_t dof = robot.arm_joints.size();
   std::vector<std::string> problems;
   auto problem = [&](const std::string& field, const std::string& what) {
     problems.push_back(field + ": " + what);
   };
   JointTrajectory trajectory;
-  if (!doc.is_object()) {
-    throw core::InputError(file + ": expected a JSON object with a 'points' array");
-  }
   if (doc.contains("joint_names")) {
     const auto& names = doc["joint_names"];
     bool ok = names.is_array() && names.size() == dof;

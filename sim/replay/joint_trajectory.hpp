@@ -1,5 +1,7 @@
 #pragma once
-// A joint trajectory for `sim replay` (and for any tool that hands one to the arm):
+// A joint trajectory for `sim replay` (and for any tool that hands one to the arm), in the
+// schema of core/trajectory/joint_trajectory_file.hpp (a plan.json is read too: its
+// "joint_trajectory"; so is the earlier {time_s[], q[]} form) with gripper commands:
 //
 //   { "joint_names": ["joint_1", ..., "joint_7"],          optional; must be the arm's order
 //     "points": [ { "t": 0.0, "q": [7 numbers], "gripper": "open" },

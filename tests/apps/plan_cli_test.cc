@@ -81,7 +81,7 @@ TEST_F(PlanCli, WritesAFeasiblePlan) {
   const auto j = core::read_json_file(root_ / "out" / "plan.json");
   EXPECT_TRUE(j.at("feasible").get<bool>());
   EXPECT_EQ(j.at("tcp_trajectory").size(), 30u);
-  EXPECT_GT(j.at("joint_trajectory").at("time_s").size(), 30u);
+  EXPECT_GT(j.at("joint_trajectory").at("points").size(), 30u);
   EXPECT_TRUE(fs::exists(root_ / "out" / "config.yaml"));
 }
 

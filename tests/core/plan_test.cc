@@ -79,7 +79,9 @@ TEST_F(PlanOnTheBox, PlanJsonHoldsEverythingTheExecutorNeeds) {
   EXPECT_EQ(j.at("frames")[3].at("q").size(), 7u);
   EXPECT_TRUE(j.at("infeasible_frames").empty());
   const auto& joints = j.at("joint_trajectory");
-  EXPECT_EQ(joints.at("time_s").size(), joints.at("q").size());
+  EXPECT_EQ(joints.at("points").size(), plan.trajectory.smoothed.trajectory.q.size());
+  EXPECT_EQ(joints.at("points")[1].at("t"), plan.trajectory.smoothed.trajectory.time_s[1]);
+  EXPECT_EQ(joints.at("joint_names"), j.at("joint_names"));
   EXPECT_EQ(joints.at("waypoint_time_s").size(), 41u);
   EXPECT_TRUE(joints.at("back_check").at("feasible").get<bool>());
   EXPECT_GT(j.at("grasp_candidates").at("total").get<int>(), 0);

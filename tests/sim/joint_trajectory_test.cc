@@ -60,6 +60,23 @@ TEST(JointTrajectory, ReadsPointsGripperCommandsAndSamplesLinearly) {
   EXPECT_EQ(again.points[2].gripper, GripperAction::kClose);
 }
 
+TEST(JointTrajectory, ReadsPlanJsonAndTheEarlierTimeAndQArrays) {
+  const std::string names =
+      R"(["joint_1","joint_2","joint_3","joint_4","joint_5","joint_6","joint_7"])";
+  const auto plan = write("plan.json", R"({"feasible": true, "joint_names": )" + names +
+                                           R"(, "joint_trajectory": {"points": [{"t": 0, "q": )" +
+                                           kQ + R"(}, {"t": 1.0, "q": )" + kQ + "}]}}");
+  EXPECT_EQ(read_joint_trajectory(plan, robot()).points.size(), 2u);
+  const auto old = write("old.json", R"({"joint_trajectory": {"time_s": [0, 0.5, 1.0], "q": [)" +
+                                         kQ + "," + kQ + "," + kQ + "]}}");
+  const JointTrajectory trajectory = read_joint_trajectory(old, robot());
+  ASSERT_EQ(trajectory.points.size(), 3u);
+  EXPECT_DOUBLE_EQ(trajectory.points[1].t_s, 0.5);
+  EXPECT_NE(error_of(R"({"feasible": false, "failure": "no_grasp", "joint_trajectory": {}})")
+                .find("bad.json: the plan is not feasible (failure: no_grasp)"),
+            std::string::npos);
+}
+
 TEST(JointTrajectory, ReportsEveryProblemWithItsField) {
   EXPECT_NE(error_of("[1, 2]").find("bad.json: expected a JSON object"), std::string::npos);
   EXPECT_NE(error_of("{}").find("points: missing or empty array"), std::string::npos);
