@@ -67,8 +67,9 @@ const bool kRegistered = register_command(
                        "Directory of candidate videos (<name>.mp4 or <name>/ frame folders)")
            ->required();
        cmd->add_option("--tracks", options->tracks,
-                       "Directory of external tracks <name>.tracks.npy [T,K,2] + "
-                       "<name>.visibility.npy [T,K] (CoTracker output, anchors.json order); "
+                       "Directory of external tracks <name>.tracks.npy [T,K,2] or [1,T,K,2] + "
+                       "<name>.visibility.npy [T,K] or [1,T,K] (CoTracker output, anchors.json "
+                       "order); "
                        "switches the tracker to 'external'");
        cmd->add_option("--out", options->out, "Output directory")->required();
        cmd->add_flag("--no-overlays", options->no_overlays,

@@ -17,6 +17,13 @@ std::string shape_text(const std::vector<int64_t>& shape) {
   return text + "]";
 }
 
+// CoTracker returns a batch of one ([1, T, K, 2] tracks, [1, T, K] visibility): the same
+// values in C order as [T, K, 2] / [T, K], so the batch axis is dropped.
+std::vector<int64_t> without_batch_of_one(const std::vector<int64_t>& shape, size_t rank) {
+  if (shape.size() == rank + 1 && shape[0] == 1) return {shape.begin() + 1, shape.end()};
+  return shape;
+}
+
 }  // namespace
 
 ExternalTrackFiles external_track_files(const VideoSource& video, const fs::path& dir) {
@@ -34,17 +41,18 @@ Tracks read_external_tracks(const ExternalTrackFiles& files, int anchor_count, V
   require_input(tracks_array.dtype == NpyDtype::float32 || tracks_array.dtype == NpyDtype::float64,
                 tracks_name + ": dtype " + npy_dtype_name(tracks_array.dtype) +
                     ", expected float32 or float64");
-  const auto& shape = tracks_array.shape;
-  const std::string expected_tracks = "[T, " + std::to_string(anchor_count) + ", 2]";
+  const std::vector<int64_t> shape = without_batch_of_one(tracks_array.shape, 3);
+  const std::string k = std::to_string(anchor_count);
   require_input(shape.size() == 3 && shape[1] == anchor_count && shape[2] == 2,
-                tracks_name + ": shape " + shape_text(shape) + ", expected " + expected_tracks +
-                    " (T frames, one track per anchor of anchors.json, x and y)");
+                tracks_name + ": shape " + shape_text(tracks_array.shape) + ", expected [T, " + k +
+                    ", 2] or [1, T, " + k +
+                    ", 2] (T frames, one track per anchor of anchors.json, x and y)");
   const int64_t T = shape[0];
   const std::vector<int64_t> expected_visibility{T, anchor_count};
-  require_input(visibility_array.shape == expected_visibility,
+  require_input(without_batch_of_one(visibility_array.shape, 2) == expected_visibility,
                 visibility_name + ": shape " + shape_text(visibility_array.shape) + ", expected " +
-                    shape_text(expected_visibility) + " to match " +
-                    files.tracks.filename().string());
+                    shape_text(expected_visibility) + " or [1, " + std::to_string(T) + ", " + k +
+                    "] to match " + files.tracks.filename().string());
   const bool float_visibility =
       visibility_array.dtype == NpyDtype::float32 || visibility_array.dtype == NpyDtype::float64;
   if (float_visibility) {

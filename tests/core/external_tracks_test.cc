@@ -115,6 +115,38 @@ TEST(ExternalTracks, AcceptsUint8Visibility) {
   EXPECT_EQ(tracks.alpha(0, 1), 1.0);
 }
 
+// CoTracker's own output keeps its batch axis: tracks [1, T, K, 2], visibility [1, T, K].
+TEST(ExternalTracks, AcceptsCoTrackersBatchOfOne) {
+  const Fixture f = setup("batch");
+  NpyArray tracks = track_array(4, 3);
+  tracks.shape.insert(tracks.shape.begin(), 1);
+  NpyArray visibility = visibility_array(4, 3, 0.9);
+  visibility.values[4] = 0.0;  // t = 1, k = 1
+  visibility.shape.insert(visibility.shape.begin(), 1);
+  write_npy(f.files.tracks, tracks, NpyDtype::float32);
+  write_npy(f.files.visibility, visibility, NpyDtype::float32);
+  VideoSource video(f.dir / "c0", {64, 48}, FitMode::none);
+  const Tracks read = read_external_tracks(f.files, 3, video);
+  ASSERT_EQ(read.frames, 4);
+  ASSERT_EQ(read.anchors, 3);
+  EXPECT_TRUE(read.at(2, 1).isApprox(Eigen::Vector2d(40, 12)));
+  EXPECT_FLOAT_EQ(static_cast<float>(read.alpha(2, 1)), 0.9f);
+  EXPECT_EQ(read.alpha(1, 1), 0.0);
+
+  // Either file may carry the batch axis; a batch of two is not one candidate's tracks.
+  write_npy(f.files.visibility, visibility_array(4, 3), NpyDtype::bool8);
+  VideoSource again(f.dir / "c0", {64, 48}, FitMode::none);
+  EXPECT_EQ(read_external_tracks(f.files, 3, again).alpha(1, 1), 1.0);
+  tracks.shape[0] = 2;
+  tracks.values.insert(tracks.values.end(), tracks.values.begin(), tracks.values.end());
+  write_npy(f.files.tracks, tracks, NpyDtype::float32);
+  VideoSource batch(f.dir / "c0", {64, 48}, FitMode::none);
+  const std::string message = error_of([&] { read_external_tracks(f.files, 3, batch); });
+  EXPECT_NE(message.find("shape [2, 4, 3, 2], expected [T, 3, 2] or [1, T, 3, 2]"),
+            std::string::npos)
+      << message;
+}
+
 TEST(ExternalTracks, WrongShapesAreInputErrorsNamingTheFileAndBothShapes) {
   struct Case {
     const char* what;
