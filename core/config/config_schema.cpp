@@ -40,7 +40,7 @@ bool fits(ValueKind kind, const YAML::Node& value, std::size_t length) {
     case ValueKind::number:
       return is_number(value);
     case ValueKind::string:
-      return value.IsScalar();
+      return value.IsScalar() || value.IsNull();  // `--set key=` gives the empty string
     case ValueKind::number_list:
     case ValueKind::string_list:
       if (!value.IsSequence() || (length > 0 && value.size() != length)) return false;

@@ -100,6 +100,7 @@ TEST(ConfigValues, ValuesOfTheRightKindAreAccepted) {
   config.set("grasp.insertion_depths_m=[0.01, 0.02, 0.03]");  // a list of any length
   config.set("execution.release_tasks=[delivery, sweeping]");
   config.set("realman.host=10.0.0.2");
+  config.set("experiments.gnuplot=");  // no value: a string key takes it
   EXPECT_DOUBLE_EQ(config.get<double>("verify.eps_mean_px"), 4.0);
   EXPECT_EQ(config.get<std::vector<double>>("grasp.insertion_depths_m").size(), 3u);
   EXPECT_EQ(config.get<std::string>("realman.host"), "10.0.0.2");

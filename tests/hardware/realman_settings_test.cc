@@ -8,10 +8,11 @@
 namespace gv2r::hw::realman {
 namespace {
 
+// The config refuses a value of the wrong kind or length itself; realman_settings the ranges.
 std::string error_of(const std::string& assignment) {
-  core::Config config;
-  config.set(assignment);
   try {
+    core::Config config;
+    config.set(assignment);
     realman_settings(config);
   } catch (const core::InputError& e) {
     return e.what();

@@ -39,17 +39,20 @@ TEST(TwinOptions, ATaskWithItsOwnCameraMountUsesItTheOthersTheDefault) {
 }
 
 TEST(TwinOptions, RejectsBadValuesNamingTheKey) {
+  // A value of the wrong kind or length is refused by the config itself, one out of range by
+  // twin_options_from_config.
   auto error = [](const std::string& assignment) {
-    core::Config config;
-    config.set(assignment);
     try {
+      core::Config config;
+      config.set(assignment);
       twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 0);
     } catch (const core::InputError& e) {
       return std::string(e.what());
     }
     return std::string();
   };
-  EXPECT_NE(error("sim.arm.kp_nm_per_rad=[1, 2]").find("sim.arm.kp_nm_per_rad' needs 7 numbers"),
+  EXPECT_NE(error("sim.arm.kp_nm_per_rad=[1, 2]")
+                .find("sim.arm.kp_nm_per_rad: expected a list of 7 numbers"),
             std::string::npos);
   EXPECT_NE(error("sim.timestep_s=0").find("sim.timestep_s"), std::string::npos);
   EXPECT_NE(error("sim.image_width=4").find("sim.image_width"), std::string::npos);
