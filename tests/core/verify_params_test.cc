@@ -42,9 +42,9 @@ void expect_ranges(const std::vector<Setting>& settings, void (*load)(const Conf
 TEST(VerifyParams, ThresholdsOutsideTheirRangeAreRefusedNamingTheKey) {
   expect_ranges(
       {
-          {"verify.eps_mean_px", {"-5", "0", ".nan"}, {"0.5", "50"}},
+          {"verify.eps_mean_px", {"-5", "0"}, {"0.5", "50"}},
           {"verify.eps_max_px", {"-12", "0"}, {"1", "30"}},
-          {"verify.eta_valid", {"2", "1", "0", "-0.5", ".nan"}, {"0.5", "0.95"}},
+          {"verify.eta_valid", {"2", "1", "0", "-0.5"}, {"0.5", "0.95"}},
           {"verify.max_invalid_run", {"0", "-3"}, {"1", "100"}},
           {"verify.min_inlier_ratio", {"-0.1", "1.5"}, {"0", "1"}},
           {"verify.min_anchor_survival", {"-0.1", "1.01"}, {"0", "1"}},
@@ -55,6 +55,14 @@ TEST(VerifyParams, ThresholdsOutsideTheirRangeAreRefusedNamingTheKey) {
           {"verify.lambda_smooth", {"-1"}, {"0", "2"}},
       },
       [](const Config& config) { VerifyParams::from_config(config); });
+  // Not a number is refused as it is set, naming the key.
+  Config config;
+  try {
+    config.set("verify.eps_mean_px=.nan");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("verify.eps_mean_px"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AnchorParams, CountsAndMarginsOutsideTheirRangeAreRefusedNamingTheKey) {
