@@ -1,6 +1,5 @@
 #include "core/pipeline/verification_gate.hpp"
 
-#include <cstdio>
 #include <limits>
 #include <map>
 

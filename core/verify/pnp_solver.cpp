@@ -77,17 +77,22 @@ bool opencv_ransac(const Intrinsics& K, const std::vector<Eigen::Vector3d>& poin
   } catch (const cv::Exception&) {
     return false;  // degenerate minimal sets can make EPnP throw; the frame is then invalid
   }
-  cv::Matx33d R;
-  cv::Rodrigues(rvec, R);
-  T = Pose::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R(r, c);
-    T.translation()(r) = tvec.at<double>(r);
-  }
+  T = pose_from_rvec_tvec(rvec, tvec);
   return true;
 }
 
 }  // namespace
+
+Pose pose_from_rvec_tvec(const cv::Mat& rvec, const cv::Mat& tvec) {
+  cv::Matx33d R;
+  cv::Rodrigues(rvec, R);
+  Pose T = Pose::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R(r, c);
+    T.translation()(r) = tvec.at<double>(r);
+  }
+  return T;
+}
 
 std::vector<double> reprojection_errors(const Intrinsics& K, const Pose& T,
                                         const std::vector<Eigen::Vector3d>& points,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "core/geometry/camera.hpp"
@@ -41,6 +42,9 @@ struct PnpSolution {
   double mean_inlier_error_px = 0.0;  ///< e_{n,t}
   bool used_ransac = false;
 };
+
+/// The pose of an OpenCV rotation vector and translation (CV_64F, as solvePnP returns them).
+Pose pose_from_rvec_tvec(const cv::Mat& rvec, const cv::Mat& tvec);
 
 /// Reprojection residuals |q_i - Pi(K, T p_i)| in pixels (infinity for points behind the camera).
 std::vector<double> reprojection_errors(const Intrinsics& K, const Pose& T,

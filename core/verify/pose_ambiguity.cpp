@@ -18,17 +18,6 @@ double sum_of_squares(const Intrinsics& K, const Pose& T,
   return sum;
 }
 
-Pose pose_from_cv(const cv::Mat& rvec, const cv::Mat& tvec) {
-  cv::Matx33d R;
-  cv::Rodrigues(rvec, R);
-  Pose T = Pose::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R(r, c);
-    T.translation()(r) = tvec.at<double>(r);
-  }
-  return T;
-}
-
 // The two IPPE poses of the points projected onto their plane of least variance (IPPE needs
 // exactly coplanar points; the refinement afterwards uses the true ones).
 std::vector<Pose> planar_seeds(const Intrinsics& K, const std::vector<Eigen::Vector3d>& points,
@@ -54,7 +43,7 @@ std::vector<Pose> planar_seeds(const Intrinsics& K, const std::vector<Eigen::Vec
   }
   std::vector<Pose> seeds;
   for (size_t i = 0; i < rvecs.size() && i < tvecs.size(); ++i)
-    seeds.push_back(pose_from_cv(rvecs[i], tvecs[i]));
+    seeds.push_back(pose_from_rvec_tvec(rvecs[i], tvecs[i]));
   return seeds;
 }
 

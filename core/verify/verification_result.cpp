@@ -87,27 +87,25 @@ nlohmann::json to_json(const VerificationResult& result) {
   for (const auto& c : result.candidates) {
     nlohmann::json frames = nlohmann::json::array();
     for (const auto& f : c.frames) frames.push_back(frame_to_json(f));
-    candidates.push_back(
-        {{"name", c.name},
-         {"accepted", c.accepted},
-         {"reject_reason",
-          c.reject_reason ? nlohmann::json(*c.reject_reason) : nlohmann::json(nullptr)},
-         {"e_mean", c.e_mean},
-         {"e_max", c.e_max},
-         {"r_valid", c.r_valid},
-         {"L_invalid", c.L_invalid},
-         {"score", c.score},
-         {"score_terms",
-          {{"e_mean_px", c.e_mean},
-           {"e_max_px", c.e_max},
-           {"r_valid", c.r_valid},
-           {"smoothness_px", c.smoothness},
-           {"better",
-            "lower C = e_mean + lambda_max e_max - lambda_v r_valid + lambda_s "
-            "E_smooth (weights in the resolved config's verify section)"}}},
-         {"anchor_survival", std::isfinite(c.anchor_survival) ? nlohmann::json(c.anchor_survival)
-                                                              : nlohmann::json(nullptr)},
-         {"frames", frames}});
+    candidates.push_back({{"name", c.name},
+                          {"accepted", c.accepted},
+                          {"reject_reason", c.reject_reason ? nlohmann::json(*c.reject_reason)
+                                                            : nlohmann::json(nullptr)},
+                          {"e_mean", c.e_mean},
+                          {"e_max", c.e_max},
+                          {"r_valid", c.r_valid},
+                          {"L_invalid", c.L_invalid},
+                          {"score", c.score},
+                          {"score_terms",
+                           {{"e_mean_px", c.e_mean},
+                            {"e_max_px", c.e_max},
+                            {"r_valid", c.r_valid},
+                            {"smoothness_px", c.smoothness},
+                            {"better",
+                             "lower C = e_mean + lambda_max e_max - lambda_v r_valid + lambda_s "
+                             "E_smooth (weights in the resolved config's verify section)"}}},
+                          {"anchor_survival", finite_or_null(c.anchor_survival)},
+                          {"frames", frames}});
   }
   nlohmann::json motion = nlohmann::json::array();
   for (const auto& m : result.motion)
@@ -146,8 +144,8 @@ VerificationResult verification_result_from_json(const nlohmann::json& j, const 
       if (c.contains("score_terms"))
         candidate.smoothness = number_or(c.at("score_terms"), "smoothness_px", 0.0);
       // Optional (result.json files written before it existed); null = not measured.
-      if (c.contains("anchor_survival") && c.at("anchor_survival").is_number())
-        candidate.anchor_survival = c.at("anchor_survival").get<double>();
+      candidate.anchor_survival =
+          number_or(c, "anchor_survival", std::numeric_limits<double>::quiet_NaN());
       for (const auto& f : c.at("frames")) candidate.frames.push_back(frame_from_json(f, what));
       result.candidates.push_back(candidate);
     }
