@@ -194,13 +194,15 @@ TEST(ServeRmCli, BadPortIsExitTwoWithOneLine) {
   }
 }
 
-// Issue "The real backend": `run --backend real` against the twin served on 127.0.0.1 (RealMan
-// JSON + the twin's camera) achieves the task, judged from the served twin's physics state
-// (evaluation-only query), as `run --backend sim` does. O0, the candidates and the VLM-style
-// verdicts come from files, as they would from SAM, the video model and the VLM.
-TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
-  const std::string out =
-      std::string(GV2R_TEST_OUTPUT_DIR) + "/run_real_" + std::to_string(getpid());
+// The delivery scene at 320x240 for the real-backend runs: `sim videogen` writes O0, five
+// candidates and their verdicts into <out>/files, then `sim serve-rm` serves the twin; the
+// RealMan and camera ports come from the server's first line.
+struct ServedDelivery {
+  std::optional<ServeProcess> serve;
+  std::string rm_port, camera_port;
+};
+
+void serve_delivery(const std::string& out, ServedDelivery& served) {
   const std::vector<std::string> scene = {"--task", "delivery",
                                           "--seed", "1",
                                           "--set",  "sim.image_width=320",
@@ -213,47 +215,52 @@ TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
       {"sim", "videogen", "--count", "5", "--out", out + "/files", "--set", "videogen.frames=40"}));
   const std::string videogen_output = videogen.rest();
   ASSERT_EQ(videogen.wait(), 0) << videogen_output;
-
-  ServeProcess serve(with_scene({"sim", "serve-rm", "--port", "0", "--timeout", "120"}));
-  const std::string ready = serve.line();
+  served.serve.emplace(with_scene({"sim", "serve-rm", "--port", "0", "--timeout", "120"}));
+  const std::string ready = served.serve->line();
   std::smatch ports;
   ASSERT_TRUE(std::regex_search(ready, ports,
                                 std::regex("RealMan JSON on 127\\.0\\.0\\.1:(\\d+), camera "
                                            "frames .* on 127\\.0\\.0\\.1:(\\d+)")))
       << ready;
-  // The client-side guard box only has to admit this task's plan: placing the head on the tray
-  // takes the TCP to within millimetres of the table plane, how close depending on where along
-  // the handle the grasp is (lowest TCP height -1.2 mm with the current grasp, +2.2 mm with
-  // one 27 mm from it).
-  ServeProcess run({"run",
-                    "--task",
-                    "delivery",
-                    "--backend",
-                    "real",
-                    "--robot-host",
-                    "127.0.0.1",
-                    "--robot-port",
-                    ports[1].str(),
-                    "--camera",
-                    "sim",
-                    "--scene",
-                    out + "/files/observation",
-                    "--candidates",
-                    out + "/files/candidates",
-                    "--verdicts",
-                    out + "/files/verdicts",
-                    "--execute",
-                    "--no-video",
-                    "--out",
-                    out + "/run",
-                    "--set",
-                    "realman.workspace_min_m=[-0.75,-0.75,-0.01]"});
+  served.rm_port = ports[1].str();
+  served.camera_port = ports[2].str();
+}
+
+// `run --backend real --execute` of those files against the controller at `robot_port` (and the
+// camera at `camera_port` unless empty). The client-side guard box only has to admit this
+// task's plan: placing the head on the tray takes the TCP to within millimetres of the table
+// plane, how close depending on where along the handle the grasp is (lowest TCP height -1.2 mm
+// with the current grasp, +2.2 mm with one 27 mm from it).
+std::vector<std::string> run_real_arguments(const std::string& out, const std::string& robot_port,
+                                            const std::string& camera_port) {
+  std::vector<std::string> a = {"run",      "--task",       "delivery",  "--backend",
+                                "real",     "--robot-host", "127.0.0.1", "--robot-port",
+                                robot_port, "--camera",     "sim"};
+  if (!camera_port.empty()) a.insert(a.end(), {"--camera-port", camera_port});
+  a.insert(a.end(),
+           {"--scene", out + "/files/observation", "--candidates", out + "/files/candidates",
+            "--verdicts", out + "/files/verdicts", "--execute", "--no-video", "--out", out + "/run",
+            "--set", "realman.workspace_min_m=[-0.75,-0.75,-0.01]"});
+  return a;
+}
+
+// Issue "The real backend": `run --backend real` against the twin served on 127.0.0.1 (RealMan
+// JSON + the twin's camera) achieves the task, judged from the served twin's physics state
+// (evaluation-only query), as `run --backend sim` does. O0, the candidates and the VLM-style
+// verdicts come from files, as they would from SAM, the video model and the VLM.
+TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
+  const std::string out =
+      std::string(GV2R_TEST_OUTPUT_DIR) + "/run_real_" + std::to_string(getpid());
+  ServedDelivery served;
+  ASSERT_NO_FATAL_FAILURE(serve_delivery(out, served));
+  ServeProcess& serve = *served.serve;
+  ServeProcess run(run_real_arguments(out, served.rm_port, ""));
   const std::string run_output = run.rest();
   EXPECT_EQ(run.wait(), 0) << run_output;
   EXPECT_NE(run_output.find("outcome: SUCCESS"), std::string::npos) << run_output;
 
   hw::netcam::NetcamClientOptions query;
-  query.port = std::stoi(ports[2]);
+  query.port = std::stoi(served.camera_port);
   const auto outcome =
       hw::netcam::netcam_query(query, {{"command", kGetTaskOutcome}, {"settle_s", 0.5}});
   EXPECT_TRUE(outcome["success"].get<bool>()) << outcome.dump();
@@ -341,51 +348,11 @@ class GarblingProxy {
 TEST(ServeRmCli, RunBackendRealStopsTheArmAndExitsFourOnAGarbledReply) {
   const std::string out =
       std::string(GV2R_TEST_OUTPUT_DIR) + "/run_real_fault_" + std::to_string(getpid());
-  const std::vector<std::string> scene = {"--task", "delivery",
-                                          "--seed", "1",
-                                          "--set",  "sim.image_width=320",
-                                          "--set",  "sim.image_height=240"};
-  auto with_scene = [&](std::vector<std::string> a) {
-    a.insert(a.end(), scene.begin(), scene.end());
-    return a;
-  };
-  ServeProcess videogen(with_scene(
-      {"sim", "videogen", "--count", "5", "--out", out + "/files", "--set", "videogen.frames=40"}));
-  const std::string videogen_output = videogen.rest();
-  ASSERT_EQ(videogen.wait(), 0) << videogen_output;
-  ServeProcess serve(with_scene({"sim", "serve-rm", "--port", "0", "--timeout", "120"}));
-  const std::string ready = serve.line();
-  std::smatch ports;
-  ASSERT_TRUE(std::regex_search(ready, ports,
-                                std::regex("RealMan JSON on 127\\.0\\.0\\.1:(\\d+), camera "
-                                           "frames .* on 127\\.0\\.0\\.1:(\\d+)")))
-      << ready;
-  GarblingProxy proxy(std::stoi(ports[1]), 10);
-  ServeProcess run({"run",
-                    "--task",
-                    "delivery",
-                    "--backend",
-                    "real",
-                    "--robot-host",
-                    "127.0.0.1",
-                    "--robot-port",
-                    std::to_string(proxy.port()),
-                    "--camera",
-                    "sim",
-                    "--camera-port",
-                    ports[2].str(),
-                    "--scene",
-                    out + "/files/observation",
-                    "--candidates",
-                    out + "/files/candidates",
-                    "--verdicts",
-                    out + "/files/verdicts",
-                    "--execute",
-                    "--no-video",
-                    "--out",
-                    out + "/run",
-                    "--set",
-                    "realman.workspace_min_m=[-0.75,-0.75,-0.01]"});
+  ServedDelivery served;
+  ASSERT_NO_FATAL_FAILURE(serve_delivery(out, served));
+  ServeProcess& serve = *served.serve;
+  GarblingProxy proxy(std::stoi(served.rm_port), 10);
+  ServeProcess run(run_real_arguments(out, std::to_string(proxy.port()), served.camera_port));
   const std::string output = run.rest();
   EXPECT_EQ(run.wait(), 4) << output;
   ASSERT_TRUE(proxy.garbled()) << output;
