@@ -14,17 +14,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(TablesOutput, RegeneratedFromTrialsCsvAlone) {
+// The small definition run with the fake methods into a fresh folder `name`, no charts.
+fs::path run_small_experiment(const std::string& name, std::ostringstream& log) {
   const MethodRegistry registry = testing::fake_registry();
   const auto definition = testing::small_definition(registry);
-  const fs::path out = testing::fresh_dir("tables_regenerate");
-  std::ostringstream log;
+  const fs::path out = testing::fresh_dir(name);
   RunOptions options;
   options.out_dir = out;
   options.progress = ProgressStyle::none;
   options.log = &log;
   options.base_config.set("experiments.gnuplot=\"\"");
   run_experiment(definition, registry, options);
+  return out;
+}
+
+TEST(TablesOutput, RegeneratedFromTrialsCsvAlone) {
+  std::ostringstream log;
+  const fs::path out = run_small_experiment("tables_regenerate", log);
   const std::string success = testing::read_text(out / "success.md");
   fs::remove(out / "success.md");
   fs::remove(out / "failures.tex");
@@ -47,16 +53,8 @@ TEST(TablesOutput, RegeneratedFromTrialsCsvAlone) {
 }
 
 TEST(TablesOutput, ARepeatedTrialRowIsCountedOnceOrRefusedWhenItDiffers) {
-  const MethodRegistry registry = testing::fake_registry();
-  const auto definition = testing::small_definition(registry);
-  const fs::path out = testing::fresh_dir("tables_repeated_row");
   std::ostringstream log;
-  RunOptions options;
-  options.out_dir = out;
-  options.progress = ProgressStyle::none;
-  options.log = &log;
-  options.base_config.set("experiments.gnuplot=\"\"");
-  run_experiment(definition, registry, options);
+  const fs::path out = run_small_experiment("tables_repeated_row", log);
   const std::string success = testing::read_text(out / "success.md");
   ASSERT_NE(success.find("8 of 8 planned trials"), std::string::npos) << success;
 
