@@ -53,27 +53,6 @@ TEST(Npy, ReadsAHandWrittenNumpyHeader) {
   EXPECT_EQ(a.values, (std::vector<double>{1.25, -3.0}));
 }
 
-TEST(Npy, RejectsOtherDtypesOrderAndTruncation) {
-  const auto path = out_path("bad.npy");
-  auto write_header = [&](const std::string& dict, int payload_bytes) {
-    std::string header = dict;
-    header.append((64 - (10 + header.size() + 1) % 64) % 64, ' ');
-    header += '\n';
-    std::ofstream out(path, std::ios::binary);
-    out.write("\x93NUMPY\x01\x00", 8);
-    const char len[2] = {static_cast<char>(header.size()), 0};
-    out.write(len, 2);
-    out << header << std::string(static_cast<size_t>(payload_bytes), '\0');
-  };
-  write_header("{'descr': '<i8', 'fortran_order': False, 'shape': (2,), }", 16);
-  EXPECT_THROW(read_npy(path), InputError);
-  write_header("{'descr': '<f4', 'fortran_order': True, 'shape': (2, 2), }", 16);
-  EXPECT_THROW(read_npy(path), InputError);
-  write_header("{'descr': '<f4', 'fortran_order': False, 'shape': (4, 4), }", 16);
-  EXPECT_THROW(read_npy(path), InputError);
-  EXPECT_THROW(read_npy(out_path("does-not-exist.npy")), InputError);
-}
-
 // A version-1.0 file with header dictionary `dict` and `payload_bytes` zero bytes of data.
 void write_raw_npy(const fs::path& path, const std::string& dict, size_t payload_bytes) {
   std::string header = dict;
@@ -84,6 +63,17 @@ void write_raw_npy(const fs::path& path, const std::string& dict, size_t payload
   const char len[2] = {static_cast<char>(header.size()), 0};
   out.write(len, 2);
   out << header << std::string(payload_bytes, '\0');
+}
+
+TEST(Npy, RejectsOtherDtypesOrderAndTruncation) {
+  const auto path = out_path("bad.npy");
+  write_raw_npy(path, "{'descr': '<i8', 'fortran_order': False, 'shape': (2,), }", 16);
+  EXPECT_THROW(read_npy(path), InputError);
+  write_raw_npy(path, "{'descr': '<f4', 'fortran_order': True, 'shape': (2, 2), }", 16);
+  EXPECT_THROW(read_npy(path), InputError);
+  write_raw_npy(path, "{'descr': '<f4', 'fortran_order': False, 'shape': (4, 4), }", 16);
+  EXPECT_THROW(read_npy(path), InputError);
+  EXPECT_THROW(read_npy(out_path("does-not-exist.npy")), InputError);
 }
 
 std::string shape_dict(const std::string& shape) {
