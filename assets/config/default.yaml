@@ -5,7 +5,11 @@
 
 anchors:
   strategy: semantic          # semantic | random | uniform_mask (the paper's anchor ablation)
-  clusters_per_part: 5        # K_m, KMeans centres per part mask
+  clusters_per_part: 20       # K_m, KMeans centres per part mask. Ours (the paper: 5): 5 per part
+                              # leave 5-10 anchors on a one- or two-part object, too few to
+                              # determine its pose within verify's motion tolerance (the twin's
+                              # pouring seed 1 then accepts a motion 12.6 deg off); 20 per part
+                              # pass verify.pose_gate on the twin's lifting, delivery, sweeping
   boundary_margin_px: 4.0     # eps_b, distance from the mask edge a sample must keep
   depth_norm_m: 1.0           # d_s, depth normalisation in the feature [u/W, v/H, D/d_s]
   max_samples_per_part: 4000  # thinning: at most this many pixels per part enter KMeans
@@ -64,11 +68,9 @@ verify:
                               # scale with the width of the tracks' image (the paper's D435 640x480)
   pose_noise_floor_px: 0.1    # lower bound of the reprojection noise sigma of the pose covariance
                               # (sigma is the 95 % upper bound from the frame's residuals)
-  pose_gate: false            # true: the conditioning rule below invalidates frames (false: the
-                              # pose spread is measured and written only). Off by default: on, it
-                              # rejects the twin's CI trials at 320x240, whose accepted motions are
-                              # 2-3.5 deg off (beyond the tolerance), and every rigid case of the
-                              # re-rendered real frame (5-10 LK anchors do not determine the pose)
+  pose_gate: true             # ours: a frame whose pose the anchors do not determine within the
+                              # rule below is invalid (ill_conditioned); false: the paper's rules
+                              # alone (the spread is still measured and written)
   max_rotation_std_deg: 1.0   # a frame whose pose is determined worse (1 sigma along its least
   max_translation_std_mm: 5.0 # determined axis; the anchors' centroid) is invalid: ill-conditioned.
                               # Half the motion tolerance below: an accepted frame is within it at

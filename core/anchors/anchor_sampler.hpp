@@ -20,7 +20,7 @@ enum class AnchorStrategy {
 
 struct AnchorParams {
   AnchorStrategy strategy = AnchorStrategy::kSemantic;
-  int clusters_per_part = 5;        ///< K_m
+  int clusters_per_part = 20;       ///< K_m (the paper: 5)
   double boundary_margin_px = 4.0;  ///< eps_b
   double depth_norm_m = 1.0;        ///< d_s
   int max_samples_per_part = 4000;  ///< thinning bound before KMeans

@@ -41,7 +41,7 @@ struct VerifyParams {
   double reference_width_px = 640.0;
   double pose_noise_floor_px = 0.1;  ///< lower bound of the reprojection noise sigma
   /// Apply the conditioning rule below (false: the pose spread is measured and stored only).
-  bool pose_gate = false;
+  bool pose_gate = true;
   double max_rotation_std_deg = 1.0;    ///< frames whose pose is less determined are invalid
   double max_translation_std_mm = 5.0;  ///< ... (the anchors' centroid, one sigma)
   double ambiguity_chi2 = 9.0;  ///< an alternative pose within this chi^2 gap is indistinguishable

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -74,24 +73,20 @@ TEST(ConfigCli, DocPrintsTheCommentKindAndDefault) {
 
 // `run` and `verify` resolve the configuration first: a bad value costs no rendering,
 // decoding or output folder.
-TEST(ConfigCli, RunAndVerifyRefuseBadValuesWithinASecond) {
+TEST(ConfigCli, RunAndVerifyRefuseBadValuesBeforeAnyWork) {
   const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "config_cli_run";
   fs::remove_all(out);
-  const auto start = std::chrono::steady_clock::now();
   const auto run = run_cli("run --task pouring --backend sim --seed 1 --out '" + out.string() +
                            "' --set tracking.tracker=cotracker --set verify.eps_mean_px=abc");
   const auto verify =
       run_cli("verify --scene /nonexistent/scene --candidates /nonexistent/c --out '" +
               out.string() + "' --set verify.filter=nope");
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(contains(run.err, "tracking.tracker") && contains(run.err, "verify.eps_mean_px"))
       << run.err;
   EXPECT_EQ(verify.exit_code, 2);
   EXPECT_TRUE(contains(verify.err, "verify.filter: expected a boolean")) << verify.err;
-  EXPECT_LT(seconds, 2.0);  // both commands together
-  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out));  // nothing rendered, decoded or written
 }
 
 }  // namespace

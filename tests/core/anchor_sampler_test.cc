@@ -19,7 +19,8 @@ TEST(AnchorSampler, SemanticAnchorsOnTheRealSceneAvoidHolesAndEdges) {
   const SceneBundle scene = read_scene_bundle(kRealScene);
   const auto params = defaults();
   const AnchorSet anchors = sample_anchors(scene, params);
-  ASSERT_EQ(anchors.size(), 5u);  // one part, K_m = 5
+  // One part, K_m clusters, none dropped as a near-duplicate on this can.
+  ASSERT_EQ(anchors.size(), static_cast<size_t>(params.clusters_per_part));
   cv::Mat padded, distance;
   cv::copyMakeBorder(scene.parts[0].mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);

@@ -17,7 +17,8 @@ namespace {
 
 TEST(Config, DefaultsHoldThePapersValues) {
   const Config config;
-  EXPECT_EQ(config.get<int>("anchors.clusters_per_part"), 5);
+  // anchors.clusters_per_part is the project's own (20; the paper's K_m is 5), see default.yaml.
+  EXPECT_EQ(config.get<int>("anchors.clusters_per_part"), 20);
   EXPECT_DOUBLE_EQ(config.get<double>("verify.ransac_threshold_px"), 8.0);
   EXPECT_DOUBLE_EQ(config.get<double>("verify.eps_mean_px"), 5.0);
   EXPECT_DOUBLE_EQ(config.get<double>("verify.eps_max_px"), 12.0);

@@ -64,10 +64,15 @@ Tracks project(const AnchorSet& anchors, const std::vector<Pose>& poses) {
 
 VerifyParams defaults() { return VerifyParams::from_config(Config()); }
 
-// The defaults with the conditioning rule on (verify.pose_gate).
+// The conditioning rule on (verify.pose_gate, the default) and off (the paper's rules alone).
 VerifyParams gated() {
   VerifyParams p = defaults();
   p.pose_gate = true;
+  return p;
+}
+VerifyParams ungated() {
+  VerifyParams p = defaults();
+  p.pose_gate = false;
   return p;
 }
 
@@ -213,6 +218,19 @@ TEST(RigidVerifier, LongOcclusionIsRejectedByLInvalid) {
   const auto motion = selected_motion(tolerated, Pose::Identity(), 9, 2);
   EXPECT_FALSE(motion[21].verified);
   EXPECT_TRUE(motion[30].verified);
+}
+
+TEST(RigidVerifier, AFrameWithTooFewOfAllAnchorsVisibleLostThemAndIsNotAReprojectionFault) {
+  const auto anchors = object_anchors(5);
+  Tracks tracks = project(anchors, trajectory(30, 0.3, {0.03, 0, 0}));
+  const int K = static_cast<int>(anchors.size());
+  for (int k = 6; k < K; ++k) tracks.alpha(12, k) = 0.0;  // 6 of 18 seen: under half of them
+  const auto result = verify_candidate("partly_lost", anchors, tracks, camera(), defaults());
+  EXPECT_FALSE(result.frames[12].valid);
+  EXPECT_EQ(result.frames[12].visible, 6);
+  EXPECT_EQ(result.frames[12].fault, FrameFault::lost_anchors);
+  EXPECT_EQ(result.frames[12].invalid_reason, "too few visible anchors among all anchors");
+  EXPECT_TRUE(result.frames[11].valid);
 }
 
 TEST(RigidVerifier, AnchorSurvivalIsTheVisibleFractionAveragedOverFrames) {
@@ -433,10 +451,10 @@ TEST(RigidVerifier, FewNearlyCoplanarAnchorsNeverVerifyAWrongMotion) {
   });
   EXPECT_GT(ill, 10);
   // Without the rule the spread is still measured: the same frames report it.
-  const auto ungated = verify_candidate(
-      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults());
+  const auto paper_rules = verify_candidate(
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), ungated());
   int loose = 0;
-  for (const auto& f : ungated.frames) loose += f.valid && f.rotation_std_deg > 1.0 ? 1 : 0;
+  for (const auto& f : paper_rules.frames) loose += f.valid && f.rotation_std_deg > 1.0 ? 1 : 0;
   EXPECT_GT(loose, 10);
   for (const auto& f : result.frames)
     if (f.fault == FrameFault::ill_conditioned) {

@@ -69,7 +69,7 @@ TEST(AnchorParams, CountsAndMarginsOutsideTheirRangeAreRefusedNamingTheKey) {
   expect_ranges(
       {
           {"anchors.boundary_margin_px", {"-1"}, {"0", "8"}},
-          {"anchors.max_samples_per_part", {"0", "4"}, {"5", "100"}},
+          {"anchors.max_samples_per_part", {"0", "19"}, {"20", "100"}},
           {"anchors.min_separation_px", {"-2"}, {"0"}},
           {"anchors.kmeans_iterations", {"0"}, {"1"}},
           {"anchors.kmeans_attempts", {"0", "-1"}, {"1"}},

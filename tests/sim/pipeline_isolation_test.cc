@@ -126,6 +126,7 @@ TEST(PipelineIsolation, ATrialThroughProxiesWithPixelOnlyCandidatesSucceeds) {
   core::Config config;
   for (const char* s :
        {"sim.image_width=320", "sim.image_height=240", "videogen.frames=40",
+        "verify.pose_gate=false",  // at 320x240 beyond the rule: the isolation is tested here
         "videogen.clean_fraction=1.0", "run.candidates_per_batch=2", "run.candidate_budget=4"})
     config.set(s);
   const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "pipeline_isolation";

@@ -27,6 +27,9 @@ const core::CandidateResult& find(const core::VerificationResult& result, const 
 TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccepted) {
   core::Config config;
   config.set("sim.image_width=320");
+  // At 320x240 the twin's small objects leave the pose of most frames beyond verify.pose_gate's
+  // rule (1 deg / 5 mm at one sigma); the rigidity test is what is checked here.
+  config.set("verify.pose_gate=false");
   config.set("sim.image_height=240");
   config.set("videogen.frames=24");
   auto twin =
