@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # The main job (README "Demo"): installs, builds and runs one whole trial in the digital twin:
-# `genvid2robot run --task pouring --backend sim --config assets/config/pouring.yaml`
-# (GV2R_DEMO_TASK=delivery|sweeping|lifting runs another task with the defaults).
+# `genvid2robot run --task lifting --backend sim --seed 1` with the default configuration
+# (GV2R_DEMO_TASK=delivery|sweeping|pouring runs another task; pouring with the overlay
+# assets/config/pouring.yaml).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 bin="${GV2R_BUILD_DIR:-$root/build}/bin/genvid2robot"
 out="${GV2R_DEMO_OUT:-$root/demo-out}"
-task="${GV2R_DEMO_TASK:-pouring}"
+task="${GV2R_DEMO_TASK:-lifting}"
 # Pouring needs the LK tracker's appearance options (see the overlay's comments).
 overlay=()
 if [ "$task" = pouring ]; then overlay=(--config "$root/assets/config/pouring.yaml"); fi
