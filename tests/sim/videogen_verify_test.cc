@@ -1,4 +1,4 @@
-// The rigid-geometric verification on the stand-in's videos (issue 4's required test): a
+// The rigid-geometric verification on the stand-in's videos: a
 // candidate with strong non-rigid deformation is rejected while a clean one of the same scene
 // and motion is accepted and selected; with the filter off the corrupted one is accepted too.
 // The pipeline side sees only the observation bundle and the mp4 files.
@@ -67,6 +67,45 @@ TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccept
   unfiltered.set("verify.filter=false");
   const core::VerifyRun off = core::run_verify(observation, candidates, unfiltered, run_options);
   EXPECT_TRUE(find(off.result, "nonrigid").accepted);
+}
+
+// The selection among accepted candidates: a clean candidate and one of the same motion script
+// with the stand-in's scale artifact (the object's image grows and shrinks about its centre,
+// which a 2-D tracker follows and a rigid motion can partly explain by depth). At the twin's
+// 640x480 with the default rules, the clean candidate must be selected, and the scaled one,
+// when accepted at all, must score worse (a higher C_n).
+TEST(VideoGenVerify, ACleanCandidateIsSelectedOverAScaleArtifactOfTheSameMotion) {
+  core::Config config;
+  config.set("videogen.frames=40");
+  auto twin =
+      std::make_shared<Twin>(twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1));
+  const fs::path out = testing::fresh_output_dir("videogen_verify_scale");
+  const VideoGenOptions base = VideoGenOptions::from_config(config);
+  const fs::path candidates = out / "candidates";
+  fs::create_directories(candidates);
+  for (const std::string name : {"clean", "scaled"}) {
+    VideoGenOptions options = base;
+    options.forced_artifacts = std::vector<Artifact>{};
+    if (name == "scaled")
+      options.forced_artifacts->push_back(testing::artifact(ArtifactKind::kScale, 1.0, 1, 39));
+    SimVideoGenerator generator(twin, options, out / name);
+    fs::copy_file(generator.draw(1).front().video, candidates / (name + ".mp4"));
+  }
+  core::VerifyRunOptions run_options;
+  run_options.write_overlays = false;
+  const core::VerifyRun run =
+      core::run_verify(twin->observation(), candidates, config, run_options);
+  const auto& clean = find(run.result, "clean");
+  const auto& scaled = find(run.result, "scaled");
+  std::cout << "[videogen verify] clean: score " << clean.score << " r_valid " << clean.r_valid
+            << "; scaled: " << (scaled.accepted ? "accepted" : "rejected") << " score "
+            << scaled.score << " r_valid " << scaled.r_valid << "\n";
+  ASSERT_TRUE(clean.accepted) << clean.reject_reason.value_or("");
+  ASSERT_TRUE(run.result.selected.has_value());
+  EXPECT_EQ(*run.result.selected, "clean");
+  if (scaled.accepted) {
+    EXPECT_GT(scaled.score, clean.score);  // C_n: lower is better
+  }
 }
 
 }  // namespace
