@@ -39,8 +39,11 @@
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
 #include "core/io/scene_bundle.hpp"
+#include "core/kinematics/ik_solver.hpp"
+#include "core/kinematics/kinematic_chain.hpp"
 #include "core/tracking/external_tracks.hpp"
 #include "hardware/realman/realman_settings.hpp"
+#include "hardware/realman/urdf_joint_limits.hpp"
 #include "sim/backend/sim_backend.hpp"
 #include "sim/evaluation/oracle_tracks.hpp"
 #include "sim/replay/replay.hpp"
@@ -116,6 +119,31 @@ std::atomic<bool> g_stop_serving{false};
 
 extern "C" void request_stop(int) { g_stop_serving = true; }
 
+// The emulator options of serve-rm: the client's gripper scale and stream replies, the arm
+// model's joint limits (an out-of-limit target is refused as the controller does) and its
+// inverse kinematics for movej_p.
+hw::realman::RmEmulatorOptions twin_emulator_options(const hw::realman::RealmanSettings& realman,
+                                                     const core::Config& config) {
+  hw::realman::RmEmulatorOptions options;
+  options.gripper_stroke_m = realman.gripper.stroke_m;
+  options.gripper_force_full_scale_n = realman.gripper.force_full_scale_n;
+  options.reply_to_canfd = realman.arm.stream_replies;
+  options.joint_limits =
+      hw::realman::read_joint_limits(realman.urdf_path, hw::realman::rm75_arm_joint_names());
+  auto chain = std::make_shared<core::KinematicChain>(
+      core::KinematicChain::from_urdf_file(realman.urdf_path));
+  auto workspace = std::make_shared<core::IkWorkspace>(*chain);
+  const core::IkOptions ik = core::IkOptions::from_config(config);
+  options.ik_base_tcp = [chain, workspace, ik](
+                            const core::Pose& target,
+                            const Eigen::VectorXd& seed) -> std::optional<Eigen::VectorXd> {
+    const core::IkResult result = core::solve_ik(*chain, target, seed, ik, *workspace);
+    if (!result.feasible) return std::nullopt;
+    return result.q;
+  };
+  return options;
+}
+
 int run_serve_rm(const SimArguments& args) {
   const core::Config config = args.config.resolve();
   core::require_input(args.port >= 0 && args.port <= 65535,
@@ -134,9 +162,7 @@ int run_serve_rm(const SimArguments& args) {
   options.rm_port = args.port;
   options.camera_port = args.camera_port;
   options.camera_port_offset = config.get<int>("netcam.port_offset");
-  options.emulator.gripper_stroke_m = realman.gripper.stroke_m;
-  options.emulator.gripper_force_full_scale_n = realman.gripper.force_full_scale_n;
-  options.emulator.reply_to_canfd = realman.arm.stream_replies;
+  options.emulator = twin_emulator_options(realman, config);
   std::unique_ptr<sim::TwinRmServer> server;
   try {
     server = std::make_unique<sim::TwinRmServer>(twin, options);

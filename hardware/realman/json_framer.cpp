@@ -60,8 +60,8 @@ std::optional<std::string> JsonFramer::next() {
   }
   if (buffer_.size() > max_buffered_bytes_) {
     clear();
-    throw FramingError("incomplete JSON object exceeds " + std::to_string(max_buffered_bytes_) +
-                       " bytes");
+    throw OversizeError("incomplete JSON object exceeds " + std::to_string(max_buffered_bytes_) +
+                        " bytes");
   }
   return std::nullopt;
 }

@@ -19,9 +19,15 @@ class FramingError : public std::runtime_error {
   explicit FramingError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// An incomplete object grew beyond the framer's bound (a peer that never closes its object).
+class OversizeError : public FramingError {
+ public:
+  explicit OversizeError(const std::string& message) : FramingError(message) {}
+};
+
 class JsonFramer {
  public:
-  /// `max_buffered_bytes` bounds the bytes kept for one incomplete object.
+  /// `max_buffered_bytes` bounds the bytes kept for one incomplete object (OversizeError).
   explicit JsonFramer(std::size_t max_buffered_bytes = 1 << 20)
       : max_buffered_bytes_(max_buffered_bytes) {}
 

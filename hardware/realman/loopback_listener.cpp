@@ -50,4 +50,8 @@ std::optional<TcpConnection> LoopbackListener::accept(double timeout_s) {
   return TcpConnection(std::move(client));
 }
 
+void LoopbackListener::stop_accepting() noexcept {
+  if (fd_.valid()) ::shutdown(fd_.get(), SHUT_RDWR);
+}
+
 }  // namespace gv2r::hw::realman

@@ -23,6 +23,9 @@ class LoopbackListener {
   std::optional<TcpConnection> accept(double timeout_s);
   /// Stops listening: later connection attempts are refused.
   void close() noexcept { fd_.reset(); }
+  /// Refuses later connection attempts at once while keeping the descriptor (safe while
+  /// another thread waits in accept(); close() it from that thread).
+  void stop_accepting() noexcept;
   bool is_open() const { return fd_.valid(); }
 
  private:

@@ -3,20 +3,15 @@
 #include <chrono>
 #include <cmath>
 
-#include "hardware/realman/json_framer.hpp"
+#include "hardware/realman/rm_controller_replies.hpp"
 
 namespace gv2r::hw::realman {
 namespace {
 
 constexpr int kDeviceJoints = 0;
-constexpr int kDeviceGripper = 1;
 constexpr int kDeviceLift = 3;
-constexpr double kControllerStepLimitRad = std::numbers::pi / 18.0;
 
-bool is_gripper_motion(const std::string& name) {
-  return name == "set_gripper_release" || name == "set_gripper_pick" ||
-         name == "set_gripper_pick_on" || name == "set_gripper_position";
-}
+bool is_gripper_motion(const std::string& name) { return name.starts_with("set_gripper_"); }
 
 }  // namespace
 
@@ -26,6 +21,7 @@ RmEmulator::RmEmulator(Arm& arm, Gripper& gripper, RmEmulatorOptions options)
       options_(std::move(options)),
       listener_(options_.bind_address, options_.port),
       port_(listener_.port()) {
+  push_ = std::make_unique<RealtimePush>([this] { return push_datagram(); });
   thread_ = std::thread([this] { run(); });
 }
 
@@ -34,6 +30,7 @@ RmEmulator::~RmEmulator() { shutdown(); }
 void RmEmulator::shutdown() {
   stopping_ = true;
   if (thread_.joinable()) thread_.join();
+  if (push_) push_->shutdown();
 }
 
 void RmEmulator::set_fault(const EmulatorFaultPlan& plan) {
@@ -88,116 +85,159 @@ void RmEmulator::violation(const std::string& problem) {
   violations_.push_back(problem);
 }
 
+void RmEmulator::reap_workers(bool all) {
+  for (auto it = workers_.begin(); it != workers_.end();) {
+    if (all || *it->done) {
+      if (it->thread.joinable()) it->thread.join();
+      it = workers_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void RmEmulator::run() {
   while (!stopping_) {
+    reap_workers(false);
+    if (close_listener_ && listener_.is_open()) listener_.close();
     if (!listener_.is_open()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       continue;
     }
     auto connection = listener_.accept(0.05);
     if (!connection) continue;
-    int number = 0;
+    auto client = std::make_shared<Client>(Client{std::move(*connection), 0, {}, {}});
     {
       std::lock_guard lock(mutex_);
-      number = ++connections_;
+      client->number = ++connections_;
     }
-    serve(*connection, number);
+    if (active_clients_ >= options_.max_clients) {
+      violation("connection refused: " + std::to_string(options_.max_clients) +
+                " clients already connected");
+      refuse(*client, "",
+             "too many connections (" + std::to_string(options_.max_clients) +
+                 " clients already connected)");
+      continue;  // the connection closes as `client` goes
+    }
+    auto done = std::make_shared<std::atomic<bool>>(false);
+    ++active_clients_;
+    std::thread worker([this, client, done] {
+      serve(*client);
+      --active_clients_;
+      *done = true;
+    });
+    workers_.push_back({std::move(worker), done});
   }
+  reap_workers(true);
 }
 
-void RmEmulator::serve(TcpConnection& connection, int connection_number) {
-  JsonFramer framer;
-  current_ = &connection;
-  while (!stopping_ && connection.is_open()) {
-    auto received = connection.receive_some(0.05);
+void RmEmulator::serve(Client& client) {
+  JsonFramer framer(options_.max_message_bytes);
+  while (!stopping_ && client.connection.is_open()) {
+    auto received = client.connection.receive_some(0.05);
     if (received.status == TcpConnection::ReceiveStatus::closed) break;
     if (received.status != TcpConnection::ReceiveStatus::data) continue;
     {
       std::lock_guard lock(mutex_);
       received_bytes_ += received.bytes;
     }
-    framer.feed(received.bytes);
-    for (;;) {
-      std::optional<std::string> text;
-      try {
-        text = framer.next();
-      } catch (const FramingError& e) {
-        violation(std::string("unframeable bytes from the client: ") + e.what());
-        continue;
-      }
-      if (!text || !connection.is_open()) break;
-      handle(connection, *text, connection_number);
-    }
+    if (!handle_bytes(client, framer, received.bytes)) break;
   }
-  current_ = nullptr;
+  client.connection.close();
 }
 
-void RmEmulator::emit(const OrderedJson& message) {
+bool RmEmulator::handle_bytes(Client& client, JsonFramer& framer, const std::string& bytes) {
+  framer.feed(bytes);
+  for (;;) {
+    std::optional<std::string> text;
+    try {
+      text = framer.next();
+    } catch (const OversizeError& e) {
+      violation(std::string("message too long, connection closed: ") + e.what());
+      refuse(client, "", std::string("message too long (") + e.what() + "); closing");
+      return false;
+    } catch (const FramingError& e) {
+      violation(std::string("unframeable bytes from the client: ") + e.what());
+      refuse(client, "", std::string("not a JSON object (") + e.what() + ")");
+      continue;
+    }
+    if (!text || !client.connection.is_open()) return client.connection.is_open();
+    handle(client, *text);
+  }
+}
+
+void RmEmulator::emit(Client& client, const OrderedJson& message) {
   // Error replies quote what the client sent, which need not be valid UTF-8.
-  outbox_.push_back(message.dump(-1, ' ', false, OrderedJson::error_handler_t::replace) + "\r\n");
+  client.outbox.push_back(message.dump(-1, ' ', false, OrderedJson::error_handler_t::replace) +
+                          "\r\n");
 }
 
-void RmEmulator::refuse(const std::string& name, const std::string& reason) {
-  emit(command_error_message(name, reason));
-  write_outbox();
+void RmEmulator::refuse(Client& client, const std::string& name, const std::string& reason) {
+  emit(client, command_error_message(name, reason));
+  write_outbox(client);
 }
 
-void RmEmulator::flush_point() {
-  if (active_delivery_.mode != EmulatorDelivery::coalesced) write_outbox();
+void RmEmulator::flush_point(Client& client) {
+  if (client.delivery.mode != EmulatorDelivery::coalesced) write_outbox(client);
 }
 
-void RmEmulator::write_outbox() {
-  if (outbox_.empty() || current_ == nullptr || !current_->is_open()) {
-    outbox_.clear();
+void RmEmulator::write_outbox(Client& client) {
+  if (client.outbox.empty() || !client.connection.is_open()) {
+    client.outbox.clear();
     return;
   }
   std::string bytes;
-  for (const auto& text : outbox_) bytes += text;
-  outbox_.clear();
+  for (const auto& text : client.outbox) bytes += text;
+  client.outbox.clear();
   try {
-    if (active_delivery_.mode == EmulatorDelivery::split) {
-      const std::size_t chunk = std::max<std::size_t>(1, active_delivery_.split_chunk_bytes);
+    if (client.delivery.mode == EmulatorDelivery::split) {
+      const std::size_t chunk = std::max<std::size_t>(1, client.delivery.split_chunk_bytes);
       for (std::size_t i = 0; i < bytes.size(); i += chunk) {
-        current_->send_all(std::string_view(bytes).substr(i, chunk), 1.0);
+        client.connection.send_all(std::string_view(bytes).substr(i, chunk), 1.0);
         std::this_thread::sleep_for(std::chrono::microseconds(300));
       }
     } else {
-      current_->send_all(bytes, 1.0);
+      client.connection.send_all(bytes, 1.0);
     }
   } catch (const ConnectionError&) {
-    current_->close();
+    client.connection.close();
   }
 }
 
-bool RmEmulator::inject_fault(TcpConnection& connection, const EmulatorFaultPlan& fault,
+bool RmEmulator::inject_fault(Client& client, const EmulatorFaultPlan& fault,
                               const std::string& name) {
   switch (fault.fault) {
     case EmulatorFault::stop_answering:
       silent_ = true;
       return true;
     case EmulatorFault::close_connection:
-      connection.close();
-      if (!fault.accept_reconnect) listener_.close();
+      if (!fault.accept_reconnect) {
+        listener_.stop_accepting();  // before the client can try to reconnect
+        close_listener_ = true;
+      }
+      client.connection.close();
       return true;
     case EmulatorFault::malformed_json:
-      outbox_.push_back("{\"state\":\"joint_state\",\"joint\":[0,0,0,0,0,0,0],\"arm_err\":0,}\r\n");
-      write_outbox();
+      client.outbox.push_back(
+          "{\"state\":\"joint_state\",\"joint\":[0,0,0,0,0,0,0],\"arm_err\":0,}\r\n");
+      write_outbox(client);
       return true;
     case EmulatorFault::raw_reply:
-      outbox_.push_back(fault.raw_reply + "\r\n");
-      write_outbox();
+      client.outbox.push_back(fault.raw_reply + "\r\n");
+      write_outbox(client);
       return true;
     case EmulatorFault::arm_error:
       latched_arm_err_ = fault.arm_error_code;
       if (name == "movej_canfd") {
-        emit(joint_state_message(arm_.joint_state().position_rad, latched_arm_err_));
+        emit(client, joint_state_message(arm_.joint_state().position_rad, latched_arm_err_));
       } else {
-        emit(command_ack_message(is_gripper_motion(name) ? "set_gripper" : name,
+        emit(client,
+             command_ack_message(is_gripper_motion(name) ? "set_gripper" : name,
                                  is_gripper_motion(name) ? "state" : "receive_state", true));
-        emit(current_arm_state_message(arm_.joint_state().position_rad, WirePose{},
-                                       latched_arm_err_, 0));
+        emit(client, current_arm_state_message(arm_.joint_state().position_rad, WirePose{},
+                                               latched_arm_err_, 0));
       }
-      write_outbox();
+      write_outbox(client);
       return true;
     case EmulatorFault::none:
       break;
@@ -205,25 +245,26 @@ bool RmEmulator::inject_fault(TcpConnection& connection, const EmulatorFaultPlan
   return false;
 }
 
-void RmEmulator::handle(TcpConnection& connection, const std::string& text, int connection_number) {
+void RmEmulator::handle(Client& client, const std::string& text) {
   Json message;
   try {
     message = Json::parse(text);
   } catch (const Json::exception& e) {
     // parse_error, or out_of_range for a number beyond double: an error reply, never a crash.
-    violation("malformed JSON command: " + text);
-    refuse("", std::string("malformed JSON command (") + e.what() + ")");
+    violation("malformed JSON command: " + text.substr(0, 200));
+    refuse(client, "", std::string("malformed JSON command (") + e.what() + ")");
     return;
   }
   const std::string name = command_of(message);
   const bool motion = is_motion_command(name);
+  std::lock_guard dispatch_lock(dispatch_mutex_);
   EmulatorFaultPlan fault;
   bool strike = false;
   {
     std::lock_guard lock(mutex_);
-    received_.push_back({text, message, name, connection_number});
+    received_.push_back({text, message, name, client.number});
     fault = fault_;
-    active_delivery_ = delivery_;
+    client.delivery = delivery_;
     if (motion && !silent_) {
       ++motion_commands_;
       strike = fault.fault != EmulatorFault::none &&
@@ -232,134 +273,34 @@ void RmEmulator::handle(TcpConnection& connection, const std::string& text, int 
   }
   received_cv_.notify_all();
   if (name.empty()) {
-    violation("message without a string 'command': " + text);
-    refuse("", "message without a string 'command'");
+    violation("message without a string 'command': " + text.substr(0, 200));
+    refuse(client, "", "message without a string 'command'");
     return;
   }
-
   if (silent_) {
     if (name == "set_arm_stop") arm_.stop();  // a stop is always honoured, never answered
     return;
   }
-  if (strike && inject_fault(connection, fault, name)) return;
-  if (active_delivery_.interleave_unsolicited) {
-    if (name == "movej") emit(trajectory_state_message(true, kDeviceJoints, 0));
-    emit(trajectory_state_message(true, kDeviceLift, 0));
+  if (strike && inject_fault(client, fault, name)) return;
+  if (client.delivery.interleave_unsolicited) {
+    if (name == "movej") emit(client, trajectory_state_message(true, kDeviceJoints, 0));
+    emit(client, trajectory_state_message(true, kDeviceLift, 0));
   }
   try {
-    dispatch(message, name);
+    dispatch(client, message, name);
   } catch (const std::exception& e) {
     // A malformed command (ProtocolError) or one the arm refused: refused, with the reason.
     violation(name + ": " + e.what());
-    outbox_.clear();
-    emit(command_error_message(name, e.what()));
+    client.outbox.clear();
+    emit(client, command_error_message(name, e.what()));
   }
-  write_outbox();
+  write_outbox(client);
 }
 
-int RmEmulator::actpos() {
-  const double width = gripper_.width_m();
-  return std::clamp(static_cast<int>(std::lround(1000.0 * width / options_.gripper_stroke_m)), 0,
-                    1000);
-}
-
-int RmEmulator::gripper_mode() {
-  if (gripper_.holding_object()) return 6;
-  const int position = actpos();
-  if (position >= 990) return 1;
-  if (position <= 10) return 2;
-  return 3;
-}
-
-void RmEmulator::dispatch(const Json& message, const std::string& name) {
-  const int dof = arm_.dof();
-  auto joints_of = [&](const std::string& what) {
-    Eigen::VectorXd q = decode_joint_array(message, what);
-    if (q.size() != dof)
-      throw ProtocolError("field 'joint' has " + std::to_string(q.size()) + " values, the arm " +
-                          std::to_string(dof));
-    return q;
-  };
-
-  if (name == "get_current_arm_state") {
-    const Eigen::VectorXd q = arm_.joint_state().position_rad;
-    const WirePose pose =
-        options_.fk_base_tcp ? wire_pose_from(options_.fk_base_tcp(q)) : WirePose{};
-    emit(current_arm_state_message(q, pose, latched_arm_err_, 0));
-  } else if (name == "movej") {
-    const Eigen::VectorXd target = joints_of("movej");
-    const int v = decode_int(message, "v", "movej");
-    decode_int(message, "r", "movej");
-    const int connect = decode_int(message, "trajectory_connect", "movej");
-    if (v < 0 || v > 100) throw ProtocolError("field 'v' must be in 0..100");
-    emit(command_ack_message("movej", "receive_state", latched_arm_err_ == 0));
-    flush_point();
-    if (latched_arm_err_ != 0) return;
-    bool ok = true;
-    try {
-      arm_.move_to_joints(target, std::max(v, 1) / 100.0);
-    } catch (const std::exception&) {
-      ok = false;
-    }
-    emit(trajectory_state_message(ok, kDeviceJoints, connect));
-  } else if (name == "movej_canfd") {
-    const Eigen::VectorXd target = joints_of("movej_canfd");
-    decode_bool(message, "follow", "movej_canfd");
-    const Eigen::VectorXd current = arm_.joint_state().position_rad;
-    int arm_err = latched_arm_err_;
-    if ((target - current).cwiseAbs().maxCoeff() > kControllerStepLimitRad + 1e-6) {
-      violation("movej_canfd: step above 10 degrees refused");
-      arm_err = kStepLimitError;
-    } else if (arm_err == 0) {
-      arm_.stream_joint_target(target);
-    }
-    if (options_.reply_to_canfd)
-      emit(joint_state_message(arm_.joint_state().position_rad, arm_err));
-  } else if (is_gripper_motion(name)) {
-    const bool block = decode_bool(message, "block", name);
-    int position = 0;
-    if (name == "set_gripper_position") {
-      position = decode_int(message, "position", name);
-      if (position < 1 || position > 1000)
-        throw ProtocolError("field 'position' must be in 1..1000");
-    } else {
-      const int speed = decode_int(message, "speed", name);
-      if (speed < 1 || speed > 1000) throw ProtocolError("field 'speed' must be in 1..1000");
-    }
-    int force = 500;
-    if (name == "set_gripper_pick" || name == "set_gripper_pick_on") {
-      force = decode_int(message, "force", name);
-      if (force < 50 || force > 1000) throw ProtocolError("field 'force' must be in 50..1000");
-    }
-    emit(command_ack_message("set_gripper", "state", true));
-    flush_point();
-    const double force_n = force / 1000.0 * options_.gripper_force_full_scale_n;
-    if (name == "set_gripper_release" || (name == "set_gripper_position" && position >= 900)) {
-      gripper_.open();
-    } else {
-      gripper_.close(force_n);
-      last_force_n_ = force_n;
-    }
-    if (block) emit(trajectory_state_message(true, kDeviceGripper, 0));
-  } else if (name == "get_gripper_state") {
-    GripperState state;
-    state.enabled = true;
-    state.status = 1;
-    state.mode = gripper_mode();
-    state.actpos = actpos();
-    state.current_force_g =
-        state.mode == 6 ? static_cast<int>(std::lround(last_force_n_ / 9.80665 * 1000.0)) : 0;
-    state.temperature_c = 30;
-    emit(gripper_state_message(state));
-  } else if (name == "set_arm_stop") {
-    arm_.stop();
-    emit(command_ack_message("set_arm_stop", "arm_stop", true));
-  } else if (name == "clear_system_err") {
-    latched_arm_err_ = 0;
-    emit(command_ack_message("clear_system_err", "clear_state", true));
-  } else {
-    throw ProtocolError("unknown command '" + name + "'");
-  }
+std::string RmEmulator::push_datagram() {
+  std::lock_guard lock(dispatch_mutex_);
+  const Eigen::VectorXd q = arm_.joint_state().position_rad;
+  return realtime_arm_joint_state_message(q, tcp_pose(q), latched_arm_err_, "idle").dump();
 }
 
 }  // namespace gv2r::hw::realman

@@ -7,36 +7,57 @@
 // arm_err) and stress the client's reader (replies split across writes, several per write,
 // unsolicited state messages interleaved).
 //
-// Faithful where the reference is explicit (field names, units, ack then trajectory state,
-// joint_state reply to movej_canfd on Gen 2, > 10 degrees per streamed frame refused with an
-// arm_err). Where it is not, choices are documented here:
-//   - set_arm_stop is answered {"command":"set_arm_stop","arm_stop":true};
+// It answers the commands RealMan's SDK (RM_API2 v1.1.x) sends for connection, state,
+// motion, gripper and stop, with the reply shapes of RealMan's JSON protocol documentation for
+// Gen 3 controllers (rm_protocol.hpp, rm_controller_replies.hpp; docs/real-robot.md lists
+// them and where generations differ). Where the documentation is silent, choices are
+// documented here:
 //   - get_gripper_state is answered {"state":"gripper_state", enable, status, error, mode,
 //     current_force, temperature, actpos} (fields at the top level);
 //   - hw::Gripper has no position command: set_gripper_position >= 900 opens, below closes;
-//   - commands are served one at a time: a movej blocks the connection until the arm's
-//     move_to_joints returns (a set_arm_stop sent meanwhile is handled afterwards);
-//   - the arm_err codes are the emulator's own (kStepLimitError, or the injected code);
+//   - the arm_err codes: kStepLimitError for a streamed step above 10 degrees,
+//     kJointLimitError for a target outside the joint limits (0x1002, "target angle out of
+//     limit" in RealMan's error table), kUnreachableError for a movej_p pose without an
+//     inverse-kinematics solution (0x1003), or the injected code; a refused streamed frame
+//     latches its arm_err (reported in current_arm_state and the UDP push) until
+//     clear_system_err;
+//   - an out-of-limit movej target gets {"command":"movej","receive_state":false,...} and no
+//     motion; without configured limits the emulator refuses joints beyond +-2 pi;
 //   - a command it cannot serve (malformed JSON, no "command", an unknown command, a missing
 //     or out-of-range field, a move the arm refuses) is logged as a violation and answered
-//     {"command":<name or "">,"receive_state":false,"error":<reason>}.
-// One client connection at a time; after it closes the next one is accepted.
+//     {"command":<name or "">,"receive_state":false,"error":<reason>};
+//   - a message longer than max_message_bytes gets that error reply, then the connection is
+//     closed.
+// Clients are served concurrently, each connection by its own thread (an idle connection
+// blocks no one); commands are executed one at a time across connections: a blocking movej
+// holds the others (and the UDP push) until the arm's move_to_joints returns.
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
+#include <list>
+#include <memory>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "hardware/arm.hpp"
 #include "hardware/gripper.hpp"
+#include "hardware/realman/json_framer.hpp"
 #include "hardware/realman/loopback_listener.hpp"
+#include "hardware/realman/realtime_push.hpp"
 #include "hardware/realman/rm_protocol.hpp"
 #include "hardware/realman/safety_guard.hpp"
+#include "hardware/realman/urdf_joint_limits.hpp"
 
 namespace gv2r::hw::realman {
+
+/// T_base_tcp -> joints, seeded with the current joints; nullopt when there is no solution.
+using InverseKinematics =
+    std::function<std::optional<Eigen::VectorXd>(const core::Pose&, const Eigen::VectorXd&)>;
 
 enum class EmulatorFault {
   none,
@@ -78,6 +99,13 @@ struct RmEmulatorOptions {
   double gripper_force_full_scale_n = 19.6;  ///< force 1000
   bool reply_to_canfd = true;                ///< Gen 2 behaviour; false: Gen 3 (no reply)
   ForwardKinematics fk_base_tcp;             ///< pose of current_arm_state; empty: zeros
+  /// Joint limits a target must respect (movej, movej_canfd, movej_p); empty: +-2 pi.
+  JointLimits joint_limits;
+  /// movej_p's pose -> joints (seeded with the current joints); empty: movej_p is refused.
+  InverseKinematics ik_base_tcp;
+  std::string product_version = "RM75-B";  ///< get_arm_software_info's Product_version
+  std::size_t max_message_bytes = 16384;   ///< a longer message: error reply, then close
+  int max_clients = 8;                     ///< more connections at once are refused
 };
 
 /// One command as the emulator received it.
@@ -91,7 +119,11 @@ struct ReceivedCommand {
 class RmEmulator {
  public:
   /// arm_err reported for a movej_canfd step above 10 degrees on a joint.
-  static constexpr int kStepLimitError = 0x5001;
+  static constexpr int kStepLimitError = 0x5001;  // 20481
+  /// arm_err for a target outside the joint limits.
+  static constexpr int kJointLimitError = 0x1002;
+  /// arm_err for a movej_p pose without an inverse-kinematics solution.
+  static constexpr int kUnreachableError = 0x1003;
 
   /// Starts listening and serving at once. Throws core::InputError for a non-loopback
   /// address, ConnectionError when the port cannot be bound. `arm` and `gripper` must outlive
@@ -114,25 +146,55 @@ class RmEmulator {
   /// with an arm_err).
   std::vector<std::string> violations() const;
   int connections() const;
+  /// The UDP push's configuration (set_realtime_push) and datagrams sent.
+  RealtimePushConfig realtime_push_config() const { return push_->config(); }
+  std::size_t realtime_push_sent() const { return push_->sent(); }
   /// Waits until a command named `name` has been received (true) or timeout_s passed.
   bool wait_for_command(const std::string& name, double timeout_s) const;
   /// Stops the server thread (also done by the destructor).
   void shutdown();
 
  private:
+  /// One client connection and what is being written to it.
+  struct Client {
+    TcpConnection connection;
+    int number = 0;
+    std::vector<std::string> outbox;
+    EmulatorDeliveryPlan delivery;
+  };
+  struct Worker {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> done;
+  };
   void run();
-  void serve(TcpConnection& connection, int connection_number);
-  void handle(TcpConnection& connection, const std::string& text, int connection_number);
+  void reap_workers(bool all);
+  void serve(Client& client);
+  /// Frames the received bytes and handles each complete command; false: close the client.
+  bool handle_bytes(Client& client, JsonFramer& framer, const std::string& bytes);
+  void handle(Client& client, const std::string& text);
   /// Answers the command `name` as `fault` says; false when the fault lets it be served.
-  bool inject_fault(TcpConnection& connection, const EmulatorFaultPlan& fault,
-                    const std::string& name);
+  bool inject_fault(Client& client, const EmulatorFaultPlan& fault, const std::string& name);
   /// Sends the error reply {"command":name,"receive_state":false,"error":reason} now.
-  void refuse(const std::string& name, const std::string& reason);
-  void dispatch(const Json& message, const std::string& name);
-  void emit(const OrderedJson& message);
-  void flush_point();
-  void write_outbox();
+  void refuse(Client& client, const std::string& name, const std::string& reason);
+  void emit(Client& client, const OrderedJson& message);
+  void flush_point(Client& client);
+  void write_outbox(Client& client);
   void violation(const std::string& problem);
+
+  // Command handling (rm_emulator_commands.cpp), under dispatch_mutex_.
+  void dispatch(Client& client, const Json& message, const std::string& name);
+  bool dispatch_query(Client& client, const Json& message, const std::string& name);
+  void movej(Client& client, const Json& message);
+  void movej_p(Client& client, const Json& message);
+  void movej_canfd(Client& client, const Json& message);
+  void gripper_motion(Client& client, const Json& message, const std::string& name);
+  void set_joint_max_speed(Client& client, const Json& message);
+  Eigen::VectorXd target_joints(const Json& message, const std::string& what) const;
+  /// The problem of a target outside the joint limits, "" when within them.
+  std::string limit_problem(const Eigen::VectorXd& target_rad) const;
+  double movej_speed_fraction(int v_percent) const;
+  core::Pose tcp_pose(const Eigen::VectorXd& joint_rad) const;
+  std::string push_datagram();
   int actpos();
   int gripper_mode();
 
@@ -142,7 +204,10 @@ class RmEmulator {
   LoopbackListener listener_;
   int port_ = 0;
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> close_listener_{false};  // set by a worker, done by the accept thread
   std::thread thread_;
+  std::list<Worker> workers_;  // accept thread only
+  std::atomic<int> active_clients_{0};
 
   mutable std::mutex mutex_;  // guards the plans and the logs below
   mutable std::condition_variable received_cv_;
@@ -153,15 +218,15 @@ class RmEmulator {
   std::string received_bytes_;
   std::vector<std::string> violations_;
   int connections_ = 0;
+  int motion_commands_ = 0;
 
-  // Server-thread state.
-  TcpConnection* current_ = nullptr;
-  std::vector<std::string> outbox_;
-  EmulatorDeliveryPlan active_delivery_;
-  int motion_commands_ = 0;  // guarded by mutex_ (read by set_fault)
+  // Controller state, guarded by dispatch_mutex_ (one command at a time).
+  std::mutex dispatch_mutex_;
   bool silent_ = false;
   int latched_arm_err_ = 0;
   double last_force_n_ = 0.0;
+  Eigen::VectorXd joint_max_speed_rad_s_;  // set_joint_max_speed; empty: not set
+  std::unique_ptr<RealtimePush> push_;
 };
 
 }  // namespace gv2r::hw::realman

@@ -9,6 +9,7 @@
 
 #include "core/common/error.hpp"
 #include "hardware/realman/json_framer.hpp"
+#include "raw_client.hpp"
 #include "realman_test_support.hpp"
 
 namespace gv2r::hw::realman {
@@ -16,32 +17,7 @@ namespace {
 
 using testing::EmulatedRobot;
 using testing::home;
-
-// A bare client: sends raw lines, reads framed JSON messages.
-class RawClient {
- public:
-  explicit RawClient(int port) : connection_(TcpConnection::connect("127.0.0.1", port, 1.0)) {}
-  void send(const std::string& line) { connection_.send_all(line + "\r\n", 1.0); }
-  /// The next message, or nullopt after timeout_s.
-  std::optional<Json> next(double timeout_s = 1.0) {
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::milliseconds(static_cast<int>(timeout_s * 1000));
-    for (;;) {
-      if (auto text = framer_.next()) return Json::parse(*text);
-      const double left =
-          std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
-      if (left <= 0) return std::nullopt;
-      auto received = connection_.receive_some(left);
-      if (received.status == TcpConnection::ReceiveStatus::closed) return std::nullopt;
-      if (received.status == TcpConnection::ReceiveStatus::data) framer_.feed(received.bytes);
-    }
-  }
-  TcpConnection& connection() { return connection_; }
-
- private:
-  TcpConnection connection_;
-  JsonFramer framer_;
-};
+using testing::RawClient;
 
 TEST(RmEmulator, RefusesNonLoopbackBindAddresses) {
   fake::KinematicFakeArm arm(home());
