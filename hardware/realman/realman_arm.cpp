@@ -18,7 +18,10 @@ constexpr double kReportedJointSlackRad = 0.1;
 
 RealManArm::RealManArm(std::shared_ptr<RmSession> session, SafetyGuard guard,
                        RealManArmOptions options)
-    : session_(std::move(session)), guard_(std::move(guard)), options_(options) {
+    : session_(std::move(session)),
+      guard_(std::move(guard)),
+      options_(options),
+      jump_check_(guard_.limits().joints.velocity_rad_s) {
   if (!session_) throw RealmanError("RealManArm: no session");
   if (!(options_.stream_period_s > 0.0))
     throw RealmanError("RealManArm: stream period must be > 0");
@@ -53,6 +56,9 @@ void RealManArm::check_reported_joints(const std::string& command,
     session_->fail(command, "implausible reply: the controller reports " +
                                 limits.names[static_cast<size_t>(i)] + range);
   }
+  const std::string jump =
+      jump_check_.check(joint_rad, Clock::now(), options_.stream_period_s, limits.names);
+  if (!jump.empty()) session_->fail(command, "implausible reply: " + jump);
 }
 
 JointState RealManArm::joint_state() {
@@ -102,6 +108,8 @@ void RealManArm::move_to_joints(const Eigen::VectorXd& target_rad, double speed_
       {{"acknowledgement", [](const Json& m) { return is_ack_for(m, "movej"); }, reply_timeout},
        {"trajectory state (device 0)", [](const Json& m) { return is_trajectory_state_for(m, 0); },
         options_.motion_timeout_s}});
+  // The controller timed this move, not the client: the next report starts a new reference.
+  jump_check_.reset();
   last_target_rad_ = target_rad;
 }
 
@@ -152,6 +160,7 @@ void RealManArm::stop() noexcept { stop_and_confirm(); }
 StopReport RealManArm::stop_and_confirm() noexcept {
   streaming_ = false;
   last_target_rad_.reset();
+  jump_check_.reset();
   return session_->stop();
 }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "hardware/arm.hpp"
+#include "hardware/realman/joint_jump_check.hpp"
 #include "hardware/realman/rm_session.hpp"
 #include "hardware/realman/safety_guard.hpp"
 
@@ -87,12 +88,15 @@ class RealManArm : public Arm {
   Eigen::VectorXd reference_position();
   [[noreturn]] void refuse(const std::string& command, const std::vector<std::string>& problems);
   /// Joints the controller reported: the arm's count, finite, within the URDF limits widened
-  /// by a small slack. Anything else is a fault (the arm is stopped, RealmanFault).
+  /// by a small slack, and no farther from the previous report than the URDF joint speeds
+  /// allow in the time between them (JointJumpCheck). Anything else is a fault (the arm is
+  /// stopped, RealmanFault).
   void check_reported_joints(const std::string& command, const Eigen::VectorXd& joint_rad);
 
   std::shared_ptr<RmSession> session_;
   SafetyGuard guard_;
   RealManArmOptions options_;
+  JointJumpCheck jump_check_;
   std::optional<Eigen::VectorXd> last_target_rad_;  ///< last commanded (or dry-run) target
   bool streaming_ = false;
   Clock::time_point next_period_start_;

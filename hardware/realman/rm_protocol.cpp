@@ -156,9 +156,14 @@ std::string state_name_of(const Json& message) {
   return "";
 }
 
+bool is_bare_ack(const Json& message) {
+  return message.is_object() && !message.contains("command") && !message.contains("state") &&
+         message.contains("receive_state") && message["receive_state"].is_boolean();
+}
+
 bool is_ack_for(const Json& message, std::string_view sent_command) {
   const std::string command = command_of(message);
-  if (command.empty()) return false;
+  if (command.empty()) return is_bare_ack(message);
   if (command == sent_command) return true;
   return command == "set_gripper" && sent_command.starts_with("set_gripper_");
 }
@@ -166,14 +171,18 @@ bool is_ack_for(const Json& message, std::string_view sent_command) {
 CommandAck decode_command_ack(const Json& message) {
   CommandAck ack;
   ack.command = command_of(message);
-  if (ack.command.empty()) throw ProtocolError("reply: missing string field 'command'");
+  if (ack.command.empty() && !is_bare_ack(message))
+    throw ProtocolError("reply: missing string field 'command'");
   for (const auto& [key, value] : message.items())
     if (value.is_boolean() && !value.get<bool>()) ack.accepted = false;
   return ack;
 }
 
 bool is_trajectory_state(const Json& message) {
-  return state_name_of(message) == "current_trajectory_state";
+  if (state_name_of(message) == "current_trajectory_state") return true;
+  // The older form: a bare {"trajectory_state":true} without "state" or "command".
+  return message.is_object() && !message.contains("state") && !message.contains("command") &&
+         message.contains("trajectory_state") && message["trajectory_state"].is_boolean();
 }
 
 bool is_trajectory_state_for(const Json& message, int device) {

@@ -89,17 +89,24 @@ std::string command_of(const Json& message);
 std::string state_name_of(const Json& message);
 
 /// Immediate reply to a command: {"command":"movej","receive_state":true},
-/// {"command":"set_gripper","state":true}, {"command":"set_arm_stop","arm_stop":true}.
+/// {"command":"set_gripper","state":true}, {"command":"set_arm_stop","arm_stop":true}; older
+/// controllers answer a motion command with a bare {"receive_state":true} (no "command").
 struct CommandAck {
   std::string command;
   bool accepted = true;  ///< false when any boolean field of the reply is false
 };
 /// Whether `message` is the immediate reply to `sent_command`: its "command" equals the sent
-/// name, or is "set_gripper" for the set_gripper_* commands (as the reference shows).
+/// name, or is "set_gripper" for the set_gripper_* commands (as the reference shows), or it is
+/// a bare ack (is_bare_ack).
 bool is_ack_for(const Json& message, std::string_view sent_command);
+/// {"receive_state":bool} without "command" or "state" (older controllers' motion ack).
+bool is_bare_ack(const Json& message);
 CommandAck decode_command_ack(const Json& message);
 
-/// {"state":"current_trajectory_state","trajectory_state":true,"device":0,"trajectory_connect":1}
+/// The completion report of a motion. Gen 3 and later:
+/// {"state":"current_trajectory_state","trajectory_state":true,"device":0,"trajectory_connect":1};
+/// older controllers omit "device" and "trajectory_connect", or send a bare
+/// {"trajectory_state":true} (both accepted; a missing device is the joints).
 struct TrajectoryState {
   bool succeeded = false;
   int device = 0;  ///< 0 joints, 1 gripper, 2 hand, 3 lift, 4 expansion joint

@@ -101,7 +101,8 @@ void RmSession::check_reply_locked(const std::string& command_name, const Json& 
   try {
     if (is_trajectory_state(message) && !decode_trajectory_state(message).succeeded)
       fail(command_name, "the controller reports the trajectory failed: " + message.dump());
-    if (!command_of(message).empty() && !decode_command_ack(message).accepted)
+    if ((!command_of(message).empty() || is_bare_ack(message)) &&
+        !decode_command_ack(message).accepted)
       fail(command_name, "the controller refused the command: " + message.dump());
   } catch (const ProtocolError& e) {
     fail(command_name,

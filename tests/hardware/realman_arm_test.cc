@@ -359,6 +359,13 @@ INSTANTIATE_TEST_SUITE_P(
                                 {EmulatorFault::raw_reply, 6, 0, true,
                                  R"({"state":"joint_state","joint":[1e23,0,0,0,0,0,0]})"},
                                 "implausible reply: the controller reports joint_1",
+                                "arm stopped (set_arm_stop acknowledged)"},
+                      // Within the limits but 0.5 rad from the previous report, 5 ms earlier:
+                      // faster than joint_1 can move (3.14 rad/s in the URDF).
+                      FaultCase{"joint_jump",
+                                {EmulatorFault::raw_reply, 6, 0, true,
+                                 R"({"state":"joint_state","joint":[34377,0,0,0,0,0,0]})"},
+                                "implausible reply: joint_1 moved",
                                 "arm stopped (set_arm_stop acknowledged)"}),
     [](const auto& info) { return std::string(info.param.name); });
 
