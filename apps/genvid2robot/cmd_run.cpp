@@ -9,9 +9,10 @@
 // writes DIR/trial.json (outcome, failure class, candidates, errors, timings, config),
 // DIR/execution.mp4, DIR/observation/, DIR/verify/batch<k>/, DIR/plan.json and, in the twin,
 // DIR/videogen/ (the stand-in's candidates and, apart, its ground truth). Exit 0 when the task
-// succeeded (real: the execution completed; dry run: the plan is feasible), 3 when the run
-// produced no executable trajectory or the task failed, 2 on bad input, 4 on a hardware fault
-// (the arm was stopped; the message says whether the stop was acknowledged).
+// succeeded (real: the execution completed; dry run: every motion command of the rehearsed
+// execution within the client's limits, none sent), 3 when the run produced no executable
+// trajectory, the task failed or a dry run found violations, 2 on bad input, 4 on a hardware
+// fault (the arm was stopped; the message says whether the stop was acknowledged).
 
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "core/common/error.hpp"
 #include "hardware/execution/file_trial.hpp"
 #include "hardware/realman/real_backend.hpp"
+#include "hardware/realman/realman_arm.hpp"
 #include "hardware/realman/realman_error.hpp"
 #include "sim/backend/sim_backend.hpp"
 #include "sim/trial/sim_trial.hpp"
@@ -97,6 +99,38 @@ void throw_if_hardware_fault(const hw::TrialResult& result) {
     throw core::HardwareFault(result.execution->failure_detail);
 }
 
+// The end of a dry run: the execution went through the client, which checked every motion
+// command against its limits, the workspace box and the step caps and sent none. Exit 0 when
+// the whole plan is within the limits, 3 with the violations (or when there was no feasible
+// plan, or the rehearsal stopped early), 4 on a controller fault.
+int report_dry_run(const hw::Backend& backend, const hw::FileTrialOutcome& outcome) {
+  if (!outcome.result.plan || !outcome.result.plan->feasible) {
+    std::printf("dry run (no --execute): no feasible plan; nothing checked, nothing sent\n");
+    return 3;
+  }
+  const auto* arm = dynamic_cast<const hw::realman::RealManArm*>(backend.arm.get());
+  core::require_input(arm != nullptr, "dry run: the real backend has no RealMan arm");
+  const hw::realman::DryRunReport report = arm->session()->dry_run_report();
+  if (!report.violations.empty()) {
+    std::printf("dry run: %zu commands checked, %zu sent, %zu violation%s of the limits:\n",
+                report.checked, report.sent, report.violations.size(),
+                report.violations.size() == 1 ? "" : "s");
+    for (const auto& violation : report.violations) std::printf("  %s\n", violation.c_str());
+    return 3;
+  }
+  throw_if_hardware_fault(outcome.result);
+  const auto& execution = outcome.result.execution;
+  if (!execution || !execution->completed) {
+    std::printf("dry run: %zu commands checked, %zu sent; the rehearsal stopped early: %s\n",
+                report.checked, report.sent,
+                execution ? execution->failure_detail.c_str() : "no execution");
+    return 3;
+  }
+  std::printf("dry run: %zu commands checked, %zu sent, plan within limits\n", report.checked,
+              report.sent);
+  return 0;
+}
+
 // The same pipeline against the RM75 over RealMan's JSON protocol (hardware/realman) with the
 // first observation, videos and verdicts from files.
 int run_real(const RunArguments& args, const core::Config& config, const std::filesystem::path& out,
@@ -152,13 +186,8 @@ int run_real(const RunArguments& args, const core::Config& config, const std::fi
   }
   planning.write_resolved(out);
   print_summary(outcome.trial_json, out);
+  if (!args.execute) return report_dry_run(backend, outcome);
   throw_if_hardware_fault(outcome.result);
-  if (!args.execute) {
-    const bool feasible = outcome.result.plan && outcome.result.plan->feasible;
-    std::printf("dry run (no --execute): nothing moved; %s\n",
-                feasible ? "the plan is feasible" : "no feasible plan");
-    return feasible ? 0 : 3;
-  }
   return outcome.result.success ? 0 : 3;
 }
 
@@ -231,8 +260,9 @@ const bool kRegistered = register_command(
        cmd->add_option("--verdicts", args->verdicts,
                        "real: VLM verdict files <name>.screen.json {\"pass\",\"reason\"}");
        cmd->add_flag("--execute", args->execute,
-                     "real: let motion commands reach the arm (without it: a dry run that stops "
-                     "after a feasible plan)");
+                     "real: let motion commands reach the arm (without it: a dry run that "
+                     "rehearses the execution through the client, checking and logging every "
+                     "motion command and sending none)");
        args->config.add_to(*cmd);
        return [args] { return run(*args); };
      }});

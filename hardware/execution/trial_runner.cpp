@@ -140,14 +140,8 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
     return trial;
   }
 
-  if (!setup.execute) {
-    trial.failure = "not_run";
-    trial.failure_detail = "dry run: the plan is feasible (plan.json); nothing was executed";
-    trial.timings.total_s = seconds_since(start);
-    return trial;
-  }
-
-  // Phase 5: execution over the interface.
+  // Phase 5: execution over the interface. In a dry run (setup.execute false) the backend
+  // checks and logs every motion command without sending it: the execution is rehearsed.
   t0 = Clock::now();
   FanOut fan_out(in.observers);
   trial.execution = execute_plan(*in.backend, chain, *trial.plan, trial.verification.anchors,
@@ -157,6 +151,16 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
     const bool fault = *trial.execution->failure == "backend_fault";
     trial.failure = fault ? "error" : *trial.execution->failure;
     trial.failure_detail = trial.execution->failure_detail;
+  }
+
+  if (!setup.execute) {
+    if (!trial.failure) {
+      trial.failure = "not_run";
+      trial.failure_detail =
+          "dry run: every motion command was checked and logged, none was sent; nothing moved";
+    }
+    trial.timings.total_s = seconds_since(start);
+    return trial;
   }
 
   // Task check (simulation: physics state; none on real hardware).

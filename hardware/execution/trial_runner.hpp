@@ -50,7 +50,9 @@ struct TrialSetup {
   int candidates_per_batch = 5;   ///< candidates drawn at a time (run.candidates_per_batch)
   int candidate_budget = 15;      ///< at most this many drawn (run.candidate_budget)
   bool write_overlays = false;    ///< verification overlay videos (run.write_overlays)
-  /// false = dry run: stop after a feasible plan (failure "not_run"), nothing moves.
+  /// false = dry run: the execution of a feasible plan is rehearsed on a backend that is itself
+  /// in dry run (it checks and logs every motion command and sends none; the real backend
+  /// without execute=true), then the trial ends as failure "not_run": nothing moved.
   bool execute = true;
   /// Reads run.candidates_per_batch, run.candidate_budget, run.write_overlays.
   static TrialSetup from_config(const core::Config& config);

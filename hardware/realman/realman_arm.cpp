@@ -63,7 +63,10 @@ void RealManArm::check_reported_joints(const std::string& command,
 
 JointState RealManArm::joint_state() {
   JointState state;
-  state.position_rad = arm_state().joint_rad;
+  // In a dry run nothing moves: after a first command the joints are those the commands would
+  // have left the arm at, so that the rehearsal continues from there.
+  state.position_rad =
+      !session_->executes() && last_target_rad_ ? *last_target_rad_ : arm_state().joint_rad;
   state.stamp_s = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
   return state;
 }
@@ -78,6 +81,7 @@ void RealManArm::refuse(const std::string& command, const std::vector<std::strin
   if (streaming_ && session_->executes()) session_->stop();
   streaming_ = false;
   PlanCheck check{problems};
+  session_->record_violation(command + ": " + check.summary());
   throw SafetyViolation(
       command + ": refused by the client-side safety limits, nothing sent: " + check.summary());
 }

@@ -44,7 +44,8 @@ class RealManArm : public Arm {
   RealManArm(std::shared_ptr<RmSession> session, SafetyGuard guard, RealManArmOptions options = {});
 
   int dof() const override { return guard_.dof(); }
-  /// get_current_arm_state (allowed in dry run). Throws RealmanFault on failure.
+  /// get_current_arm_state (allowed in dry run). Throws RealmanFault on failure. In a dry run
+  /// after a motion command: the joints that command would have left the arm at.
   JointState joint_state() override;
   /// The controller's full state report (joints, pose, errors).
   ArmState arm_state();

@@ -42,11 +42,15 @@ void RealManGripper::move(const OrderedJson& command) {
                      options_.motion_timeout_s}});
 }
 
-void RealManGripper::open() { move(set_gripper_release_command(options_.speed, true)); }
+void RealManGripper::open() {
+  move(set_gripper_release_command(options_.speed, true));
+  dry_run_closed_ = false;
+}
 
 void RealManGripper::close(double force_n) {
   move(set_gripper_pick_command(options_.speed, force_units(force_n), true,
                                 options_.continuous_pick));
+  dry_run_closed_ = true;
 }
 
 void RealManGripper::set_opening(double width_m) {
@@ -64,6 +68,9 @@ GripperState RealManGripper::state() {
 
 double RealManGripper::width_m() { return options_.stroke_m * state().actpos / 1000.0; }
 
-bool RealManGripper::holding_object() { return state().mode == kModeStoppedOnForce; }
+bool RealManGripper::holding_object() {
+  if (!session_->executes()) return dry_run_closed_;
+  return state().mode == kModeStoppedOnForce;
+}
 
 }  // namespace gv2r::hw::realman

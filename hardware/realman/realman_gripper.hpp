@@ -29,9 +29,10 @@ class RealManGripper : public Gripper {
   void open() override;
   /// set_gripper_pick_on / set_gripper_pick with force_units(force_n) (blocking).
   void close(double force_n) override;
-  /// get_gripper_state: actpos mapped to metres.
+  /// get_gripper_state: actpos mapped to metres (also in a dry run: the measured opening).
   double width_m() override;
-  /// get_gripper_state: mode 6, "stopped during closing due to force control".
+  /// get_gripper_state: mode 6, "stopped during closing due to force control". In a dry run:
+  /// true after a close (the rehearsal assumes the grasp holds, so the whole plan is checked).
   bool holding_object() override;
   /// set_gripper_position with position_units(width_m) (blocking).
   void set_opening(double width_m);
@@ -46,6 +47,7 @@ class RealManGripper : public Gripper {
   void move(const OrderedJson& command);
   std::shared_ptr<RmSession> session_;
   RealManGripperOptions options_;
+  bool dry_run_closed_ = false;  ///< dry run: the last command was a close
 };
 
 }  // namespace gv2r::hw::realman

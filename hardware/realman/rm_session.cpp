@@ -55,6 +55,16 @@ std::size_t RmSession::unsolicited_count() const {
   return unsolicited_;
 }
 
+void RmSession::record_violation(const std::string& problem) {
+  std::lock_guard lock(mutex_);
+  report_.violations.push_back(problem);
+}
+
+DryRunReport RmSession::dry_run_report() const {
+  std::lock_guard lock(mutex_);
+  return report_;
+}
+
 void RmSession::require_no_fault(const std::string& command) const {
   std::lock_guard lock(mutex_);
   if (faulted_)
@@ -76,10 +86,16 @@ std::optional<std::vector<Json>> RmSession::motion(const OrderedJson& command,
   const std::string name = command.value("command", "");
   require_no_fault(name);
   if (!options_.execute) {
-    log("[dry-run] not sent: " + command.dump());
+    const auto now = Clock::now();
+    if (report_.checked++ == 0) first_dry_run_command_ = now;
+    char at[48];
+    std::snprintf(at, sizeof(at), " (at +%.3f s)",
+                  std::chrono::duration<double>(now - first_dry_run_command_).count());
+    log("[dry-run] not sent: " + command.dump() + at);
     return std::nullopt;
   }
   send_locked(name, command);
+  ++report_.sent;
   std::vector<Json> replies;
   for (const auto& reply : expected)
     replies.push_back(wait_locked(name, reply.what, reply.matches, reply.timeout_s));

@@ -3,8 +3,9 @@
 // framed commands, matches replies to commands while tolerating unsolicited state messages,
 // and owns the fault latch. Every RealMan device client goes through it, so the rules hold
 // for all of them:
-//   - dry run (execute == false): motion commands are logged and NOT sent; state queries and
-//     set_arm_stop are sent;
+//   - dry run (execute == false): motion commands are logged (in order, with the time since
+//     the first one, i.e. when they would have been sent) and NOT sent; state queries and
+//     set_arm_stop are sent; dry_run_report() counts them and the violations found;
 //   - any reply timeout, lost connection, malformed message (invalid JSON, a number beyond
 //     double), controller error (arm_err / sys_err != 0), refused command or failed trajectory
 //     stops the arm (set_arm_stop on the open connection, or on a fresh one when the link is
@@ -42,6 +43,14 @@ struct SessionOptions {
 
 /// Predicate recognising the reply a command waits for.
 using ReplyMatcher = std::function<bool(const Json&)>;
+
+/// What a dry run went through: motion commands checked and logged, motion commands sent
+/// (always 0 in a dry run), and the problems the client-side limits found, in order.
+struct DryRunReport {
+  std::size_t checked = 0;
+  std::size_t sent = 0;
+  std::vector<std::string> violations;
+};
 
 /// One reply a motion command waits for, in order.
 struct ExpectedReply {
@@ -91,6 +100,10 @@ class RmSession {
   /// Messages received that matched no pending command (tolerated and logged).
   std::size_t unsolicited_count() const;
 
+  /// Records a motion the client-side limits refused (kept in dry_run_report()).
+  void record_violation(const std::string& problem);
+  DryRunReport dry_run_report() const;
+
  private:
   using Clock = std::chrono::steady_clock;
   void send_locked(const std::string& command_name, const OrderedJson& command);
@@ -108,6 +121,8 @@ class RmSession {
   bool faulted_ = false;
   std::string fault_;
   std::size_t unsolicited_ = 0;
+  DryRunReport report_;
+  Clock::time_point first_dry_run_command_;
 };
 
 }  // namespace gv2r::hw::realman

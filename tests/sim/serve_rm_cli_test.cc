@@ -178,15 +178,16 @@ void serve_delivery(const std::string& out, ServedDelivery& served) {
 // plane, how close depending on where along the handle the grasp is (lowest TCP height -1.2 mm
 // with the current grasp, +2.2 mm with one 27 mm from it).
 std::vector<std::string> run_real_arguments(const std::string& out, const std::string& robot_port,
-                                            const std::string& camera_port) {
+                                            const std::string& camera_port, bool execute = true) {
   std::vector<std::string> a = {"run",      "--task",       "delivery",  "--backend",
                                 "real",     "--robot-host", "127.0.0.1", "--robot-port",
                                 robot_port, "--camera",     "sim"};
   if (!camera_port.empty()) a.insert(a.end(), {"--camera-port", camera_port});
   a.insert(a.end(),
            {"--scene", out + "/files/observation", "--candidates", out + "/files/candidates",
-            "--verdicts", out + "/files/verdicts", "--execute", "--no-video", "--out", out + "/run",
-            "--set", "realman.workspace_min_m=[-0.75,-0.75,-0.01]"});
+            "--verdicts", out + "/files/verdicts", "--no-video", "--out", out + "/run", "--set",
+            "realman.workspace_min_m=[-0.75,-0.75,-0.01]"});
+  if (execute) a.push_back("--execute");
   return a;
 }
 
@@ -213,6 +214,73 @@ TEST(ServeRmCli, RunBackendRealAgainstTheServedTwinAchievesTheTask) {
   serve.terminate();
   const std::string summary = serve.rest();
   EXPECT_EQ(serve.wait(), 0) << summary;
+}
+
+// The twin's arm joints and gripper width (ground truth, evaluation-only query).
+std::vector<double> twin_arm_and_gripper(const std::string& camera_port) {
+  hw::netcam::NetcamClientOptions query;
+  query.port = std::stoi(camera_port);
+  const auto state = hw::netcam::netcam_query(query, hw::netcam::request(kGetTwinState));
+  std::vector<double> values = state["arm_joints_rad"].get<std::vector<double>>();
+  values.push_back(state["gripper_width_m"].get<double>());
+  return values;
+}
+
+// Without --execute the execution is rehearsed through the client: every motion command is
+// checked and logged as not sent, in order with its time, the run ends with the count and
+// exit 0, and the served twin has not moved.
+TEST(ServeRmCli, RunBackendRealDryRunChecksEveryCommandAndSendsNone) {
+  const std::string out =
+      std::string(GV2R_TEST_OUTPUT_DIR) + "/run_real_dry_" + std::to_string(getpid());
+  ServedDelivery served;
+  ASSERT_NO_FATAL_FAILURE(serve_delivery(out, served));
+  const std::vector<double> before = twin_arm_and_gripper(served.camera_port);
+  ServeProcess run(run_real_arguments(out, served.rm_port, "", false));
+  const std::string output = run.rest();
+  EXPECT_EQ(run.wait(), 0) << output;
+  std::smatch counts;
+  ASSERT_TRUE(std::regex_search(
+      output, counts, std::regex("dry run: (\\d+) commands checked, 0 sent, plan within limits")))
+      << output;
+  const int checked = std::stoi(counts[1]);
+  EXPECT_GT(checked, 50) << output;  // the approach, the gripper and every streamed target
+  const auto logged = [&](const std::string& text) {
+    std::size_t n = 0;
+    for (std::size_t at = output.find(text); at != std::string::npos;
+         at = output.find(text, at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(logged("[dry-run] not sent: "), static_cast<std::size_t>(checked));
+  EXPECT_NE(output.find("[dry-run] not sent: {\"command\":\"movej\""), std::string::npos);
+  EXPECT_NE(output.find("(at +0.000 s)"), std::string::npos) << output;
+  const std::vector<double> after = twin_arm_and_gripper(served.camera_port);
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t i = 0; i < after.size(); ++i) EXPECT_NEAR(after[i], before[i], 1e-6) << i;
+  served.serve->terminate();
+  served.serve->wait();
+}
+
+// A workspace box the plan leaves (its top 5 cm above the base): the dry run names the refused
+// command and exits 3.
+TEST(ServeRmCli, RunBackendRealDryRunReportsViolationsAndExitsThree) {
+  const std::string out =
+      std::string(GV2R_TEST_OUTPUT_DIR) + "/run_real_dry_violation_" + std::to_string(getpid());
+  ServedDelivery served;
+  ASSERT_NO_FATAL_FAILURE(serve_delivery(out, served));
+  std::vector<std::string> arguments = run_real_arguments(out, served.rm_port, "", false);
+  arguments.insert(arguments.end(), {"--set", "realman.workspace_max_m=[0.75,0.75,0.05]"});
+  ServeProcess run(arguments);
+  const std::string output = run.rest();
+  EXPECT_EQ(run.wait(), 3) << output;
+  EXPECT_TRUE(std::regex_search(
+      output, std::regex("dry run: \\d+ commands checked, 0 sent, 1 violation of the limits")))
+      << output;
+  EXPECT_NE(output.find("\n  movej: "), std::string::npos) << output;
+  EXPECT_NE(output.find("outside the workspace box"), std::string::npos) << output;
+  EXPECT_EQ(output.find("plan within limits"), std::string::npos) << output;
+  served.serve->terminate();
+  served.serve->wait();
 }
 
 // Forwards one client's RealMan JSON connection to the served twin and, after `after_canfd`
