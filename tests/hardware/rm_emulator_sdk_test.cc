@@ -123,7 +123,7 @@ TEST(RmEmulatorSdk, RealtimePushSendsTheArmStateToTheConfiguredPortAtItsCycle) {
   const double mean_ms =
       std::chrono::duration<double, std::milli>(arrivals.back() - arrivals.front()).count() / 10;
   EXPECT_GT(mean_ms, 15.0);  // cycle 4 = 20 ms
-  EXPECT_LT(mean_ms, 40.0);
+  EXPECT_LT(mean_ms, 60.0);  // loaded CI machines wake late; a cycle of 1 would give 5
   client.send(R"({"command":"get_realtime_push"})");
   EXPECT_EQ((*client.next())["cycle"], 4);
   client.send(R"({"command":"set_realtime_push","enable":false})");

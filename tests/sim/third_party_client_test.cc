@@ -129,6 +129,32 @@ json one_pushed_state(ControllerLink& link) {
   return state;
 }
 
+// 50 streamed steps of 0.2 degree on joint 1 from `q`, one per 20 ms; Gen 2 answers each.
+// Returns the joints afterwards.
+std::vector<long long> stream_fifty_steps(ControllerLink& link, std::vector<long long> step) {
+  for (int k = 0; k < 50; ++k) {
+    step[0] += 200;
+    const json reply = link.ask({{"command", "movej_canfd"}, {"joint", step}, {"follow", false}});
+    EXPECT_EQ(reply["state"], "joint_state") << reply;
+    EXPECT_EQ(reply["arm_err"], 0) << "step " << k << ": " << reply;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return joints_of(link.ask({{"command", "get_joint_degree"}})["joint"]);
+}
+
+// Gripper: pick (blocking: ack then the gripper's trajectory state), its state, open.
+void pick_and_open(ControllerLink& link) {
+  link.send({{"command", "set_gripper_pick_on"}, {"speed", 500}, {"force", 200}, {"block", true}});
+  EXPECT_EQ((*link.receive())["state"], true);
+  EXPECT_EQ((*link.receive(10.0))["device"], 1);
+  const json closed = link.ask({{"command", "get_gripper_state"}});
+  EXPECT_LT(closed["actpos"].get<int>(), 100) << closed;
+  link.send({{"command", "set_gripper_position"}, {"position", 1000}, {"block", true}});
+  EXPECT_EQ((*link.receive())["state"], true);
+  EXPECT_EQ((*link.receive(10.0))["device"], 1);
+  EXPECT_GT(link.ask({{"command", "get_gripper_state"}})["actpos"].get<int>(), 900);
+}
+
 TEST(ThirdPartyClient, DrivesTheServedTwinAsRealMansSdkWould) {
   ServeProcess serve({"sim", "serve-rm", "--task", "lifting", "--seed", "3", "--port", "0",
                       "--timeout", "120", "--set", "sim.image_width=160", "--set",
@@ -167,28 +193,9 @@ TEST(ThirdPartyClient, DrivesTheServedTwinAsRealMansSdkWould) {
   q = joints_of(link.ask({{"command", "get_joint_degree"}})["joint"]);
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(q[i], target[i], 600) << "joint " << i + 1;
 
-  // 50 streamed steps of 0.2 degree on joint 1, one per 20 ms; Gen 2 answers each.
-  std::vector<long long> step = q;
-  for (int k = 0; k < 50; ++k) {
-    step[0] += 200;
-    const json reply = link.ask({{"command", "movej_canfd"}, {"joint", step}, {"follow", false}});
-    ASSERT_EQ(reply["state"], "joint_state") << reply;
-    ASSERT_EQ(reply["arm_err"], 0) << "step " << k << ": " << reply;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  const auto streamed = joints_of(link.ask({{"command", "get_joint_degree"}})["joint"]);
+  const auto streamed = stream_fifty_steps(link, q);
   EXPECT_NEAR(streamed[0], q[0] + 10000, 1500);  // 10 degrees, less the tracking lag
-
-  // Gripper: pick (blocking: ack then the gripper's trajectory state), state, open.
-  link.send({{"command", "set_gripper_pick_on"}, {"speed", 500}, {"force", 200}, {"block", true}});
-  EXPECT_EQ((*link.receive())["state"], true);
-  EXPECT_EQ((*link.receive(10.0))["device"], 1);
-  const json closed = link.ask({{"command", "get_gripper_state"}});
-  EXPECT_LT(closed["actpos"].get<int>(), 100) << closed;
-  link.send({{"command", "set_gripper_position"}, {"position", 1000}, {"block", true}});
-  EXPECT_EQ((*link.receive())["state"], true);
-  EXPECT_EQ((*link.receive(10.0))["device"], 1);
-  EXPECT_GT(link.ask({{"command", "get_gripper_state"}})["actpos"].get<int>(), 900);
+  pick_and_open(link);
 
   EXPECT_EQ(link.ask({{"command", "set_arm_stop"}}),
             json::parse(R"({"command":"set_arm_stop","arm_stop":true})"));
