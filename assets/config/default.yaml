@@ -35,6 +35,8 @@ tracking:
                               # it was tracked into (follows appearance change; may drift)
   trust_full_matches: false   # lk: a template match at full_template_ncc is accepted even when the
                               # translation-only forward-backward check fails (fast in-plane turns)
+  mask_templates: false       # lk: each anchor's template keeps only the object's pixels (the union of
+                              # the part masks), so a window across the outline ignores the background
   dis_preset: fast            # dis: ultrafast | fast | medium (cv::DISOpticalFlow presets)
   fit_mode: none              # none | resize | crop: what to do when the video aspect differs
   aspect_tolerance: 0.005     # relative aspect difference up to which a video is simply resized

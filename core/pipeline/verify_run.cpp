@@ -100,6 +100,7 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     if (options.write_overlays) fs::create_directories(options.out_dir / "overlays");
   }
 
+  const cv::Mat object_mask = scene.object_mask();
   std::future<double> pending_overlay;
   for (size_t i = 0; i < count; ++i) {
     t0 = std::chrono::steady_clock::now();
@@ -109,7 +110,7 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     if (write && options.write_overlays)
       keep = [&frames](int, const cv::Mat& frame) { frames.push_back(frame); };
     const Tracks tracks =
-        track_candidate(scene.rgb, run.result.anchors, video, tracking_params, keep);
+        track_candidate(scene.rgb, run.result.anchors, video, tracking_params, keep, object_mask);
     run.timings.tracking_s += seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();

@@ -31,9 +31,35 @@ inline bool inside(const cv::Mat& image, double u, double v) {
 }  // namespace
 
 AnchorTemplate::AnchorTemplate(const FramePyramid& first_frame, const Eigen::Vector2d& uv,
-                               int window_px, double min_texture)
+                               int window_px, double min_texture, const cv::Mat& support)
     : uv_(uv), window_px_(window_px), radius_(window_px / 2) {
-  build(first_frame, Eigen::Matrix2d::Identity(), uv, min_texture, first_frame.max_level() + 1);
+  const int level_count = first_frame.max_level() + 1;
+  build(first_frame, Eigen::Matrix2d::Identity(), uv, min_texture, level_count,
+        support.empty() ? Supports{} : supports_from(support, uv, level_count));
+}
+
+AnchorTemplate::Supports AnchorTemplate::supports_from(const cv::Mat& mask,
+                                                       const Eigen::Vector2d& uv,
+                                                       int level_count) const {
+  const int side = window_px_;
+  Supports supports(static_cast<size_t>(level_count));
+  for (int l = 0; l < level_count; ++l) {
+    // Level-l template offset (j - r, i - r) sits at uv + 2^l (j - r, i - r) in I0 pixels.
+    const double scale = static_cast<double>(1 << l);
+    std::vector<unsigned char> on(static_cast<size_t>(side * side), 0);
+    bool all = true;
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < side; ++j) {
+        const int x = static_cast<int>(std::lround(uv.x() + scale * (j - radius_)));
+        const int y = static_cast<int>(std::lround(uv.y() + scale * (i - radius_)));
+        const bool covered =
+            x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<unsigned char>(y, x);
+        on[static_cast<size_t>(i * side + j)] = covered ? 1 : 0;
+        all = all && covered;
+      }
+    if (!all) supports[static_cast<size_t>(l)] = std::move(on);
+  }
+  return supports;
 }
 
 AnchorTemplate AnchorTemplate::resampled(const FramePyramid& frame, const AffineWarp& warp,
@@ -42,12 +68,14 @@ AnchorTemplate AnchorTemplate::resampled(const FramePyramid& frame, const Affine
   out.uv_ = uv_;
   out.window_px_ = window_px_;
   out.radius_ = radius_;
-  out.build(frame, warp.A, warp.b, min_texture, 1);  // aligned at full resolution only
+  const Supports support{levels_.empty() ? std::vector<unsigned char>{} : levels_[0].support};
+  out.build(frame, warp.A, warp.b, min_texture, 1, support);  // aligned at full resolution only
   return out;
 }
 
 void AnchorTemplate::build(const FramePyramid& frame, const Eigen::Matrix2d& A,
-                           const Eigen::Vector2d& b, double min_texture, int level_count) {
+                           const Eigen::Vector2d& b, double min_texture, int level_count,
+                           const Supports& supports) {
   const int side = window_px_;
   const int n = side * side;
   levels_.assign(static_cast<size_t>(std::min(level_count, frame.max_level() + 1)), Level{});
@@ -86,28 +114,52 @@ void AnchorTemplate::build(const FramePyramid& frame, const Eigen::Matrix2d& A,
         level.steepest.row(k) << gx * x, gy * x, gx * y, gy * y, gx, gy;
       }
     }
-    level.mean = level.intensity.mean();
-    level.centered = level.intensity.array() - level.mean;
-    level.stddev = std::sqrt(level.centered.squaredNorm() / n);
-    // Textured: the translation block of the Hessian (the structure tensor) is well posed.
-    const Eigen::Matrix2d structure =
-        (level.steepest.rightCols<2>().transpose() * level.steepest.rightCols<2>()).cast<double>() /
-        n;
-    // The error is normalised for brightness gain and offset, so the Jacobian must be too:
-    // remove from each steepest-descent image its mean and its component along the centred
-    // template. Without this, a patch with a brightness slope converges only linearly.
-    level.steepest.rowwise() -= level.steepest.colwise().mean();
-    const float centered_norm2 = level.centered.squaredNorm();
-    if (centered_norm2 > 1e-6f)
-      level.steepest -=
-          level.centered * (level.centered.transpose() * level.steepest) / centered_norm2;
-    level.hessian = (level.steepest.transpose() * level.steepest).cast<double>();
-    const double min_eigenvalue =
-        0.5 * (structure.trace() - std::sqrt(std::pow(structure(0, 0) - structure(1, 1), 2) +
-                                             4 * structure(0, 1) * structure(0, 1)));
-    level.usable = min_eigenvalue >= min_texture && level.stddev > 1e-3f;
+    if (l < supports.size()) level.support = supports[l];
+    finish_level(level, min_texture);
   }
   textured_ = !levels_.empty() && levels_[0].usable;
+}
+
+void AnchorTemplate::finish_level(Level& level, double min_texture) const {
+  const int n = static_cast<int>(level.intensity.size());
+  Eigen::VectorXf weight = Eigen::VectorXf::Ones(n);
+  for (size_t k = 0; k < level.support.size(); ++k)
+    weight[static_cast<Eigen::Index>(k)] = level.support[k];
+  level.support_count = static_cast<int>(weight.sum());
+  if (level.support_count < kMinSupportFraction * n) return;  // too little of the object
+  const float count = static_cast<float>(level.support_count);
+  level.steepest = weight.asDiagonal() * level.steepest;
+  level.mean = level.intensity.dot(weight) / count;
+  level.centered = weight.cwiseProduct((level.intensity.array() - level.mean).matrix());
+  level.stddev = std::sqrt(level.centered.squaredNorm() / count);
+  // Textured: the translation block of the Hessian (the structure tensor) is well posed.
+  const Eigen::Matrix2d structure =
+      (level.steepest.rightCols<2>().transpose() * level.steepest.rightCols<2>()).cast<double>() /
+      count;
+  // The error is normalised for brightness gain and offset, so the Jacobian must be too:
+  // remove from each steepest-descent image its mean and its component along the centred
+  // template. Without this, a patch with a brightness slope converges only linearly.
+  const Eigen::Matrix<float, 1, 6> sd_mean = weight.transpose() * level.steepest / count;
+  level.steepest -= weight * sd_mean;
+  const float centered_norm2 = level.centered.squaredNorm();
+  if (centered_norm2 > 1e-6f)
+    level.steepest -=
+        level.centered * (level.centered.transpose() * level.steepest) / centered_norm2;
+  level.hessian = (level.steepest.transpose() * level.steepest).cast<double>();
+  const double min_eigenvalue =
+      0.5 * (structure.trace() - std::sqrt(std::pow(structure(0, 0) - structure(1, 1), 2) +
+                                           4 * structure(0, 1) * structure(0, 1)));
+  level.usable = min_eigenvalue >= min_texture && level.stddev > 1e-3f;
+}
+
+int AnchorTemplate::restrict_to_support(const Level& level, int valid, Workspace& workspace) const {
+  if (level.support.empty()) return valid;
+  int count = 0;
+  for (size_t k = 0; k < level.support.size(); ++k) {
+    workspace.valid[k] = workspace.valid[k] && level.support[k];
+    count += workspace.valid[k];
+  }
+  return count;
 }
 
 int AnchorTemplate::sample(const cv::Mat& image, const Eigen::Matrix2d& A, const Eigen::Vector2d& b,
@@ -219,8 +271,8 @@ bool AnchorTemplate::align_level(const cv::Mat& image, int level_index, Eigen::M
   int valid = 0;
   for (int it = 0; it < options.max_iterations; ++it) {
     iterations = it + 1;
-    valid = sample(image, A, b, workspace);
-    if (valid < options.min_valid_fraction * n) return false;
+    valid = restrict_to_support(level, sample(image, A, b, workspace), workspace);
+    if (valid < options.min_valid_fraction * level.support_count) return false;
     // Brightness model: frame = gain * template + offset, over the pixels in the image.
     Eigen::Matrix<float, 6, 1> gradient;
     Eigen::Matrix<double, 6, 6> hessian;
@@ -332,7 +384,8 @@ TemplateAlignResult AnchorTemplate::align(const FramePyramid& frame, AffineWarp&
 double AnchorTemplate::correlation(const FramePyramid& frame, const AffineWarp& warp,
                                    Workspace& workspace) const {
   if (levels_.empty() || levels_[0].intensity.size() == 0) return -1.0;
-  const int valid = sample(frame.level(0), warp.A, warp.b, workspace);
+  const int valid =
+      restrict_to_support(levels_[0], sample(frame.level(0), warp.A, warp.b, workspace), workspace);
   if (valid <= 1) return -1.0;
   return correlation_at(0, valid, workspace);
 }

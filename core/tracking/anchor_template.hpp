@@ -6,6 +6,10 @@
 // the optimum of a match against I0 itself, not a sum of frame-to-frame steps, so errors do
 // not add up over the video. The affine warp follows the patch as the object turns or scales
 // in the image. Each anchor is aligned on its own (no model couples anchors).
+//
+// An optional support mask (the object's mask in I0) restricts the template to the object's
+// own pixels: a window that straddles the object's outline would otherwise also match the
+// background, which does not move with the object, and pull the anchor back towards it.
 
 #include <Eigen/Core>
 #include <vector>
@@ -49,13 +53,19 @@ class AnchorTemplate {
   /// sub-pixel) at every level of `first_frame`, with gradients and the Gauss-Newton Hessian.
   /// A level is usable when the smaller eigenvalue of its mean structure tensor (squared gray
   /// levels per pixel) reaches `min_texture` and the patch lies inside the image.
+  /// With a `support` mask (CV_8U of I0's size, nonzero = object; empty = the whole window),
+  /// only window pixels on the mask take part in the alignment, the texture test and the
+  /// correlation; a level keeps at least kMinSupportFraction of its window on the mask.
   AnchorTemplate(const FramePyramid& first_frame, const Eigen::Vector2d& uv, int window_px,
-                 double min_texture = 0.1);
+                 double min_texture = 0.1, const cv::Mat& support = cv::Mat());
+
+  /// Least fraction of the window a support mask must leave for a level to be usable.
+  static constexpr double kMinSupportFraction = 0.25;
 
   /// The same template with the appearance `frame` shows under `warp` (the patch the frame
   /// has where `warp` maps the template), for tracking with an updated template; alignments
-  /// against it keep this template's warp coordinates. Full resolution only (align it with
-  /// coarsest_level 0). Not textured when that patch is flat or leaves the frame.
+  /// against it keep this template's warp coordinates, and its support. Full resolution only
+  /// (align it with coarsest_level 0). Not textured when that patch is flat or leaves the frame.
   AnchorTemplate resampled(const FramePyramid& frame, const AffineWarp& warp,
                            double min_texture = 0.1) const;
 
@@ -84,8 +94,18 @@ class AnchorTemplate {
     Eigen::Matrix<float, Eigen::Dynamic, 6> steepest;
     Eigen::Matrix<double, 6, 6> hessian;
     float mean = 0, stddev = 0;
+    // Window pixels on the support mask (empty: all of them), and how many there are.
+    std::vector<unsigned char> support;
+    int support_count = 0;
     bool usable = false;
   };
+  using Supports = std::vector<std::vector<unsigned char>>;
+  // Per level, the window pixels that `mask` (I0 size) covers; empty when it covers all.
+  Supports supports_from(const cv::Mat& mask, const Eigen::Vector2d& uv, int level_count) const;
+  // Clears workspace.valid where the level's support is 0; returns the remaining count.
+  int restrict_to_support(const Level& level, int valid, Workspace& workspace) const;
+  // Mean, centring, normalised steepest descent and Hessian over the support of `level`.
+  void finish_level(Level& level, double min_texture) const;
   // Samples the level image under the warp (level pixels); returns the in-image pixel count.
   int sample(const cv::Mat& image, const Eigen::Matrix2d& A, const Eigen::Vector2d& b,
              Workspace& workspace) const;
@@ -95,9 +115,10 @@ class AnchorTemplate {
                    double& ncc) const;
   double correlation_at(int level, int valid, const Workspace& workspace) const;
   AnchorTemplate() = default;
-  // Samples the first `level_count` levels of `frame` under x -> A x + b (b in level-0 px).
+  // Samples the first `level_count` levels of `frame` under x -> A x + b (b in level-0 px),
+  // on `supports` (per level; missing or empty = the whole window).
   void build(const FramePyramid& frame, const Eigen::Matrix2d& A, const Eigen::Vector2d& b,
-             double min_texture, int level_count);
+             double min_texture, int level_count, const Supports& supports = {});
 
   Eigen::Vector2d uv_;
   int window_px_ = 0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <stdexcept>
 
@@ -31,6 +32,8 @@ struct AnchorState {
 // search that has not settled by then has not found the anchor.
 constexpr int kMaxSearchInterval = 4;
 constexpr int kSearchIterations = 10;
+// Pixels the object mask loses at its outline before it becomes the templates' support.
+constexpr int kMaskErosionPx = 2;
 
 bool inside_image(const Eigen::Vector2d& uv, cv::Size size) {
   return uv.x() >= 0 && uv.y() >= 0 && uv.x() <= size.width - 1.0 && uv.y() <= size.height - 1.0;
@@ -103,9 +106,13 @@ bool match_brightness(const FramePyramid& reference, const FramePyramid& frame,
 
 Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoSource& video,
                 const TrackingParams& params, const FrameCallback& on_frame,
-                LkDiagnostics* diagnostics) {
+                LkDiagnostics* diagnostics, const cv::Mat& object_mask) {
   if (first_frame_bgr.empty() || first_frame_bgr.size() != video.camera_size())
     throw std::invalid_argument("track_lk: first frame must have the camera size of the video");
+  if (!object_mask.empty() &&
+      (object_mask.size() != first_frame_bgr.size() || object_mask.type() != CV_8UC1))
+    throw std::invalid_argument(
+        "track_lk: the object mask must be CV_8U of the first frame's size");
   const int K = static_cast<int>(anchors.size());
   const cv::Size size = first_frame_bgr.size();
   const PyramidLkOptions lk_options{params.window_px, params.pyramid_levels, params.max_iterations,
@@ -115,6 +122,10 @@ Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoS
   TemplateAlignOptions search_options = align_options;
   search_options.max_iterations = std::min(params.max_iterations, kSearchIterations);
 
+  // Pixels at the mask's outline mix object and background (and a segmentation's outline is
+  // uncertain by a pixel or two): the templates keep the object's interior only.
+  cv::Mat support;
+  if (!object_mask.empty()) cv::erode(object_mask, support, cv::Mat(), {-1, -1}, kMaskErosionPx);
   FramePyramid reference;
   reference.build(first_frame_bgr, params.window_px, params.pyramid_levels);
   std::vector<AnchorTemplate> templates;
@@ -122,7 +133,7 @@ Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoS
   std::vector<AnchorState> states(static_cast<size_t>(K));
   for (int k = 0; k < K; ++k) {
     templates.emplace_back(reference, anchors[static_cast<size_t>(k)].uv, params.window_px,
-                           params.min_texture);
+                           params.min_texture, support);
     AnchorState& s = states[static_cast<size_t>(k)];
     s.warp.b = anchors[static_cast<size_t>(k)].uv;
     s.usable = templates.back().textured() && inside_image(s.warp.b, size);

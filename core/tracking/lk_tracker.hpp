@@ -36,6 +36,9 @@
 //    anchor's look in the last frame it was tracked into (AnchorTemplate::resampled), full
 //    matches only. This follows a look that drifts away from I0 and gives up the no-drift
 //    property above: errors can add up over the frames matched this way.
+// With tracking.mask_templates, each template holds only the object's pixels of its window
+// (the union of the part masks): a window across the object's outline would otherwise match
+// the background too, which stays put while the object moves.
 // Anchors whose I0 patch is too flat to localise (tracking.min_texture), or closer to the
 // border than half a window, are invisible (alpha 0) in every frame. Brightness differences
 // between I0 and the video (gain and offset) are compensated.
@@ -64,10 +67,12 @@ struct LkDiagnostics {
 /// Tracks `anchors` (uv in pixels of I0 = `first_frame_bgr`, CV_8UC3 of the camera size)
 /// through every remaining frame of `video` (which must yield frames of that size). Returns
 /// one track per anchor, in anchors order, frame t = video frame t, uv in camera pixels.
-/// Consumes the video; calls `on_frame` for every frame. Throws InputError from the video,
-/// std::invalid_argument when `first_frame_bgr` is not of the video's camera size.
+/// With `object_mask` (CV_8U of I0's size, nonzero = the object), the I0 templates hold only
+/// the object's pixels (AnchorTemplate's support). Consumes the video; calls `on_frame` for
+/// every frame. Throws InputError from the video, std::invalid_argument when `first_frame_bgr`
+/// is not of the video's camera size or the mask not of its size.
 Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoSource& video,
                 const TrackingParams& params, const FrameCallback& on_frame = {},
-                LkDiagnostics* diagnostics = nullptr);
+                LkDiagnostics* diagnostics = nullptr, const cv::Mat& object_mask = cv::Mat());
 
 }  // namespace gv2r::core

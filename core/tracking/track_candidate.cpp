@@ -7,10 +7,12 @@
 namespace gv2r::core {
 
 Tracks track_candidate(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoSource& video,
-                       const TrackingParams& params, const FrameCallback& on_frame) {
+                       const TrackingParams& params, const FrameCallback& on_frame,
+                       const cv::Mat& object_mask) {
   switch (params.tracker) {
     case TrackerKind::lk:
-      return track_lk(first_frame_bgr, anchors, video, params, on_frame);
+      return track_lk(first_frame_bgr, anchors, video, params, on_frame, nullptr,
+                      params.mask_templates ? object_mask : cv::Mat());
     case TrackerKind::dis:
       return track_dis(first_frame_bgr, anchors, video, params, on_frame);
     case TrackerKind::external:

@@ -16,8 +16,11 @@ namespace gv2r::core {
 /// external_tracks.hpp). Returns one track per anchor in anchors order, frame t = video frame
 /// t, uv in camera pixels of I0's camera, alpha in [0, 1]. Reads the video once to its end
 /// (call with a freshly opened source) and calls `on_frame` for every frame. Throws
-/// InputError naming the file for bad videos or external track files.
+/// InputError naming the file for bad videos or external track files. `object_mask` (CV_8U of
+/// I0's size, e.g. SceneBundle::object_mask()) restricts the lk templates to the object when
+/// params.mask_templates is set; the other trackers ignore it.
 Tracks track_candidate(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoSource& video,
-                       const TrackingParams& params, const FrameCallback& on_frame = {});
+                       const TrackingParams& params, const FrameCallback& on_frame = {},
+                       const cv::Mat& object_mask = cv::Mat());
 
 }  // namespace gv2r::core

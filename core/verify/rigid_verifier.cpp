@@ -49,6 +49,9 @@ class FrameVerifier {
     frame.visible = static_cast<int>(points_.size());
     if (frame.visible < params_.min_anchors) {
       invalidate(frame, FrameFault::lost_anchors, "too few visible anchors");
+    } else if (frame.visible < survival_inliers_) {
+      // No consensus among these can reach min_anchor_survival of all anchors.
+      invalidate(frame, FrameFault::lost_anchors, "too few visible anchors among all anchors");
     } else if (nearly_collinear(points_, params_.degeneracy_min_sigma_m)) {
       invalidate(frame, FrameFault::degenerate, "anchors nearly collinear");
     } else if (solve(frame) && check_ambiguity(frame)) {

@@ -51,8 +51,8 @@ core::VerifyRun RekepStyleEstimator::estimate(const core::SceneBundle& observati
     CandidateOutcome outcome;
     const auto t_track = Clock::now();
     core::VideoSource video = open_candidate_video(candidate, observation, tracking);
-    const core::Tracks tracks =
-        core::track_candidate(observation.rgb, run.result.anchors, video, tracking);
+    const core::Tracks tracks = core::track_candidate(observation.rgb, run.result.anchors, video,
+                                                      tracking, {}, observation.object_mask());
     timings.tracking_s += seconds_since(t_track);
     const auto t_pose = Clock::now();
     std::vector<core::FrameEstimate> frames(static_cast<size_t>(tracks.frames));

@@ -126,5 +126,73 @@ TEST(AnchorTemplate, AWindowPartlyOutsideTheFrameStillAlignsOnItsVisiblePart) {
   EXPECT_LT((warp.b - Eigen::Vector2d(193.4, 100)).norm(), 0.05);
 }
 
+// A textured square object over another, static texture; the object turns by 8 degrees and
+// shifts by (5.3, -3.8) px. Returns the first frame, the moved frame, the object's mask in the
+// first frame and the object's motion.
+struct ObjectPair {
+  FramePyramid first, moved;
+  cv::Mat mask;
+  cv::Matx23d M;
+};
+
+ObjectPair object_over_background() {
+  const cv::Size size(240, 200);
+  const cv::Mat background = testing::procedural_texture(size, 9);
+  const cv::Mat object = testing::procedural_texture(size, 5);
+  ObjectPair pair;
+  pair.mask = cv::Mat::zeros(size, CV_8U);
+  cv::rectangle(pair.mask, cv::Rect(70, 50, 100, 100), cv::Scalar(255), cv::FILLED);
+  pair.M = testing::turn_about(8 * kDeg, {120, 100}, {5.3, -3.8});
+  cv::Mat first = background.clone(), moved = background.clone(), moved_object, moved_mask;
+  object.copyTo(first, pair.mask);
+  cv::warpAffine(object, moved_object, pair.M, size, cv::INTER_LINEAR);
+  cv::warpAffine(pair.mask, moved_mask, pair.M, size, cv::INTER_NEAREST);
+  moved_object.copyTo(moved, moved_mask);
+  pair.first.build(first, 21, 2);
+  pair.moved.build(moved, 21, 2);
+  return pair;
+}
+
+TEST(AnchorTemplate, ASupportMaskKeepsTheStaticBackgroundOutOfTheMatch) {
+  const ObjectPair pair = object_over_background();
+  AnchorTemplate::Workspace workspace;
+  // 4 px inside the object's left edge: 6 of the window's 21 columns show the background.
+  const Eigen::Vector2d uv(74, 100);
+  const Eigen::Vector2d truth = testing::apply(pair.M, uv);
+  // The mask is eroded by 2 px, as the tracker does: pixels at the outline mix both textures.
+  cv::Mat support;
+  cv::erode(pair.mask, support, cv::Mat(), {-1, -1}, 2);
+  const AnchorTemplate masked(pair.first, uv, 21, 0.1, support);
+  const AnchorTemplate whole(pair.first, uv, 21, 0.1);
+  ASSERT_TRUE(masked.textured());
+  AffineWarp masked_warp, whole_warp;
+  masked_warp.b = whole_warp.b = truth + Eigen::Vector2d(1.0, -1.0);
+  const TemplateAlignResult masked_result = masked.align(pair.moved, masked_warp, 1, {}, workspace);
+  ASSERT_TRUE(masked_result.converged);
+  EXPECT_LT((masked_warp.b - truth).norm(), 0.1);
+  EXPECT_GT(masked_result.ncc, 0.99);
+  // The whole window also matches the background, which did not move with the object.
+  const TemplateAlignResult whole_result = whole.align(pair.moved, whole_warp, 1, {}, workspace);
+  if (whole_result.converged) {
+    EXPECT_GT((whole_warp.b - truth).norm(), 3 * (masked_warp.b - truth).norm());
+    EXPECT_LT(whole_result.ncc, masked_result.ncc);
+  }
+  // The correlation at the truth counts the object's pixels only.
+  AffineWarp at_truth;
+  at_truth.b = truth;
+  at_truth.A = Eigen::Rotation2Dd(8 * kDeg).toRotationMatrix();
+  EXPECT_GT(masked.correlation(pair.moved, at_truth, workspace), 0.99);
+}
+
+TEST(AnchorTemplate, ASupportMaskCoveringTooLittleOfTheWindowIsNotTrackable) {
+  const ObjectPair pair = object_over_background();
+  // 4 px outside the object: 7 of the window's 21 columns (a third) on it...
+  EXPECT_TRUE(AnchorTemplate(pair.first, {66, 100}, 21, 0.1, pair.mask).textured());
+  // ...8 px outside: 3 columns (a seventh), under kMinSupportFraction.
+  EXPECT_FALSE(AnchorTemplate(pair.first, {62, 100}, 21, 0.1, pair.mask).textured());
+  // Without the mask, the background's texture makes both trackable.
+  EXPECT_TRUE(AnchorTemplate(pair.first, {62, 100}, 21, 0.1).textured());
+}
+
 }  // namespace
 }  // namespace gv2r::core

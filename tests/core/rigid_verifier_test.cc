@@ -215,6 +215,19 @@ TEST(RigidVerifier, LongOcclusionIsRejectedByLInvalid) {
   EXPECT_TRUE(motion[30].verified);
 }
 
+TEST(RigidVerifier, AFrameWithTooFewOfAllAnchorsVisibleLostThemAndIsNotAReprojectionFault) {
+  const auto anchors = object_anchors(5);
+  Tracks tracks = project(anchors, trajectory(30, 0.3, {0.03, 0, 0}));
+  const int K = static_cast<int>(anchors.size());
+  for (int k = 6; k < K; ++k) tracks.alpha(12, k) = 0.0;  // 6 of 18 seen: under half of them
+  const auto result = verify_candidate("partly_lost", anchors, tracks, camera(), defaults());
+  EXPECT_FALSE(result.frames[12].valid);
+  EXPECT_EQ(result.frames[12].visible, 6);
+  EXPECT_EQ(result.frames[12].fault, FrameFault::lost_anchors);
+  EXPECT_EQ(result.frames[12].invalid_reason, "too few visible anchors among all anchors");
+  EXPECT_TRUE(result.frames[11].valid);
+}
+
 TEST(RigidVerifier, AnchorSurvivalIsTheVisibleFractionAveragedOverFrames) {
   // 60 frames of 18 anchors: 15 hidden (alpha 0) in frames 20..34 and one projected outside
   // the image in frames 40..59 -> (60*18 - 15*15 - 20) / (60*18) survive.
