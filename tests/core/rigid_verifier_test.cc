@@ -64,10 +64,15 @@ Tracks project(const AnchorSet& anchors, const std::vector<Pose>& poses) {
 
 VerifyParams defaults() { return VerifyParams::from_config(Config()); }
 
-// The defaults with the conditioning rule on (verify.pose_gate).
+// The conditioning rule on (verify.pose_gate, the default) and off (the paper's rules alone).
 VerifyParams gated() {
   VerifyParams p = defaults();
   p.pose_gate = true;
+  return p;
+}
+VerifyParams ungated() {
+  VerifyParams p = defaults();
+  p.pose_gate = false;
   return p;
 }
 
@@ -446,10 +451,10 @@ TEST(RigidVerifier, FewNearlyCoplanarAnchorsNeverVerifyAWrongMotion) {
   });
   EXPECT_GT(ill, 10);
   // Without the rule the spread is still measured: the same frames report it.
-  const auto ungated = verify_candidate(
-      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), defaults());
+  const auto paper_rules = verify_candidate(
+      "box top", anchors, noisy_box_top_tracks(anchors, truth, 0.3, 1), camera(), ungated());
   int loose = 0;
-  for (const auto& f : ungated.frames) loose += f.valid && f.rotation_std_deg > 1.0 ? 1 : 0;
+  for (const auto& f : paper_rules.frames) loose += f.valid && f.rotation_std_deg > 1.0 ? 1 : 0;
   EXPECT_GT(loose, 10);
   for (const auto& f : result.frames)
     if (f.fault == FrameFault::ill_conditioned) {
