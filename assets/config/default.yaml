@@ -39,8 +39,10 @@ tracking:
                               # it was tracked into (follows appearance change; may drift)
   trust_full_matches: false   # lk: a template match at full_template_ncc is accepted even when the
                               # translation-only forward-backward check fails (fast in-plane turns)
-  mask_templates: false       # lk: each anchor's template keeps only the object's pixels (the union of
-                              # the part masks), so a window across the outline ignores the background
+  mask_templates: true        # lk, ours: each anchor's template keeps only the object's pixels (the
+                              # part masks' union, eroded 2 px), so a window across the outline
+                              # ignores the background. Re-rendered real frame: 11 of 45 rigid cases
+                              # accepted (5 with false), no non-rigid or occluded one in either
   dis_preset: fast            # dis: ultrafast | fast | medium (cv::DISOpticalFlow presets)
   fit_mode: none              # none | resize | crop: what to do when the video aspect differs
   aspect_tolerance: 0.005     # relative aspect difference up to which a video is simply resized
