@@ -36,8 +36,8 @@
 //    anchor's look in the last frame it was tracked into (AnchorTemplate::resampled), full
 //    matches only. This follows a look that drifts away from I0 and gives up the no-drift
 //    property above: errors can add up over the frames matched this way.
-// With tracking.mask_templates (on by default), each template holds only the object's pixels of its window
-// (the union of the part masks): a window across the object's outline would otherwise match
+// With tracking.mask_templates (on by default), each template holds only the object's pixels of its
+// window (the union of the part masks): a window across the object's outline would otherwise match
 // the background too, which stays put while the object moves.
 // Anchors whose I0 patch is too flat to localise (tracking.min_texture), or closer to the
 // border than half a window, are invisible (alpha 0) in every frame. Brightness differences
