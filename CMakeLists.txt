@@ -27,26 +27,20 @@ find_package(Threads REQUIRED)
 # The repository root is the include root: #include "core/verify/rigid_verifier.hpp".
 set(GV2R_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 set(GV2R_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# Real RGB-D data shared with the project (never copied into the repository): ../shared/data
-# beside the checkout; else $GV2R_SHARED_DATA_DIR; else, for a clone of a local checkout
-# (git clone /path/to/checkout elsewhere), ../shared/data beside that checkout.
-set(gv2r_shared_default "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
-if(NOT EXISTS "${gv2r_shared_default}" AND DEFINED ENV{GV2R_SHARED_DATA_DIR})
+# Optional real RGB-D data outside the repository (the scene bundle rigvid-wateringcan/scene),
+# found through ONE variable: GV2R_SHARED_DATA_DIR (-DGV2R_SHARED_DATA_DIR=DIR, else the
+# environment variable of that name at configure time, else ../shared/data beside the source
+# tree). The tests that need it are skipped, naming the variable, when it is absent.
+if(DEFINED ENV{GV2R_SHARED_DATA_DIR})
   set(gv2r_shared_default "$ENV{GV2R_SHARED_DATA_DIR}")
-endif()
-if(NOT EXISTS "${gv2r_shared_default}")
-  execute_process(COMMAND git -C "${CMAKE_CURRENT_SOURCE_DIR}" config --get remote.origin.url
-                  OUTPUT_VARIABLE gv2r_origin OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(gv2r_origin AND IS_DIRECTORY "${gv2r_origin}/../shared/data")
-    get_filename_component(gv2r_shared_default "${gv2r_origin}/../shared/data" ABSOLUTE)
-  endif()
+else()
+  get_filename_component(gv2r_shared_default "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 endif()
 set(GV2R_SHARED_DATA_DIR "${gv2r_shared_default}" CACHE PATH
-    "Folder holding the shared scene bundles used by tests")
-if(NOT EXISTS "${GV2R_SHARED_DATA_DIR}")
-  message(WARNING "GV2R_SHARED_DATA_DIR ${GV2R_SHARED_DATA_DIR} does not exist: the tests on the "
-                  "real scene bundle will fail (set -DGV2R_SHARED_DATA_DIR=... or the environment "
-                  "variable of that name)")
+    "Folder holding the optional real scene bundles used by tests (rigvid-wateringcan/)")
+if(NOT EXISTS "${GV2R_SHARED_DATA_DIR}/rigvid-wateringcan/scene")
+  message(STATUS "GV2R_SHARED_DATA_DIR (${GV2R_SHARED_DATA_DIR}) holds no "
+                 "rigvid-wateringcan/scene: the tests on the real scene bundle will be skipped")
 endif()
 
 # Each top-level folder is one library target; later folders are added when they exist.

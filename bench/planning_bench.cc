@@ -1,4 +1,4 @@
-// Stage 3 benchmarks (numbers go into closing notes, never into tests):
+// Stage 3 benchmarks (their numbers are reported, never asserted in tests):
 //   BM_IkFeasibilityAndSmoothing/153  — per-frame IK warm-started, velocity-limited timing,
 //       spline + Savitzky-Golay joint smoothing and the FK back-check of a 153-frame trajectory
 //       (the paper: 0.5 s in PyBullet; target < 20 ms);
@@ -9,6 +9,9 @@
 // Run: build/bench/planning_bench
 
 #include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
 
 #include "core/grasp/antipodal_sampler.hpp"
 #include "core/grasp/grasp_selection.hpp"
@@ -96,9 +99,13 @@ void BM_GraspGenerationAndSelectionTrajectoryAware(benchmark::State& state) {
 BENCHMARK(BM_GraspGenerationAndSelectionTrajectoryAware)->Unit(benchmark::kMillisecond);
 
 void BM_GraspGenerationRealScene(benchmark::State& state) {
-  // The shared data sits next to the repository (../shared/data from the repository root).
-  static const auto bundle = core::read_scene_bundle(std::string(GV2R_ASSETS_DIR) +
-                                                     "/../../shared/data/rigvid-wateringcan/scene");
+  // The optional real scene bundle, found through GV2R_SHARED_DATA_DIR (README.md).
+  const std::string scene = std::string(GV2R_SHARED_DATA_DIR) + "/rigvid-wateringcan/scene";
+  if (!std::filesystem::exists(scene)) {
+    state.SkipWithError(("no real scene bundle in GV2R_SHARED_DATA_DIR: " + scene).c_str());
+    return;
+  }
+  static const auto bundle = core::read_scene_bundle(scene);
   grasp_benchmark(state, bundle, nullptr);
 }
 BENCHMARK(BM_GraspGenerationRealScene)->Unit(benchmark::kMillisecond);

@@ -6,6 +6,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/scene_bundle.hpp"
+#include "tests/common/shared_data.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -16,6 +17,7 @@ const std::filesystem::path kRealScene =
 AnchorParams defaults() { return AnchorParams::from_config(Config()); }
 
 TEST(AnchorSampler, SemanticAnchorsOnTheRealSceneAvoidHolesAndEdges) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const SceneBundle scene = read_scene_bundle(kRealScene);
   const auto params = defaults();
   const AnchorSet anchors = sample_anchors(scene, params);
@@ -38,6 +40,7 @@ TEST(AnchorSampler, SemanticAnchorsOnTheRealSceneAvoidHolesAndEdges) {
 }
 
 TEST(AnchorSampler, DeterministicForASeedAndDifferentForAnother) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const SceneBundle scene = read_scene_bundle(kRealScene);
   auto params = defaults();
   const auto a = sample_anchors(scene, params);
@@ -53,6 +56,7 @@ TEST(AnchorSampler, DeterministicForASeedAndDifferentForAnother) {
 }
 
 TEST(AnchorSampler, UniformMaskAnchorsStayInTheMaskRandomOnesMayNot) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const SceneBundle scene = read_scene_bundle(kRealScene);
   auto params = defaults();
   params.clusters_per_part = 40;

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/kinematics/kinematic_chain.hpp"
+#include "tests/common/shared_data.hpp"
 #include "tests/fixtures/synthetic_rgbd.hpp"
 
 namespace gv2r::core {
@@ -164,6 +165,7 @@ namespace gv2r::core {
 namespace {
 
 TEST(AntipodalSampler, FindsGraspsOnTheRealWateringCan) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   // Real 1280x720 RGB-D with sensor holes, 1 mm depth steps and an imprecise mask edge.
   const SceneBundle bundle =
       read_scene_bundle(std::string(GV2R_SHARED_DATA_DIR) + "/rigvid-wateringcan/scene");

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/io/json_file.hpp"
+#include "tests/common/shared_data.hpp"
 #include "tests/fixtures/motions.hpp"
 #include "tests/fixtures/synthetic_rgbd.hpp"
 
@@ -139,6 +140,7 @@ TEST_F(PlanOnTheBox, ExternalGraspsReplaceTheBuiltInSampler) {
 }
 
 TEST(PlanOnTheRealScene, RunsOnTheWateringCan) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   // The real observation with its placeholder extrinsics puts the can behind the robot base:
   // grasps are found on the can, but no trajectory is reachable.
   const SceneBundle scene =

@@ -13,6 +13,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
+#include "tests/common/shared_data.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -46,6 +47,7 @@ std::string error_of(const fs::path& dir) {
 }
 
 TEST(SceneBundle, ReadsTheRealWateringCanObservation) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const SceneBundle bundle = read_scene_bundle(kRealScene);
   EXPECT_EQ(bundle.rgb.cols, 1280);
   EXPECT_EQ(bundle.rgb.rows, 720);
@@ -62,6 +64,7 @@ TEST(SceneBundle, ReadsTheRealWateringCanObservation) {
 }
 
 TEST(SceneBundle, RoundTripsThroughWrite) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const SceneBundle bundle = read_scene_bundle(kRealScene);
   const fs::path dir = fresh_dir("roundtrip");
   write_scene_bundle(dir, bundle);
@@ -73,6 +76,7 @@ TEST(SceneBundle, RoundTripsThroughWrite) {
 }
 
 TEST(SceneBundle, MissingFilesAreNamed) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("missing");
   fs::remove(dir / "rgb.png");
   fs::remove(dir / "camera.json");
@@ -82,18 +86,21 @@ TEST(SceneBundle, MissingFilesAreNamed) {
 }
 
 TEST(SceneBundle, EightBitDepthIsRejected) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("depth8");
   cv::imwrite((dir / "depth.png").string(), cv::Mat(720, 1280, CV_8U, cv::Scalar(100)));
   EXPECT_NE(error_of(dir).find("depth.png: depth must be 16-bit"), std::string::npos);
 }
 
 TEST(SceneBundle, DepthOfAnotherSizeIsRejected) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("depthsize");
   cv::imwrite((dir / "depth.png").string(), cv::Mat(480, 640, CV_16U, cv::Scalar(800)));
   EXPECT_NE(error_of(dir).find("differs from rgb.png"), std::string::npos);
 }
 
 TEST(SceneBundle, BadMasksAreRejected) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   {
     const fs::path dir = copy_real_scene("masksize");
     cv::imwrite((dir / "masks" / "can.png").string(), cv::Mat(10, 10, CV_8U, cv::Scalar(255)));
@@ -115,6 +122,7 @@ TEST(SceneBundle, BadMasksAreRejected) {
 }
 
 TEST(SceneBundle, ATaskPartWithoutAMaskFileIsNamed) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("taskpartnomask");
   auto task = read_json_file(dir / "task.json");
   task["parts"] = {"can", "spout"};
@@ -124,6 +132,7 @@ TEST(SceneBundle, ATaskPartWithoutAMaskFileIsNamed) {
 }
 
 TEST(SceneBundle, AMaskTooSmallToSampleAnchorsIsNamed) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("masktiny");
   const cv::Mat can = cv::imread((dir / "masks" / "can.png").string(), cv::IMREAD_GRAYSCALE);
   std::vector<cv::Point> inside;
@@ -144,6 +153,7 @@ TEST(SceneBundle, AMaskTooSmallToSampleAnchorsIsNamed) {
 }
 
 TEST(SceneBundle, BadIntrinsicsAndNonRigidExtrinsicsAreRejected) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("badcamera");
   auto camera = read_json_file(dir / "camera.json");
   camera["fx"] = -5.0;
@@ -166,6 +176,7 @@ void set_raw_field(const fs::path& dir, const std::string& key, const std::strin
 }
 
 TEST(SceneBundle, NumbersBeyondDoubleAreInputErrorsNamingTheFile) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("overflowcamera");
   set_raw_field(dir, "fx", "1e999");
   const std::string message = error_of(dir);
@@ -175,6 +186,7 @@ TEST(SceneBundle, NumbersBeyondDoubleAreInputErrorsNamingTheFile) {
 }
 
 TEST(SceneBundle, PrincipalPointOutsideTheImageAndAbsurdSizesAreRejected) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("outsidecamera");
   set_raw_field(dir, "cx", "5000");
   std::string message = error_of(dir);
@@ -191,6 +203,7 @@ TEST(SceneBundle, PrincipalPointOutsideTheImageAndAbsurdSizesAreRejected) {
 }
 
 TEST(SceneBundle, SaturatedDepthIsOutOfTheSensorsRange) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("saturateddepth");
   const cv::Mat depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_UNCHANGED);
   cv::imwrite((dir / "depth.png").string(), cv::Mat(depth.size(), CV_16UC1, cv::Scalar(65535)));
@@ -199,6 +212,7 @@ TEST(SceneBundle, SaturatedDepthIsOutOfTheSensorsRange) {
 }
 
 TEST(SceneBundle, CameraJsonThatIsADirectoryIsNamed) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("directorycamera");
   fs::remove(dir / "camera.json");
   fs::create_directories(dir / "camera.json");

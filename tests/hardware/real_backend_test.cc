@@ -6,6 +6,7 @@
 #include "hardware/realman/loopback_listener.hpp"
 #include "hardware/replay/replay_camera.hpp"
 #include "realman_test_support.hpp"
+#include "tests/common/shared_data.hpp"
 
 namespace gv2r::hw::realman {
 namespace {
@@ -43,6 +44,7 @@ std::string error_of(const BackendOptions& options, const RealBackendHooks& hook
 }
 
 TEST(RealBackend, DryRunBackendReadsStateAndSendsNoMotion) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   EmulatedRobot robot;
   LogCapture log;
   Backend backend = make_real_backend(options_for(robot.emulator.port(), "false"),
@@ -61,6 +63,7 @@ TEST(RealBackend, DryRunBackendReadsStateAndSendsNoMotion) {
 }
 
 TEST(RealBackend, ExecuteMovesTheArmAndSharesOneConnection) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   EmulatedRobot robot;
   Backend backend = make_real_backend(options_for(robot.emulator.port(), "true"),
                                       {testing::linear_fake_fk, [](const std::string&) {}});
@@ -74,6 +77,7 @@ TEST(RealBackend, ExecuteMovesTheArmAndSharesOneConnection) {
 }
 
 TEST(RealBackend, ExecuteWithoutForwardKinematicsIsRefused) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   EmulatedRobot robot;
   EXPECT_NE(error_of(options_for(robot.emulator.port(), "true")).find("--execute: refused"),
             std::string::npos);
@@ -81,6 +85,7 @@ TEST(RealBackend, ExecuteWithoutForwardKinematicsIsRefused) {
 }
 
 TEST(RealBackend, BadOptionsAreInputErrorsNamingTheOption) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   EmulatedRobot robot;
   BackendOptions options = options_for(robot.emulator.port(), "false");
   options.values["execute"] = "maybe";
@@ -102,6 +107,7 @@ TEST(RealBackend, BadOptionsAreInputErrorsNamingTheOption) {
 }
 
 TEST(RealBackend, UnreachableControllerNamesHostAndPort) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   int port = 0;
   {
     LoopbackListener listener("127.0.0.1", 0);
@@ -114,6 +120,7 @@ TEST(RealBackend, UnreachableControllerNamesHostAndPort) {
 }
 
 TEST(RealBackend, RegisteredFactoryAndExtraCameras) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   EmulatedRobot robot;
   register_real_backend({testing::linear_fake_fk, [](const std::string&) {}});
   const auto names = backend_names();

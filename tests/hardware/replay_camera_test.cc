@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/common/error.hpp"
+#include "tests/common/shared_data.hpp"
 
 namespace gv2r::hw::replay {
 namespace {
@@ -31,6 +32,7 @@ std::string error_of(const fs::path& source) {
 }
 
 TEST(ReplayCamera, ServesTheRealBundleRepeatedly) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   ReplayCamera camera(kRealScene);
   const core::SceneBundle bundle = core::read_scene_bundle(kRealScene);
   EXPECT_EQ(camera.intrinsics().width, 1280);
@@ -78,6 +80,7 @@ TEST(ReplayCamera, ServesAFolderOfBundlesInOrderThenHoldsTheLast) {
 }
 
 TEST(ReplayCamera, CalibrationOverridesTheBundlesExtrinsics) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   ReplayCameraOptions options;
   CameraCalibration calibration;
   calibration.T_base_camera =
