@@ -1,6 +1,6 @@
 #pragma once
-// The outcome class of one trial (DESIGN.md trial.json "failure"), plus two classes that only
-// experiments use: `not_run` (a dry-run method that runs nothing) and `error` (the trial
+// The outcome class of one trial (docs/architecture.md trial.json "failure"), plus two classes that
+// only experiments use: `not_run` (a dry-run method that runs nothing) and `error` (the trial
 // function threw; its message is kept in the record).
 
 #include <string>

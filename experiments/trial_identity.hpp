@@ -15,7 +15,7 @@
 
 namespace gv2r::exp {
 
-/// The task names (DESIGN.md), in canonical order.
+/// The task names (docs/architecture.md), in canonical order.
 const std::vector<std::string>& known_tasks();
 /// The layout perturbation levels (the paper's Fig. "layout perturbation"), in order.
 const std::vector<std::string>& known_perturb_levels();

@@ -1,4 +1,4 @@
-// `genvid2robot run`: one whole trial of a method against a backend (DESIGN.md "Data flow"):
+// `genvid2robot run`: one whole trial of a method against a backend (docs/architecture.md):
 // snapshot -> anchors -> candidates -> tracking -> verification -> grasp -> induction -> IK
 // feasibility -> approach, grasp, execution with bounded depth compensation -> task check.
 //   run --task T --backend sim [--seed N] [--perturb LEVEL] [--method M] [--out DIR]
@@ -209,8 +209,8 @@ const bool kRegistered = register_command(
        cmd->add_option("--method", args->method, method_names_help())->capture_default_str();
        cmd->add_option("--out", args->out, "Output directory (default out/run-<task>)");
        cmd->add_option("--candidates", args->candidates,
-                       "Directory of candidate videos from a real video model (DESIGN "
-                       "\"Candidates\") instead of the twin's generated-video stand-in");
+                       "Directory of candidate videos from a real video model "
+                       "(docs/architecture.md) instead of the twin's generated-video stand-in");
        cmd->add_option("--urdf", args->urdf, "Robot description")->capture_default_str();
        cmd->add_flag("--no-video", args->no_video, "Do not write execution.mp4");
        cmd->add_option("--robot-host", args->robot_host, "real: RM75 controller address");

@@ -11,7 +11,8 @@
 namespace gv2r::app {
 
 /// Adds a subcommand's options to `app` and returns the function that runs it; that
-/// function returns the process exit code (0, 2 or 3; see DESIGN.md).
+/// function returns the process exit code (0, 2 or 3; docs/architecture.md "Exit codes"; the
+/// exit codes 2 and 4 also come from the exceptions main() maps).
 using CommandSetup = std::function<std::function<int()>(CLI::App& app)>;
 
 struct Command {

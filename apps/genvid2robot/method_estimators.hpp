@@ -1,6 +1,6 @@
 #pragma once
-// Method name (DESIGN.md) -> its Stage 1-2 motion estimator. Everything after the estimator
-// (grasp source, IK checker, execution) is shared by all methods, as in the paper.
+// Method name (docs/architecture.md) -> its Stage 1-2 motion estimator. Everything after the
+// estimator (grasp source, IK checker, execution) is shared by all methods, as in the paper.
 
 #include <memory>
 #include <string>

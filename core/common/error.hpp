@@ -1,5 +1,5 @@
 #pragma once
-// Error kinds that map to the command line's exit codes (see DESIGN.md):
+// Error kinds that map to the command line's exit codes (see docs/architecture.md):
 //   InputError      -> exit 2: bad input or usage; the message names the file/field.
 //   HardwareFault   -> exit 4: the robot or its controller failed during a run; the message
 //                      says whether the arm was stopped.

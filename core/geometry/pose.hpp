@@ -1,6 +1,7 @@
 #pragma once
 // Rigid transforms and the conversions the on-disk formats need.
-// Convention (DESIGN.md): T_a_b maps coordinates in frame b to frame a, T_a_b * T_b_c == T_a_c.
+// Convention (docs/architecture.md): T_a_b maps coordinates in frame b to frame a,
+// T_a_b * T_b_c == T_a_c.
 
 #include <Eigen/Geometry>
 #include <array>

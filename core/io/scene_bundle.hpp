@@ -1,5 +1,5 @@
 #pragma once
-// The scene bundle: one RGB-D observation O0 on disk (format in DESIGN.md).
+// The scene bundle: one RGB-D observation O0 on disk (format in docs/architecture.md).
 
 #include <filesystem>
 #include <opencv2/core.hpp>

@@ -1,6 +1,6 @@
 #pragma once
-// Candidate videos (DESIGN.md "Candidates"): listing a candidates directory and reading one
-// candidate frame by frame, mapped to the camera image size of the observation O0.
+// Candidate videos (docs/architecture.md "Candidates"): listing a candidates directory and reading
+// one candidate frame by frame, mapped to the camera image size of the observation O0.
 //
 // A candidate is `<name>.<ext>` in a container OpenCV decodes through FFmpeg (.mp4 .avi .mov .mkv
 // .webm .m4v) or a folder `<name>/` of frame images (.png .jpg .jpeg .bmp .tif .tiff .webp) in

@@ -3,9 +3,9 @@
 // geometry. The URDF (assets/rm75/rm75.urdf) is the only place gripper dimensions are written;
 // everything here is read from the parsed model so measured values replace them in one place.
 //
-// TCP frame convention (DESIGN.md, the URDF's `tcp` link): origin between the finger pads,
-// z = approach direction (out of the flange), x = closing direction, y = z cross x.
-// Units: metres.
+// TCP frame convention (docs/architecture.md, the URDF's `tcp` link): origin between the finger
+// pads, z = approach direction (out of the flange), x = closing direction, y = z cross x. Units:
+// metres.
 
 #include <Eigen/Core>
 #include <array>

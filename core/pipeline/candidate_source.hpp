@@ -14,7 +14,7 @@ namespace gv2r::core {
 /// One drawn candidate, as files the pipeline reads (never in-memory ground truth).
 struct CandidateVideo {
   std::string name;             ///< unique within a run, e.g. "c0"
-  std::filesystem::path video;  ///< <name>.mp4 or a folder of frame images (DESIGN "Candidates")
+  std::filesystem::path video;  ///< <name>.mp4 or a folder of frame images (docs/architecture.md)
   /// Optional estimated (monocular) depth video for baselines: a folder of 16-bit PNG frames,
   /// depth up to an unknown per-video affine map (units arbitrary). Empty when not available.
   std::filesystem::path mono_depth;

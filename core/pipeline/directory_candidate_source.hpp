@@ -1,7 +1,7 @@
 #pragma once
 // Candidates that a real image-to-video model (e.g. Kling 1.6, five per task in the paper)
-// already wrote to a directory (DESIGN.md "Candidates"). draw() hands them out in name order;
-// the directory is the whole budget.
+// already wrote to a directory (docs/architecture.md "Candidates"). draw() hands them out in name
+// order; the directory is the whole budget.
 
 #include <filesystem>
 #include <vector>

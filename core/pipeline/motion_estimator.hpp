@@ -20,7 +20,7 @@ namespace gv2r::core {
 class MotionEstimator {
  public:
   virtual ~MotionEstimator() = default;
-  /// Method name as in DESIGN.md ("genvid2robot", "rigvid_style", ...).
+  /// Method name as in docs/architecture.md ("genvid2robot", "rigvid_style", ...).
   virtual std::string method() const = 0;
   /// Estimates the motion of every candidate of `batch` and selects at most one
   /// (result.selected; result.motion is empty when none is selected). `options.out_dir`

@@ -49,7 +49,7 @@ using VideoOpener = std::function<VideoSource(size_t index)>;
 VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& open,
                      const Config& config, const VerifyRunOptions& options);
 
-/// The same over the candidates of a directory (DESIGN.md "Candidates").
+/// The same over the candidates of a directory (docs/architecture.md "Candidates").
 VerifyRun run_verify(const SceneBundle& scene, const std::filesystem::path& candidates_dir,
                      const Config& config, const VerifyRunOptions& options);
 

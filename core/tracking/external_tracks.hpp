@@ -1,6 +1,6 @@
 #pragma once
 // External tracks (`tracking.tracker: external`): CoTracker's output saved with numpy next to
-// the candidate (DESIGN.md "Candidates"):
+// the candidate (docs/architecture.md "Candidates"):
 //   <name>.tracks.npy      [T, K, 2] float32/float64, C order: x then y in VIDEO pixels;
 //   <name>.visibility.npy  [T, K]    float32/float64 in [0, 1], bool or uint8 (nonzero = seen),
 // for the anchors in the order of anchors.json, T = the video's frame count.

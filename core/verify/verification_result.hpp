@@ -1,6 +1,6 @@
 #pragma once
-// Phase 3 output (result.json in DESIGN.md): per-candidate statistics, the accepted selection
-// and the smoothed relative motion of the anchor set in the robot base frame.
+// Phase 3 output (result.json in docs/architecture.md): per-candidate statistics, the accepted
+// selection and the smoothed relative motion of the anchor set in the robot base frame.
 
 #include <filesystem>
 #include <limits>

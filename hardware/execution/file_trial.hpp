@@ -3,7 +3,7 @@
 //   --scene       the first observation O0 as a scene bundle (rgb, depth, camera.json, the
 //                 part masks from SAM, task.json with the instruction), taken before the video
 //                 model ran; the live camera must still see the same scene (checked)
-//   --candidates  the image-to-video model's outputs (DESIGN "Candidates")
+//   --candidates  the image-to-video model's outputs (docs/architecture.md "Candidates")
 //   --verdicts    optional: the VLM's verdict files <name>.screen.json (else every candidate
 //                 passes the semantic screen)
 // Everything else is the backend-agnostic run_trial (trial_runner.hpp). No task check exists

@@ -1,5 +1,5 @@
 #pragma once
-// One trial of the whole pipeline against a backend (DESIGN.md "Data flow"):
+// One trial of the whole pipeline against a backend (docs/architecture.md "Data flow"):
 //   snapshot O0 -> [draw candidates -> semantic screen -> Stage 1-2 motion estimate]* until one
 //   is selected or the budget is spent -> Stage 3 plan (grasp, induction, IK, smoothing) ->
 //   execution with bounded depth compensation (executor.hpp) -> task check.
@@ -79,7 +79,7 @@ struct TrialTimings {  ///< wall-clock seconds per module (the paper's runtime t
 
 struct TrialResult {
   bool success = false;
-  /// DESIGN.md trial.json failure classes; "error" for a backend fault during execution.
+  /// docs/architecture.md trial.json failure classes; "error" for a backend fault during execution.
   std::optional<std::string> failure;
   std::string failure_detail;
   core::SceneBundle observation;
@@ -99,8 +99,8 @@ TrialResult run_trial(const TrialInterfaces& interfaces, const core::KinematicCh
                       const core::GripperModel& gripper, const core::Config& config,
                       const TrialSetup& setup);
 
-/// trial.json (DESIGN.md "Trial result") plus per-candidate verdicts and statistics, the plan
-/// summary and the execution log summary; `evaluation` (ground-truth comparison, from outside
+/// trial.json (docs/architecture.md "trial.json") plus per-candidate verdicts and statistics, the
+/// plan summary and the execution log summary; `evaluation` (ground-truth comparison, from outside
 /// the pipeline; null when none) is merged in as "motion_error", "execution_error" fields.
 nlohmann::json trial_to_json(const TrialResult& result, const TrialSetup& setup,
                              const core::Config& config, const nlohmann::json& evaluation);

@@ -36,8 +36,8 @@ struct SimTrialRequest {
   std::uint64_t seed = 0;               ///< scene (layout, noise, residual) and candidate seed
   std::string perturb = "fixed";        ///< fixed | mild | moderate
   std::filesystem::path out_dir;        ///< trial.json, observation/, candidates, videos
-  /// Real candidate videos instead of the stand-in (DESIGN "Candidates"); then the screen is
-  /// none and no motion error can be measured.
+  /// Real candidate videos instead of the stand-in (docs/architecture.md "Candidates"); then the
+  /// screen is none and no motion error can be measured.
   std::filesystem::path candidates_dir;
   bool write_execution_video = true;  ///< out_dir/execution.mp4
   /// The stand-in's candidates shared with other trials that judge the same ones (the variants

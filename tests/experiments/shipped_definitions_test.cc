@@ -1,5 +1,6 @@
 // The definitions shipped in experiments/*.yaml (the paper's tables) are valid against the
-// current config and the method names of DESIGN.md, and ask for the paper's trial counts.
+// current config and the method names of docs/architecture.md, and ask for the paper's trial
+// counts.
 
 #include <gtest/gtest.h>
 
