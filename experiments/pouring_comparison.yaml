@@ -1,8 +1,7 @@
-# The main comparison's pouring column, re-run after session 7 (the low pouring camera mount,
-# the farther layout and the larger table) with the pouring tracker overlay of
-# assets/config/pouring.yaml applied to every variant (main_comparison.yaml predates both and
-# runs the defaults, with which the built-in tracker loses the cup). Same seeds as the main
-# comparison's pouring trials (base_seed 1000).
+# The main comparison's pouring column with the pouring tracker overlay of
+# assets/config/pouring.yaml applied to every variant (main_comparison.yaml runs the defaults,
+# with which the built-in tracker loses the cup). Same seeds as the main comparison's pouring
+# trials (base_seed 1000).
 #   genvid2robot experiment experiments/pouring_comparison.yaml --out results/pouring_comparison -j 2
 name: pouring_comparison
 description: "Pouring: GenVid2Robot vs ReKep-, RIGVid- and NovaFlow-style execution, 20 trials, with the pouring tracker overlay (simulation)."

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces every table of the paper in simulation (issue "Experiments"): runs each definition
+# Reproduces every table of the paper in simulation: runs each definition
 # of experiments/*.yaml except ci_smoke into experiments/results/<name>/ and prints the wall
 # time of each and of the whole reproduction. Long (see experiments/README.md, "Reproducing
 # the paper"); NOT run by scripts/test.sh. Build first (scripts/build.sh).

@@ -71,7 +71,7 @@ inline MethodRegistry fake_registry() {
   return registry;
 }
 
-/// 2 tasks x 2 trials x 2 variants, the CI-sized definition of the issue.
+/// 2 tasks x 2 trials x 2 variants, the CI-sized definition.
 inline std::string small_definition_yaml(const std::string& name = "small") {
   return "name: " + name +
          "\n"

@@ -1,8 +1,7 @@
-// No ground truth reaches the pipeline (issue "Generated-video hypotheses in the twin and the
-// end-to-end run"). By construction: core/ and hardware/ cannot include the simulator, and
-// hw::run_trial takes only interfaces. By test: a trial driven through forwarding proxies (the
-// pipeline cannot reach the twin behind them: twin_of() is null), with candidate videos
-// copied to a folder that holds nothing but pixels, succeeds -- and every interface call the
+// No ground truth reaches the pipeline. By construction: core/ and hardware/ cannot include the
+// simulator, and hw::run_trial takes only interfaces. By test: a trial driven through forwarding
+// proxies (the pipeline cannot reach the twin behind them: twin_of() is null), with candidate
+// videos copied to a folder that holds nothing but pixels, succeeds -- and every interface call the
 // pipeline made is counted.
 
 #include <gtest/gtest.h>

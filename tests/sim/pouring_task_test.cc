@@ -16,8 +16,8 @@ TEST_P(PouringSolved, ByTheScriptedGraspAndPour) {
   EXPECT_TRUE(outcome.success) << outcome.summary;
 }
 
-// Since the cup stands 0.58 m out (session 7), moderate layouts can put it at the edge of the
-// RM75's reach for this scripted side grasp: moderate seed 3 (used before) pours 1 of 12;
+// The cup stands 0.58 m out, so moderate layouts can put it at the edge of the RM75's reach
+// for this scripted side grasp: moderate seed 3 pours 1 of 12;
 // moderate seeds 4 and 6 and mild seeds 2 and 3 pour.
 INSTANTIATE_TEST_SUITE_P(EveryLevel, PouringSolved,
                          ::testing::Values(LevelSeed{LayoutLevel::kFixed, 1},

@@ -244,7 +244,7 @@ std::vector<std::string> run_real_arguments(const std::string& out, const std::s
   return a;
 }
 
-// Issue "The real backend": `run --backend real` against the twin served on 127.0.0.1 (RealMan
+// `run --backend real` against the twin served on 127.0.0.1 (RealMan
 // JSON + the twin's camera) achieves the task, judged from the served twin's physics state
 // (evaluation-only query), as `run --backend sim` does. O0, the candidates and the VLM-style
 // verdicts come from files, as they would from SAM, the video model and the VLM.

@@ -1,5 +1,4 @@
-// Candidate videos of a trial generated once and reused by every variant (issue "Experiments":
-// "Candidate videos of a trial are generated once and reused by every variant"): the claim
+// Candidate videos of a trial generated once and reused by every variant: the claim
 // protocol of the cache, its key, and two variants of one trial in the twin that judge
 // bit-identical candidates while only the first renders them.
 

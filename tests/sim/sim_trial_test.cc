@@ -1,7 +1,6 @@
-// End-to-end trials in the twin (issue "Generated-video hypotheses in the twin and the end-to-
-// end run"): the whole pipeline at reduced resolution and frame count, judged by the physics
-// state; the filter against a corrupted candidate; depth compensation under a calibration
-// residual; and that no ground truth reaches the pipeline.
+// End-to-end trials in the twin: the whole pipeline at reduced resolution and frame count, judged
+// by the physics state; the filter against a corrupted candidate; depth compensation under a
+// calibration residual; and that no ground truth reaches the pipeline.
 
 #include "sim/trial/sim_trial.hpp"
 
@@ -173,10 +172,10 @@ TEST(SimTrial, WithTheFilterOffACorruptedCandidateIsSelected) {
 
 // What the bounded law controls is the camera-measured depth error of the held object; the
 // test asserts that it shrinks and prints, beside it, the TRUE error along the camera axis at
-// the anchors' centroid. KNOWN (closing note): in this scene the true error does not shrink
+// the anchors' centroid. KNOWN: in this scene the true error does not shrink
 // (6.0 mm off vs 7.0 mm on): the anchor-window measurement is biased by the lateral execution
 // error (17 mm), so reducing it does not reduce the true depth error.
-// The issue's check: under a calibration residual, compensation reduces the TRUE execution
+// The check: under a calibration residual, compensation reduces the TRUE execution
 // error along the camera axis (the twin's object pose against the recovered motion, in the
 // true camera frame), and the camera-measured error with it.
 TEST(SimTrial, DepthCompensationReducesTheExecutionErrorAlongTheCameraAxis) {

@@ -1,7 +1,7 @@
-// The rigid-geometric verification on the stand-in's videos (issue 4's required test): a
-// candidate with strong non-rigid deformation is rejected while a clean one of the same scene
-// and motion is accepted and selected; with the filter off the corrupted one is accepted too.
-// The pipeline side sees only the observation bundle and the mp4 files.
+// The rigid-geometric verification on the stand-in's videos: a candidate with strong non-rigid
+// deformation is rejected while a clean one of the same scene and motion is accepted and selected;
+// with the filter off the corrupted one is accepted too. The pipeline side sees only the
+// observation bundle and the mp4 files.
 
 #include <gtest/gtest.h>
 
