@@ -21,7 +21,8 @@ void require_known_key(const core::Config& defaults, const std::string& key) {
                                              core::closest_key(key) + "?)");
 }
 
-// "verify.eps_mean_px (a number, default 5.0): epsilon_mean".
+// "verify.eps_mean_px (a number, default 5.0): epsilon_mean" and, on the next line, where the
+// value comes from ("  source: the paper's value: Eq. candidate_acceptance_set ...").
 void print_doc(const std::string& key) {
   const core::Config defaults;
   require_known_key(defaults, key);
@@ -36,6 +37,8 @@ void print_doc(const std::string& key) {
   const std::string default_text = value.IsMap() ? "a section" : core::flow_text(value);
   std::cout << key << " (" << kind << "default " << default_text
             << "): " << core::key_comment(key).value_or("") << "\n";
+  if (const auto provenance = core::key_provenance(key))
+    std::cout << "  source: " << core::describe_provenance(*provenance, key) << "\n";
 }
 
 int run_config(const ConfigArguments& args) {
@@ -71,7 +74,8 @@ const bool kRegistered = register_command(
        cmd->add_option("--get", args->get_key,
                        "Print only the resolved value of this key (e.g. verify.eps_mean_px)");
        cmd->add_option("--doc", args->doc_key,
-                       "Print the kind, default value and comment of this key in default.yaml");
+                       "Print the kind, default value, comment and source (the paper or the "
+                       "project) of this key in default.yaml");
        args->config.add_to(*cmd);
        return [args] { return run_config(*args); };
      }});

@@ -1,23 +1,44 @@
-# genvid2robot default configuration: every method parameter, with the paper's values.
-# Override with `--config FILE` (a YAML file with any subset of these keys) and
-# `--set section.key=value`. Unknown keys are an error. Units: metres, radians, seconds,
+# genvid2robot default configuration: every parameter of the method, the robot, the twin and
+# the experiments. Override with `--config FILE` (a YAML file with any subset of these keys)
+# and `--set section.key=value`. Unknown keys are an error. Units: metres, radians, seconds,
 # pixels where the key says _px.
+#
+# Where each value comes from is written here and nowhere else: a key's comment ends with
+# [paper: <equation or section>] when the value is stated in the paper "GenVid2Robot: From
+# Video Generation to Robot Manipulation via Rigid-Geometric Consistency" (equations by their
+# LaTeX labels), or [ours: <reason or measurement>] when it is this project's choice; a key
+# without a tag takes its section's. Only a few values are the paper's: most parameters the
+# paper names without a value, or does not have. `genvid2robot config --doc KEY` prints it.
 
 anchors:
   strategy: semantic          # semantic | random | uniform_mask (the paper's anchor ablation)
+                              # [paper: Sec. Phase 1 (semantic anchors); random and uniform_mask are
+                              # the anchor ablation of Table tab:keypoint_pnp]
   clusters_per_part: 5        # K_m, KMeans centres per part mask
+                              # [paper: Sec. Phase 1, Eq. method_kmeans_anchor_sampling, K_m = 5]
   boundary_margin_px: 4.0     # eps_b, distance from the mask edge a sample must keep
+                              # [ours: the paper names eps_b (Eq. method_kmeans_anchor_sampling)
+                              # without a value; a few pixels off the mask edge, where mask and
+                              # depth edges need not agree]
   depth_norm_m: 1.0           # d_s, depth normalisation in the feature [u/W, v/H, D/d_s]
+                              # [ours: the paper names d_s without a value; 1 m keeps depth in
+                              # metres]
   max_samples_per_part: 4000  # thinning: at most this many pixels per part enter KMeans
+                              # [ours: bounds the KMeans cost on large masks]
   min_separation_px: 8.0      # near-duplicate suppression radius
-  trackable_radius_px: 0.0    # ours: >0 moves each anchor to its cluster's most trackable pixel
+                              # [ours: the paper suppresses nearby duplicates (Sec. Phase 1) without
+                              # a radius; 8 px is under half the 21 px tracking window]
+  trackable_radius_px: 0.0    # >0 moves each anchor to its cluster's most trackable pixel
                               # (largest min-eigenvalue of the structure tensor) within this radius
                               # (px at 640 width); 0 = the pixel nearest the centre (the paper)
-  kmeans_iterations: 50
-  kmeans_attempts: 3
-  seed: 0
+                              # [ours: not in the paper (0 keeps its rule)]
+  kmeans_iterations: 50       # [ours: iteration cap of OpenCV's kmeans]
+  kmeans_attempts: 3          # [ours: restarts of OpenCV's kmeans; the most compact clustering is
+                              # kept]
+  seed: 0                     # [ours: determinism: every random choice takes a seed]
 
-tracking:
+tracking:                     # [ours: the paper tracks with CoTracker (Eq. cotracker_tracking); the
+                              # built-in trackers and every setting below are the project's]
   tracker: lk                 # lk (drift-free template LK) | dis (chained DIS flow) | external (npy)
   window_px: 21               # LK window side, also the side of each anchor's template (odd)
   pyramid_levels: 3           # coarse pyramid levels above full resolution (OpenCV maxLevel)
@@ -41,55 +62,103 @@ tracking:
 
 verify:
   filter: true                # false: the "w/o filter" ablation (accept every candidate)
-  ransac_threshold_px: 8.0
+                              # [paper: true is the method (Sec. Phase 3); false is the w/o-filter
+                              # ablation of Table tab:filter_ablation]
+  ransac_threshold_px: 8.0    # [paper: Sec. Phase 3, RANSAC inlier threshold of approximately 8
+                              # pixels]
   ransac_iterations: 100      # at most per frame; OpenCV's default (the paper does not state it)
+                              # [ours: OpenCV solvePnPRansac's default]
   ransac_confidence: 0.99     # p3p stops once an all-inlier set was drawn with this probability
+                              # [ours: OpenCV solvePnPRansac's default]
   ransac_solver: p3p          # p3p (own seeded P3P RANSAC) | opencv_epnp (cv::solvePnPRansac)
+                              # [ours: the paper uses OpenCV solvePnPRansac (opencv_epnp); p3p is
+                              # the default because it is seeded, so a run repeats exactly]
   ransac_seed: 0              # seed of the p3p sampling (the same per frame: deterministic)
+                              # [ours: determinism]
   ransac_early_exit: true     # p3p: stop once a consensus passing the frame rules is ruled out
+                              # [ours: speed only: it stops frames whose result is already decided]
   warm_start: true            # first hypothesis = previous frame's pose (RANSAC only if it fails)
+                              # [ours: not in the paper; the previous frame's pose is tried first
+                              # (fewer RANSAC runs, continuity)]
   warm_start_min_inlier_ratio: 0.9  # consensus the warm start must reach to skip full RANSAC
-  min_anchors: 4
+                                    # [ours: the warm start must explain almost every anchor to
+                                    # replace RANSAC]
+  min_anchors: 4              # [paper: Sec. Phase 3, PnP only with at least four valid anchors]
   min_confidence: 0.5         # anchors below this alpha are dropped before PnP
+                              # [ours: the paper drops anchors of low tracking confidence (Sec.
+                              # Phase 3) without a threshold; 0.5 is the middle of alpha's [0, 1]]
   degeneracy_min_sigma_m: 0.005  # 2nd principal std-dev of valid 3D anchors below -> degenerate
+                                 # [ours: the paper's nearly collinear rule (Sec. Phase 3) made
+                                 # concrete: 5 mm of spread across the main axis]
   min_inlier_ratio: 0.5       # a frame whose RANSAC keeps fewer of its visible anchors is invalid
-  min_anchor_survival: 0.5    # ... or fewer than this fraction of ALL anchors (not in the paper:
-                              # its "poorly distributed" rule made concrete, so a consensus on a
-                              # remnant of the anchor set cannot verify the object's motion)
-  eps_mean_px: 5.0            # epsilon_mean
-  eps_max_px: 12.0            # epsilon_max
+                              # [ours: the paper's RANSAC inlier set (Eq. method_pnp_ransac) has no
+                              # minimum size; half the visible anchors]
+  min_anchor_survival: 0.5    # ... or fewer than this fraction of ALL anchors, so that a consensus
+                              # on a remnant of the anchor set cannot verify the object's motion
+                              # [ours: the paper's "poorly distributed" rule (Sec. Phase 3) made
+                              # concrete]
+  eps_mean_px: 5.0            # epsilon_mean [paper: Eq. candidate_acceptance_set, eps_mean = 5 px]
+  eps_max_px: 12.0            # epsilon_max [paper: Eq. candidate_acceptance_set, eps_max = 12 px]
   eta_valid: 0.8              # eta_v, minimum fraction of valid frames
+                              # [ours: the paper names eta_v (Eq. candidate_acceptance_set) without
+                              # a value; 0.8 lets at most one frame in five be invalid]
   max_invalid_run: 10         # L_max, invalid runs must be shorter than this many frames
+                              # [ours: the paper names L_max (Eq. candidate_acceptance_set) without
+                              # a value; 10 frames is 1 s at the twin's 10 fps candidates]
   reference_width_px: 640.0   # the pixel thresholds above and below hold at this image width and
-                              # scale with the width of the tracks' image (the paper's D435 640x480)
+                              # scale with the width of the tracks' image
+                              # [ours: the paper's pixel thresholds hold for an image size it does
+                              # not state; 640 px wide as the 640x480 video it profiles (Sec.
+                              # Runtime Profiling)]
   pose_noise_floor_px: 0.1    # lower bound of the reprojection noise sigma of the pose covariance
                               # (sigma is the 95 % upper bound from the frame's residuals)
+                              # [ours: not in the paper; keeps the covariance finite for noise-free
+                              # tracks]
   pose_gate: false            # true: the conditioning rule below invalidates frames (false: the
                               # pose spread is measured and written only). Off by default: on, it
                               # rejects the twin's CI trials at 320x240, whose accepted motions are
                               # 2-3.5 deg off (beyond the tolerance), and every rigid case of the
                               # re-rendered real frame (5-10 LK anchors do not determine the pose)
-  max_rotation_std_deg: 1.0   # a frame whose pose is determined worse (1 sigma along its least
-  max_translation_std_mm: 5.0 # determined axis; the anchors' centroid) is invalid: ill-conditioned.
-                              # Half the motion tolerance below: an accepted frame is within it at
-                              # 2 sigma. Measured on 84 box-top cases (10 nearly coplanar anchors,
-                              # 0.6 px noise): at 1.5 deg / 7.5 mm 1 of 20 accepted was >2 deg off
+                              # [ours: not in the paper]
+  max_rotation_std_deg: 1.0   # a frame whose pose is determined worse than this (1 sigma along
+                              # its least determined axis) is invalid: ill-conditioned
+                              # [ours: not in the paper; half of motion_tolerance_deg, see below]
+  max_translation_std_mm: 5.0 # ... or worse than this at the anchors' centroid
+                              # [ours: not in the paper. Half the motion tolerance below: an
+                              # accepted frame is within it at 2 sigma. Measured on 84 box-top
+                              # cases (10 nearly coplanar anchors, 0.6 px noise): at 1.5 deg /
+                              # 7.5 mm 1 of 20 accepted was >2 deg off]
   ambiguity_chi2: 9.0         # a second pose fitting within this chi^2 gap (3 sigma) is ambiguous
-  motion_tolerance_deg: 2.0   # two poses closer than both are the same motion; also the accuracy
-  motion_tolerance_mm: 10.0   # the gate promises for an accepted candidate
+                              # [ours: not in the paper; a 3-sigma gap (9 = 3^2)]
+  motion_tolerance_deg: 2.0   # two poses closer than this and motion_tolerance_mm are the same
+                              # motion; also the accuracy the gate promises an accepted candidate
+                              # [ours: not in the paper]
+  motion_tolerance_mm: 10.0   # ... and this (see motion_tolerance_deg) [ours: not in the paper]
   continuity_ratio: 0.5       # an ambiguous frame takes the pose at most this fraction as far from
                               # the last verified pose as the other one; else it is invalid
+                              # [ours: not in the paper]
   lambda_max: 0.2             # C_n weights
-  lambda_valid: 1.0
-  lambda_smooth: 1.0
+                              # [ours: the paper names lambda_max (Eq. candidate_score_selection)
+                              # without a value; e_max counts a fifth of e_mean]
+  lambda_valid: 1.0           # [ours: the paper names lambda_v (Eq. candidate_score_selection)
+                              # without a value; unit weight]
+  lambda_smooth: 1.0          # [ours: the paper names lambda_s (Eq. candidate_score_selection)
+                              # without a value; unit weight]
   smooth_window: 9            # Savitzky-Golay window (odd, frames) for the selected motion
-  smooth_order: 2
+                              # [ours: the paper smooths with a moving-window or Savitzky-Golay
+                              # filter (Sec. Phase 3) without its size; 9 frames is 0.9 s at 10 fps]
+  smooth_order: 2             # [ours: quadratic, so a steady turn is not flattened]
   early_reject: false         # true: stop a candidate once it cannot enter A (statistics then
                               # cover the frames seen; reject_reason says so)
+                              # [ours: speed only, off so that every statistic covers every frame]
 
 ik:                           # damped least-squares IK on the RM75 URDF (core/kinematics)
-  backcheck_position_m: 0.01  # FK back-check: a frame is feasible within this position error (paper)
-  backcheck_rotation_rad: 0.40  # ... and this orientation error, radians (paper)
+                              # [ours: the paper checks with PyBullet IK (Sec. Phase 4); the damped
+                              # least-squares solver and its settings below are the project's]
+  backcheck_position_m: 0.01  # FK back-check: a frame is feasible within this position error
+                              # [paper: Sec. Phase 4, FK back-check threshold 0.01 m]
+  backcheck_rotation_rad: 0.40  # ... and this orientation error, radians
+                                # [paper: Sec. Phase 4, FK back-check threshold 0.40 rad]
   max_iterations: 100         # DLS iterations per solve
   damping: 0.02               # lambda, in metres of weighted task error
   convergence_position_m: 1.0e-6  # a solve stops once both errors are below these
@@ -102,6 +171,9 @@ ik:                           # damped least-squares IK on the RM75 URDF (core/k
   home_joints_rad: [0.0, 0.6, 0.0, 1.4, 0.0, 1.1, 0.0]  # first seed of a cold solve, radians
 
 trajectory:                   # joint trajectory of the induced TCP motion (core/trajectory)
+                              # [ours: the paper smooths the joints with CubicSpline and Savitzky-
+                              # Golay (Sec. Phase 4) without parameters; every setting here is the
+                              # project's]
   frame_period_s: 0.1         # nominal time between motion frames before velocity limiting, s
   max_duration_s: 60.0        # a trajectory timed longer under the velocity limits is infeasible
                               # (its joints jump between motion frames: IK branch changes, jitter)
@@ -112,7 +184,10 @@ trajectory:                   # joint trajectory of the induced TCP motion (core
   max_retime_iterations: 5    # timing stretches when smoothing overshoots the velocity limit
 
 depth_compensation:           # Phase 5 bounded depth correction along the camera depth axis
+                              # [ours: how d_rs is measured on the held object, which the paper
+                              # does not detail (hardware/execution/held_object_depth.hpp)]
   enabled: true               # apply the correction (the error is measured and logged either way)
+                              # [paper: Sec. Phase 5, bounded depth compensation]
   measure_period_s: 0.1       # camera reads during execution (also the execution video's frame period), s
   window_radius_px: 2         # held-object depth: (2r+1)^2 pixels around each projected anchor
   gate_m: 0.02                # anchors whose measured depth differs more see another surface: skipped, m
@@ -122,18 +197,32 @@ depth_compensation:           # Phase 5 bounded depth correction along the camer
                               # which a sideways offset of the held object biases
   relocalize_min_ncc: 0.8     # template correlation an anchor must reach to be used
   relocalize_max_offset_px: 40.0  # ... within this distance of its projection, px
-  gain: 0.4                   # lambda_d (paper: 0.3-0.5)
-  max_correction_m: 0.008     # d_max, metres (paper: 0.005-0.01)
+  gain: 0.4                   # lambda_d
+                              # [paper: Sec. Phase 5, lambda_d in [0.3, 0.5] (Eq.
+                              # method_depth_correction); 0.4 the middle]
+  max_correction_m: 0.008     # d_max, metres
+                              # [paper: Sec. Phase 5, d_max in [0.005, 0.01] m (Eq.
+                              # method_depth_correction)]
   oppose_measured_error: true # d_rs is read on the HELD object (moves with the TCP): the step opposes
                               # e_d; false = the paper's literal "+" (d_rs on a region that stays put)
+                              # [ours: the sign for a measurement on the held object
+                              # (core/trajectory/depth_compensation.hpp)]
 
 run:                          # one trial of the whole pipeline (`genvid2robot run`, hardware/execution)
-  candidates_per_batch: 5     # candidates generated at a time (the paper: Kling 1.6, five per task)
+                              # [ours: the trial loop of this project]
+  candidates_per_batch: 5     # candidates generated at a time
+                              # [paper: Sec. Phase 2, Kling 1.6 generates five candidates per task]
   candidate_budget: 15        # at most this many drawn until one is accepted; then the trial fails
+                              # [ours: the paper regenerates rejected candidates without a stated
+                              # limit; three batches]
   write_overlays: false       # verification overlay videos of every candidate (slow; for inspection)
   semantic_screen: oracle     # sim: oracle (over the stand-in's ground truth; videogen.oracle.*) | none
+                              # [ours: the paper screens with a VLM (Sec. Phase 2); the twin has
+                              # only its ORACLE or none]
 
 execution:                    # approach, grasp and follow over the hardware interface (hardware/execution)
+                              # [ours: the paper does not describe approach, grasp and release;
+                              # these are the project's]
   approach_speed_fraction: 0.3  # blocking joint move to the pre-grasp, fraction of the joint speed limits
   descent_duration_s: 1.5     # pre-grasp -> grasp
   grip_force_n: 15.0          # per finger
@@ -142,6 +231,9 @@ execution:                    # approach, grasp and follow over the hardware int
   retreat_duration_s: 1.0     # retreat back along the approach axis after a release, s
 
 grasp:                        # Phase 4a grasp candidates and selection (core/grasp)
+                              # [ours: the paper takes AnyGrasp candidates (Sec. Phase 4); the
+                              # built-in antipodal sampler and every setting below without a tag of
+                              # its own are the project's]
   samples: 120                # surface points drawn from the object mask by the antipodal sampler
   seed: 0                     # seed of every random choice in grasping
   closing_angles: 8           # closing-axis directions tried per approach, over 180 degrees
@@ -174,9 +266,17 @@ grasp:                        # Phase 4a grasp candidates and selection (core/gr
   table_inlier_m: 0.006       # RANSAC inlier distance of the table plane, m
   table_max_tilt_deg: 25.0    # the table normal is within this angle of base +z, degrees
   lambda_mask: 1.0            # lambda_m, weight of the mask inconsistency E_m
+                              # [ours: the paper names lambda_m (Eq. grasp_selection) without a
+                              # value]
   lambda_reach: 0.5           # lambda_r, weight of the reachability / singularity penalty E_r
+                              # [ours: the paper names lambda_r (Eq. grasp_selection) without a
+                              # value]
   lambda_collision: 2.0       # lambda_c, weight of the collision penalty E_c
+                              # [ours: the paper names lambda_c (Eq. grasp_selection) without a
+                              # value; a collision weighs most]
   mask_min_fraction: 0.8      # a grasp is kept when this fraction of its contact region is in the mask
+                              # [ours: the paper removes grasps whose contact region leaves the mask
+                              # (Sec. Phase 4) without a threshold]
   mask_min_points: 10         # ... and that region holds at least this many scene points
   manipulability_ref: 0.02    # E_r = max(0, 1 - w / w_ref) for a reachable grasp, 1 when unreachable
   pregrasp_distance_m: 0.08   # pre-grasp pose: this far back along the approach, m
@@ -186,7 +286,8 @@ grasp:                        # Phase 4a grasp candidates and selection (core/gr
   trajectory_aware_top_k: 25  # candidates (best S_j first) whose trajectories are checked (pouring's
                               # side grasp from the robot's side ranks ~15th by S_j)
 
-realman:
+realman:                      # [ours: the RealMan controller's interface and this cell's safety
+                              # limits; not in the paper]
   # The real RM75 backend (hardware/realman/, docs/real-robot.md). Units: metres, radians,
   # seconds; the client converts to the wire's 0.001 deg / 0.001 mm / 0.001 rad integers.
   host: 192.168.1.18          # controller address (the RealMan factory default)
@@ -213,11 +314,13 @@ realman:
     motion_timeout_s: 5.0     # longest blocking gripper move
 
 netcam:                       # camera=sim of the real backend: RGB-D frames over TCP (hardware/netcam/)
+                              # [ours: a transport of this project; not in the paper]
   port_offset: 1              # default camera port = robot port + this (serve-rm serves frames there)
   connect_timeout_s: 3.0      # time to connect to the frame server
   reply_timeout_s: 10.0       # longest wait for one reply (a frame; the twin's first render sets up GL)
 
 experiments:                  # the experiment runner and its tables (experiments/, `genvid2robot experiment`)
+                              # [ours: the experiment runner of this project; not in the paper]
   gnuplot: gnuplot            # program that draws success_rates.png (gnuplot-nox); "" = no chart
   chart_width_px: 960         # size of the success-rate chart
   chart_height_px: 540
@@ -225,6 +328,8 @@ experiments:                  # the experiment runner and its tables (experiment
   share_candidates: true      # variants of a trial reuse its generated candidates (rendered once into the shared folder); false = each renders its own
 
 sim:                          # the MuJoCo twin (sim/); base frame = table frame, z up, table top z = 0
+                              # [ours: the twin is this project's; the paper runs only on the real
+                              # robot]
   image_width: 640            # px, rendered RGB-D size (the field of view stays the D435's)
   image_height: 480           # px
   camera_fy_px: 610.65        # D435 colour focal length at 480 rows; fovy = 2 atan(240 / fy)
@@ -279,6 +384,8 @@ sim:                          # the MuJoCo twin (sim/); base frame = table frame
     video_fps: 20.0           # frames per second of simulated time in replay.mp4
 
 sensor:                       # RealSense D435-like degradation of the twin's camera
+                              # [ours: the twin's D435-like depth degradation after Intel's
+                              # published depth-noise model; not in the paper]
   depth_noise: true           # Gaussian depth noise, RMS = Z^2 * subpixel / (focal * baseline)
   depth_subpixel_px: 0.08     # disparity RMS
   depth_baseline_m: 0.05      # stereo baseline
@@ -295,6 +402,8 @@ sensor:                       # RealSense D435-like degradation of the twin's ca
   seed: 0                     # mixed with the scene seed for noise and residual directions
 
 baselines:                    # reproduced-style baselines (experiments/baselines/): Stage 1-2 only, they share grasp, IK and execution
+                              # [ours: the paper reproduces the baselines without giving their
+                              # parameters; these are the project's]
   mono_depth_png_scale: 0.0002  # estimated-depth units per value of a candidate's mono_depth PNG (as the twin's videogen.mono_depth.png_scale); the per-video affine map stays unknown
   rigvid:                     # RIGVid-style: one affine depth alignment, per-frame rigid fit of lifted tracked anchors
     align_window_px: 21       # side (odd, pixels) of the window at the mask median for the ONE fit alpha d + beta; 0 = whole mask (a more robust variant, not RIGVid's)
@@ -315,6 +424,8 @@ baselines:                    # reproduced-style baselines (experiments/baseline
     intermediate_subgoals: 1  # subgoal frames between the start and the final frame, evenly spaced in time (0..2)
     min_keypoints: 4          # visible keypoints a subgoal frame needs
 videogen:                     # the generated-video stand-in in the twin (sim/videogen); ground truth only for evaluation
+                              # [ours: the generated-video stand-in is this project's; the paper
+                              # uses Kling 1.6]
   frames: 60                  # frames per candidate video (T)
   fps: 10.0                   # frame rate written into the mp4 (frames per second)
   seed: 0                     # mixed with the scene seed; candidate i uses its own derived stream

@@ -182,9 +182,8 @@ YamlLine parse_line(const std::string& line) {
   return parsed;
 }
 
-}  // namespace
-
-std::optional<std::string> key_comment(const std::string& key) {
+// The whole comment of `key` in default.yaml, provenance tag included.
+std::optional<std::string> raw_key_comment(const std::string& key) {
   std::istringstream text(kDefaultConfigYaml);
   std::vector<std::pair<std::size_t, std::string>> path;  // (indent, key) of open sections
   std::string line;
@@ -212,6 +211,59 @@ std::optional<std::string> key_comment(const std::string& key) {
     }
   }
   return comment;
+}
+
+struct SourceTag {
+  std::string text;                ///< the comment without the tag
+  std::optional<std::string> tag;  ///< "paper: ..." or "ours: ...", brackets removed
+};
+
+// Splits "epsilon_mean [paper: Eq. x]" into the text and the tag; brackets may nest inside
+// the tag ("[ours: lambda_d in [0.3, 0.5]]").
+SourceTag split_source_tag(const std::string& comment) {
+  for (const char* opening : {"[paper:", "[ours:"}) {
+    const auto begin = comment.find(opening);
+    if (begin == std::string::npos) continue;
+    int depth = 0;
+    for (std::size_t end = begin; end < comment.size(); ++end) {
+      depth += comment[end] == '[' ? 1 : comment[end] == ']' ? -1 : 0;
+      if (depth != 0) continue;
+      std::string text = trim(comment.substr(0, begin));
+      const std::string after = trim(comment.substr(end + 1));
+      if (!after.empty()) text += (text.empty() ? "" : " ") + after;
+      return {text, trim(comment.substr(begin + 1, end - begin - 1))};
+    }
+  }
+  return {comment, std::nullopt};
+}
+
+}  // namespace
+
+std::optional<std::string> key_comment(const std::string& key) {
+  const auto comment = raw_key_comment(key);
+  if (!comment) return std::nullopt;
+  return split_source_tag(*comment).text;
+}
+
+std::optional<KeyProvenance> key_provenance(const std::string& key) {
+  if (!raw_key_comment(key)) return std::nullopt;
+  // The key's own tag, else the tag of the nearest enclosing section that has one.
+  for (std::string at = key; !at.empty();) {
+    if (const auto tag = split_source_tag(raw_key_comment(at).value_or("")).tag) {
+      const bool paper = tag->rfind("paper:", 0) == 0;
+      return KeyProvenance{paper, trim(tag->substr(paper ? 6 : 5)), at};
+    }
+    const auto dot = at.rfind('.');
+    at = dot == std::string::npos ? "" : at.substr(0, dot);
+  }
+  return std::nullopt;
+}
+
+std::string describe_provenance(const KeyProvenance& provenance, const std::string& key) {
+  std::string text = provenance.from_paper ? "the paper's value: " : "the project's own: ";
+  text += provenance.detail;
+  if (provenance.declared_at != key) text += " (said of all of " + provenance.declared_at + ")";
+  return text;
 }
 
 }  // namespace gv2r::core

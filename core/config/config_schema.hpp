@@ -35,8 +35,24 @@ std::size_t edit_distance(const std::string& a, const std::string& b);
 std::string closest_key(const std::string& key);
 
 /// The comment of `key` in default.yaml (the text after '#' on its line and on the comment
-/// lines that continue it), or nothing when the key does not exist.
+/// lines that continue it) without its provenance tag, or nothing when the key does not exist.
 std::optional<std::string> key_comment(const std::string& key);
+
+/// Where a default value comes from. default.yaml is the one place this is written: a key's
+/// comment carries a tag "[paper: <equation or section of the paper>]" or "[ours: <the reason
+/// or measurement behind the value>]"; a key without a tag takes the tag of its nearest
+/// enclosing section (e.g. every key of `sim`, the twin, is the project's own).
+struct KeyProvenance {
+  bool from_paper = false;  ///< true: the paper's value; false: the project's own choice
+  std::string detail;       ///< the tag's text after "paper:" / "ours:"
+  std::string declared_at;  ///< the key whose comment holds the tag (the key or a section)
+};
+
+/// The provenance of `key`; nothing when the key does not exist or no tag covers it.
+std::optional<KeyProvenance> key_provenance(const std::string& key);
+
+/// One line: "the paper's value: Eq. ..." or "the project's own: ... (said of all of sim)".
+std::string describe_provenance(const KeyProvenance& provenance, const std::string& key);
 
 /// A node as one line of YAML flow text ("[1, 2]", "abc").
 std::string flow_text(const YAML::Node& node);

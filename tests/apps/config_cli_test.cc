@@ -61,15 +61,22 @@ TEST(ConfigCli, GetPrintsTheResolvedValue) {
   EXPECT_TRUE(contains(result.err, "did you mean verify.eps_mean_px?")) << result.err;
 }
 
-TEST(ConfigCli, DocPrintsTheCommentKindAndDefault) {
+TEST(ConfigCli, DocPrintsTheCommentKindDefaultAndSource) {
   auto result = run_cli("config --doc verify.eps_mean_px");
   EXPECT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_EQ(result.out, "verify.eps_mean_px (a number, default 5.0): epsilon_mean\n");
+  EXPECT_EQ(result.out,
+            "verify.eps_mean_px (a number, default 5.0): epsilon_mean\n"
+            "  source: the paper's value: Eq. candidate_acceptance_set, eps_mean = 5 px\n");
   result = run_cli("config --doc tracking.tracker");
   EXPECT_TRUE(contains(result.out, "(a string, default lk): lk (drift-free template LK)"))
       << result.out;
   result = run_cli("config --doc sim.camera_position_m");
   EXPECT_TRUE(contains(result.out, "a list of 3 numbers, default [0.78, -0.34, 0.48]"));
+  EXPECT_TRUE(contains(result.out, "source: the project's own: ")) << result.out;
+  EXPECT_TRUE(contains(result.out, "(said of all of sim)")) << result.out;
+  result = run_cli("config --doc verify.eta_valid");
+  EXPECT_TRUE(contains(result.out, "source: the project's own: the paper names eta_v"))
+      << result.out;
 }
 
 // `run` and `verify` resolve the configuration first: a bad value costs no rendering,

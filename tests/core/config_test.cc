@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "core/common/error.hpp"
@@ -204,6 +205,44 @@ TEST(ConfigValues, KeyCommentsComeFromDefaultYaml) {
   EXPECT_EQ(key_comment("sim.camera_mounts.pouring.position_m").value_or("?"), "");
   EXPECT_TRUE(contains(key_comment("realman").value_or(""), "The real RM75 backend"));
   EXPECT_FALSE(key_comment("verify.no_such_key").has_value());
+}
+
+// default.yaml is the one place that says where a value comes from: every key is covered by a
+// [paper: ...] or [ours: ...] tag (its own or its section's), the tags are not part of the
+// comment, and the paper's values are exactly these keys.
+TEST(ConfigValues, EveryKeySaysWhereItsValueComesFrom) {
+  std::set<std::string> from_paper;
+  for (const std::string& key : default_leaf_keys()) {
+    const auto provenance = key_provenance(key);
+    ASSERT_TRUE(provenance.has_value()) << key << ": no [paper: ...] or [ours: ...] tag";
+    EXPECT_FALSE(provenance->detail.empty()) << key;
+    const std::string comment = key_comment(key).value_or("");
+    EXPECT_FALSE(contains(comment, "[paper:") || contains(comment, "[ours:")) << key;
+    if (!provenance->from_paper) continue;
+    from_paper.insert(key);
+    EXPECT_EQ(provenance->declared_at, key);
+    EXPECT_TRUE(contains(provenance->detail, "Eq. ") || contains(provenance->detail, "Sec. "))
+        << key << ": " << provenance->detail;
+  }
+  const std::set<std::string> expected = {"anchors.strategy",
+                                          "anchors.clusters_per_part",
+                                          "verify.filter",
+                                          "verify.ransac_threshold_px",
+                                          "verify.min_anchors",
+                                          "verify.eps_mean_px",
+                                          "verify.eps_max_px",
+                                          "ik.backcheck_position_m",
+                                          "ik.backcheck_rotation_rad",
+                                          "depth_compensation.enabled",
+                                          "depth_compensation.gain",
+                                          "depth_compensation.max_correction_m",
+                                          "run.candidates_per_batch"};
+  EXPECT_EQ(from_paper, expected);
+  const auto timestep = key_provenance("sim.timestep_s");
+  ASSERT_TRUE(timestep.has_value());
+  EXPECT_FALSE(timestep->from_paper);
+  EXPECT_EQ(timestep->declared_at, "sim");
+  EXPECT_FALSE(key_provenance("verify.no_such_key").has_value());
 }
 
 }  // namespace
