@@ -26,8 +26,8 @@ class PouringTask : public Task {
     // the robot's side, whose approach is the tilt axis, makes the tilt a roll of the wrist.
     // The handle points away from the bowl. Both stand 0.58 m / 0.43 m out so that the
     // lifted, tilted cup does not fold the elbow to its limit (joint 4).
-    const Placement cup_at = layout.place({0.576, -0.092, -0.885}, 0.065);
-    const Placement bowl_at = layout.place({0.424, 0.093, 0.0}, 0.085);
+    const Placement cup_at = layout.place({G::kCupX, G::kCupY, G::kCupYaw}, 0.065);
+    const Placement bowl_at = layout.place({G::kBowlX, G::kBowlY, 0.0}, 0.085);
     scene_.instruction = "pour the balls from the cup into the bowl";
     scene_.manipulated_object = "cup";
 
@@ -113,7 +113,7 @@ class PouringTask : public Task {
           T_base_bowl.inverse() *
           Eigen::Vector3d(data->xpos[3 * body], data->xpos[3 * body + 1], data->xpos[3 * body + 2]);
       if (std::hypot(p_bowl.x(), p_bowl.y()) < G::kBowlInnerRadius && p_bowl.z() > 0.0 &&
-          p_bowl.z() < G::kBowlHeight + 0.02)
+          p_bowl.z() < G::kBowlHeight + G::kInBowlAboveRim)
         ++inside;
     }
     const int total = static_cast<int>(sphere_bodies_.size());
