@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <random>
 
@@ -12,7 +13,7 @@
 namespace gv2r::core {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr int kPadBins = 10;                  // pad-width coverage resolution
 constexpr double kTipMarginFraction = 0.2;    // touching this far from the tips is full margin
 constexpr double kRecentreThreshold = 0.001;  // pads slide to the touch points beyond this

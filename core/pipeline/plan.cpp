@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/grasp/antipodal_sampler.hpp"
 #include "core/grasp/grasp_scene.hpp"
 #include "core/io/json_file.hpp"
@@ -10,10 +11,6 @@
 
 namespace gv2r::core {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 nlohmann::json vector_json(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());

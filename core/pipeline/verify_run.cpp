@@ -9,6 +9,7 @@
 #include "core/anchors/anchor_overlay.hpp"
 #include "core/anchors/anchor_sampler.hpp"
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/io/json_file.hpp"
 #include "core/tracking/track_candidate.hpp"
 #include "core/verify/motion_smoothing.hpp"
@@ -18,10 +19,6 @@ namespace gv2r::core {
 namespace fs = std::filesystem;
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Tracked anchors (green: visible, grey: dropped) against the anchors reprojected by the
 // frame's recovered pose (red crosses), with the frame's verdict.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/stopwatch.hpp"
 #include "core/config/config.hpp"
 #include "core/io/scene_bundle.hpp"
 #include "core/io/video_source.hpp"
@@ -18,10 +19,8 @@
 
 namespace gv2r::exp {
 
-using Clock = std::chrono::steady_clock;
-inline double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using Clock = core::SteadyClock;
+using core::seconds_since;
 
 /// What a baseline made of one candidate.
 struct CandidateOutcome {
