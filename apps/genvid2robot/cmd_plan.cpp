@@ -97,7 +97,8 @@ const bool kRegistered = register_command(
                options->verification,
                core::VerifyParams::from_config(config).at_image_width(scene.intrinsics.width));
          }
-         const auto chain = core::KinematicChain::from_urdf_file(options->urdf);
+         const auto chain = core::KinematicChain::from_urdf_file(
+             options->urdf, core::ToolFrame::from_config(config));
          const auto gripper = core::GripperModel::from_urdf_file(options->urdf);
          std::vector<core::GraspCandidate> grasps;
          if (!options->grasps.empty())

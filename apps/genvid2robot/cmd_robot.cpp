@@ -4,7 +4,9 @@
 //                                                  -> joints and FK back-check errors; exit 3
 //                                                     when the pose is not IK-feasible (out of
 //                                                     reach, or the back-check fails: "reason")
-// Radians in, metres out; poses in the base frame (base_link), the TCP by default.
+// Radians in, metres out; poses in the base frame (base_link), the TCP by default: the
+// configured offset robot.tcp_offset_m from the flange (robot.flange_link, default the last link
+// of the chain), so the vendor's rm_75.urdf works as it is.
 
 #include <algorithm>
 #include <cmath>
@@ -71,8 +73,15 @@ Eigen::VectorXd parse_joints(const core::KinematicChain& chain, const std::strin
 
 nlohmann::json row_major(const core::Pose& T) { return core::pose_to_row_major(T); }
 
+// The chain of --urdf with the configured TCP; what the URDF holds unused goes to stderr.
+core::KinematicChain load_chain(const RobotOptions& o, const core::Config& config) {
+  auto chain = core::KinematicChain::from_urdf_file(o.urdf, core::ToolFrame::from_config(config));
+  for (const std::string& warning : chain.warnings()) std::cerr << "warning: " << warning << "\n";
+  return chain;
+}
+
 int run_fk(const RobotOptions& o) {
-  const auto chain = core::KinematicChain::from_urdf_file(o.urdf);
+  const auto chain = load_chain(o, o.config.resolve());
   const Eigen::VectorXd q = parse_joints(chain, o.joints, "--joints");
   const core::Pose T = o.link.empty() ? chain.fk(q) : chain.fk(q, o.link);
   std::cout << nlohmann::json{{"T_base_link", row_major(T)}}.dump() << "\n";
@@ -81,7 +90,7 @@ int run_fk(const RobotOptions& o) {
 
 int run_ik(const RobotOptions& o) {
   const core::Config config = o.config.resolve();
-  const auto chain = core::KinematicChain::from_urdf_file(o.urdf);
+  const auto chain = load_chain(o, config);
   const std::vector<double> pose = parse_numbers(o.pose, "--pose");
   core::require_input(pose.size() == 7,
                       "--pose: expected 7 comma-separated numbers x,y,z,qw,qx,qy,qz, got " +
@@ -131,8 +140,11 @@ const bool kRegistered = register_command(
        auto* fk = robot->add_subcommand(
            "fk", "Forward kinematics: prints {\"T_base_link\":[16 numbers, row-major]}");
        fk->add_option("--joints", options->joints, "Joint angles q1,...,q7 in radians")->required();
-       fk->add_option("--link", options->link, "Link to report (default: the TCP, 'tcp')");
+       fk->add_option("--link", options->link,
+                      "Link to report (default: the TCP, 'tcp': robot.tcp_offset_m from the "
+                      "flange link)");
        fk->add_option("--urdf", options->urdf, "Robot description")->capture_default_str();
+       options->config.add_to(*fk);
        auto* ik = robot->add_subcommand(
            "ik",
            "Inverse kinematics with the FK back-check: prints joints and errors; exit 3 when "

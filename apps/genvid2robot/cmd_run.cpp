@@ -170,7 +170,8 @@ int run(const RunArguments& args) {
                                         ? std::filesystem::path("out") / ("run-" + args.task)
                                         : std::filesystem::path(args.out);
   auto estimator = make_method_estimator(args.method);
-  const auto chain = core::KinematicChain::from_urdf_file(args.urdf);
+  const auto chain =
+      core::KinematicChain::from_urdf_file(args.urdf, core::ToolFrame::from_config(config));
   const auto gripper = core::GripperModel::from_urdf_file(args.urdf);
   if (args.backend == "real") return run_real(args, config, out, *estimator, chain, gripper);
   sim::SimTrialRequest request;

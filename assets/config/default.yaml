@@ -87,6 +87,14 @@ verify:
   early_reject: false         # true: stop a candidate once it cannot enter A (statistics then
                               # cover the frames seen; reject_reason says so)
 
+robot:                        # the arm model read from the URDF (core/kinematics): the TCP is this
+                              # fixed offset from a flange link, so a URDF without a `tcp` link (the
+                              # vendor's rm_75.urdf) serves too; a URDF `tcp` link must agree with it
+  flange_link: ""             # link the TCP is attached to; "" = the child link of the chain's last
+                              # revolute joint (link_7 in assets/rm75/rm75.urdf, Link7 in rm_75.urdf)
+  tcp_offset_m: [0.0, 0.0, 0.13]  # TCP origin in the flange frame: the centre between the finger pads
+  tcp_rpy_rad: [0.0, 0.0, 0.0]    # TCP orientation in the flange frame (URDF roll, pitch, yaw)
+
 ik:                           # damped least-squares IK on the RM75 URDF (core/kinematics)
   backcheck_position_m: 0.01  # FK back-check: a frame is feasible within this position error (paper)
   backcheck_rotation_rad: 0.40  # ... and this orientation error, radians (paper)

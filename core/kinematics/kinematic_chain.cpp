@@ -42,36 +42,13 @@ Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
 }
 
-}  // namespace
-
-std::filesystem::path KinematicChain::default_urdf_path() {
-  return std::filesystem::path(GV2R_ASSETS_DIR) / "rm75" / "rm75.urdf";
-}
-
-KinematicChain KinematicChain::from_urdf_file(const std::filesystem::path& urdf_path,
-                                              const std::string& base_link,
-                                              const std::string& tip_link) {
-  return from_urdf_string(urdf_loader::read_text_file(urdf_path.string()), urdf_path.string(),
-                          base_link, tip_link);
-}
-
-KinematicChain KinematicChain::from_urdf_string(const std::string& urdf_xml,
-                                                const std::string& origin,
-                                                const std::string& base_link,
-                                                const std::string& tip_link) {
-  const auto model = urdf_loader::parse(urdf_xml, origin);
-  const urdf::ModelInterface& m = *model;
-  KinematicChain chain;
-
-  chain.source_ = origin;
-  chain.base_link_ = base_link;
-  chain.tip_link_ = tip_link;
-  const auto base = m.getLink(base_link);
+// The joints from `base_link` down to `tip_link`, base first.
+std::vector<urdf::JointConstSharedPtr> path_to(const urdf::ModelInterface& m,
+                                               const std::string& base_link,
+                                               const std::string& tip_link,
+                                               const std::string& origin) {
   const auto tip = m.getLink(tip_link);
-  require_input(base != nullptr, origin + ": link '" + base_link + "' not found");
   require_input(tip != nullptr, origin + ": link '" + tip_link + "' not found");
-
-  // Path tip -> base through parent joints.
   std::vector<urdf::JointConstSharedPtr> path;
   for (auto link = tip; link->name != base_link;) {
     const auto joint = link->parent_joint;
@@ -84,9 +61,49 @@ KinematicChain KinematicChain::from_urdf_string(const std::string& urdf_xml,
                                        joint->parent_link_name + "' not found");
   }
   std::reverse(path.begin(), path.end());
+  return path;
+}
 
+const char* const kTcpLink = "tcp";
+
+}  // namespace
+
+std::filesystem::path KinematicChain::default_urdf_path() {
+  return std::filesystem::path(GV2R_ASSETS_DIR) / "rm75" / "rm75.urdf";
+}
+
+KinematicChain KinematicChain::from_urdf_file(const std::filesystem::path& urdf_path,
+                                              const ToolFrame& tool, const std::string& base_link) {
+  return from_urdf_string(urdf_loader::read_text_file(urdf_path.string()), urdf_path.string(), tool,
+                          base_link);
+}
+
+KinematicChain KinematicChain::from_urdf_string(const std::string& urdf_xml,
+                                                const std::string& origin, const ToolFrame& tool,
+                                                const std::string& base_link) {
+  const auto model = urdf_loader::parse(urdf_xml, origin);
+  const urdf::ModelInterface& m = *model;
+  KinematicChain chain;
+  chain.source_ = origin;
+  chain.base_link_ = base_link;
+  chain.tip_link_ = kTcpLink;
+  require_input(m.getLink(base_link) != nullptr, origin + ": link '" + base_link + "' not found");
+  chain.flange_link_ = tool.flange_link.empty()
+                           ? urdf_loader::last_revolute_link(m, base_link, origin)
+                           : tool.flange_link;
+  const Pose T_last_flange = chain.add_joints(path_to(m, base_link, chain.flange_link_, origin));
+  chain.tip_ = {chain.dof() - 1, T_last_flange * tool.T_flange_tcp};
+  chain.attach_links(m);
+  if (const auto meshes = urdf_loader::mesh_files(m); !meshes.empty())
+    chain.warnings_.push_back(origin + ": " + std::to_string(meshes.size()) + " mesh files (" +
+                              meshes.front() +
+                              ", ...) are not loaded: the kinematics uses the joint frames only");
+  return chain;
+}
+
+Pose KinematicChain::add_joints(const std::vector<urdf::JointConstSharedPtr>& path) {
   Pose pending = Pose::Identity();
-  std::vector<std::string> chain_joint_names;
+  const std::string route = base_link_ + " -> " + flange_link_;
   for (const auto& joint : path) {
     const Pose T_origin = urdf_loader::to_isometry(joint->parent_to_joint_origin_transform);
     if (joint->type == urdf::Joint::FIXED) {
@@ -94,28 +111,29 @@ KinematicChain KinematicChain::from_urdf_string(const std::string& urdf_xml,
       continue;
     }
     require_input(joint->type == urdf::Joint::REVOLUTE,
-                  origin + ": joint '" + joint->name + "' on the chain " + base_link + " -> " +
-                      tip_link + " is " + joint_type_name(joint->type) +
+                  source_ + ": joint '" + joint->name + "' on the chain " + route + " is " +
+                      joint_type_name(joint->type) +
                       "; only revolute joints with limits are supported");
     require_input(joint->limits != nullptr,
-                  origin + ": joint '" + joint->name + "' has no <limit>");
+                  source_ + ": joint '" + joint->name + "' has no <limit>");
     Eigen::Vector3d axis = urdf_loader::to_vector(joint->axis);
-    require_input(axis.norm() > 1e-9, origin + ": joint '" + joint->name + "' has a zero axis");
+    require_input(axis.norm() > 1e-9, source_ + ": joint '" + joint->name + "' has a zero axis");
     axis.normalize();
-    chain.models_.push_back({pending * T_origin, axis});
-    chain.joints_.push_back({joint->name, joint->child_link_name, joint->limits->lower,
-                             joint->limits->upper, joint->limits->velocity, joint->limits->effort});
-    chain_joint_names.push_back(joint->name);
+    models_.push_back({pending * T_origin, axis});
+    joints_.push_back({joint->name, joint->child_link_name, joint->limits->lower,
+                       joint->limits->upper, joint->limits->velocity, joint->limits->effort});
     pending = Pose::Identity();
   }
-  require_input(!chain.joints_.empty(),
-                origin + ": the chain " + base_link + " -> " + tip_link + " has no movable joint");
-  chain.tip_ = {chain.dof() - 1, pending};
+  require_input(!joints_.empty(), source_ + ": the chain " + route + " has no movable joint");
+  return pending;
+}
 
+void KinematicChain::attach_links(const urdf::ModelInterface& m) {
+  const std::vector<std::string> chain_joint_names = joint_names();
   // Every link below the base: attach it to the last chain joint above it.
   std::function<void(const urdf::LinkConstSharedPtr&, LinkAttachment)> visit =
       [&](const urdf::LinkConstSharedPtr& link, LinkAttachment attachment) {
-        chain.links_.emplace_back(link->name, attachment);
+        links_.emplace_back(link->name, attachment);
         for (const auto& joint : link->child_joints) {
           const auto child = m.getLink(joint->child_link_name);
           if (!child) continue;
@@ -133,10 +151,31 @@ KinematicChain KinematicChain::from_urdf_string(const std::string& urdf_xml,
           visit(child, next);
         }
       };
-  visit(base, {-1, Pose::Identity()});
-  std::sort(chain.links_.begin(), chain.links_.end(),
+  visit(m.getLink(base_link_), {-1, Pose::Identity()});
+  const auto urdf_tcp = std::find_if(links_.begin(), links_.end(),
+                                     [](const auto& entry) { return entry.first == kTcpLink; });
+  if (urdf_tcp == links_.end()) {
+    links_.emplace_back(kTcpLink, tip_);
+  } else {
+    check_urdf_tcp(urdf_tcp->second);
+  }
+  std::sort(links_.begin(), links_.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  return chain;
+}
+
+void KinematicChain::check_urdf_tcp(const LinkAttachment& urdf_tcp) const {
+  const bool same_joint = urdf_tcp.after_joint == tip_.after_joint;
+  const double position_m =
+      (urdf_tcp.T_joint_link.translation() - tip_.T_joint_link.translation()).norm();
+  const double rotation_rad =
+      Eigen::AngleAxisd(urdf_tcp.T_joint_link.linear().transpose() * tip_.T_joint_link.linear())
+          .angle();
+  if (same_joint && position_m < 1e-6 && rotation_rad < 1e-6) return;
+  std::ostringstream message;
+  message << source_ << ": link 'tcp' is " << position_m << " m and " << rotation_rad
+          << " rad from the TCP that robot.tcp_offset_m and robot.tcp_rpy_rad put on link '"
+          << flange_link_ << "'" << (same_joint ? "" : " (it moves with another joint)");
+  throw InputError(message.str());
 }
 
 std::vector<std::string> KinematicChain::joint_names() const {

@@ -1,6 +1,7 @@
 #pragma once
-// The arm's serial kinematic chain, parsed from a URDF with urdfdom: base_link -> tcp through
-// the movable joints on that path (the RM75's joint_1..joint_7, all revolute). Fixed joints are
+// The arm's serial kinematic chain, parsed from a URDF with urdfdom: base_link -> flange link
+// through the movable joints on that path (the RM75's joint_1..joint_7, all revolute), then the
+// configured TCP offset (tool_frame.hpp). Fixed joints are
 // folded into the neighbouring joint origins. A KinematicChain is immutable after construction
 // and safe to share between threads; IK scratch space is a separate IkWorkspace
 // (core/kinematics/ik_solver.hpp), as MuJoCo separates mjModel and mjData.
@@ -11,6 +12,9 @@
 //
 // STABLE PUBLIC HEADER: the MuJoCo twin tests its FK against this class.
 
+#include <urdf_model/types.h>
+#include <urdf_world/types.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -19,6 +23,7 @@
 #include <vector>
 
 #include "core/geometry/pose.hpp"
+#include "core/kinematics/tool_frame.hpp"
 
 namespace gv2r::core {
 
@@ -39,18 +44,21 @@ using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 class KinematicChain {
  public:
-  /// Parses `urdf_path` and extracts the chain `base_link` -> `tip_link`.
+  /// Parses `urdf_path` and extracts the chain `base_link` -> the tool's flange link, with the
+  /// TCP (link name "tcp", the tip) at the tool's offset from the flange (tool_frame.hpp).
   /// Throws InputError naming the file and the offending joint or link when the file cannot be
   /// read or is not a valid URDF (e.g. a joint referring to a missing link), when a joint has
-  /// limit lower > upper, when either link is missing or the tip is not below the base, when a
-  /// movable joint on the chain is not revolute, or when the chain has no movable joint.
+  /// limit lower > upper, when either link is missing or the flange is not below the base, when
+  /// a movable joint on the chain is not revolute, when the chain has no movable joint, or when
+  /// the URDF has a `tcp` link elsewhere than the tool puts it. Mesh shapes are not loaded
+  /// (warnings() says so).
   static KinematicChain from_urdf_file(const std::filesystem::path& urdf_path,
-                                       const std::string& base_link = "base_link",
-                                       const std::string& tip_link = "tcp");
+                                       const ToolFrame& tool = ToolFrame::defaults(),
+                                       const std::string& base_link = "base_link");
   /// Same from URDF text; `origin` names it in error messages.
   static KinematicChain from_urdf_string(const std::string& urdf_xml, const std::string& origin,
-                                         const std::string& base_link = "base_link",
-                                         const std::string& tip_link = "tcp");
+                                         const ToolFrame& tool = ToolFrame::defaults(),
+                                         const std::string& base_link = "base_link");
   /// The project's RM75 model: <GV2R_ASSETS_DIR>/rm75/rm75.urdf.
   static std::filesystem::path default_urdf_path();
 
@@ -58,7 +66,10 @@ class KinematicChain {
   const std::vector<ChainJoint>& joints() const { return joints_; }
   std::vector<std::string> joint_names() const;
   const std::string& base_link() const { return base_link_; }
-  const std::string& tip_link() const { return tip_link_; }
+  const std::string& tip_link() const { return tip_link_; }  ///< "tcp"
+  const std::string& flange_link() const { return flange_link_; }
+  /// What the URDF holds that the chain does not use (mesh files), one line each.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// Where the chain came from (file path or the `origin` given), for messages.
   const std::string& source() const { return source_; }
 
@@ -119,10 +130,16 @@ class KinematicChain {
     Pose T_joint_link;     ///< that joint's moving frame (or the base) -> link frame
   };
   const LinkAttachment& attachment(const std::string& link) const;
+  // Construction steps of from_urdf_string.
+  Pose add_joints(const std::vector<urdf::JointConstSharedPtr>& path);  ///< -> T_last_flange
+  void attach_links(const urdf::ModelInterface& model);
+  void check_urdf_tcp(const LinkAttachment& urdf_tcp) const;
 
   std::string source_;
   std::string base_link_;
   std::string tip_link_;
+  std::string flange_link_;
+  std::vector<std::string> warnings_;
   std::vector<ChainJoint> joints_;
   std::vector<JointModel> models_;
   std::vector<std::pair<std::string, LinkAttachment>> links_;  ///< sorted by name

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <sstream>
 
@@ -79,6 +80,54 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& urdf_xml, const std::stri
                   origin + ": joint '" + name + "': velocity limit must not be negative");
   }
   return model;
+}
+
+std::string last_revolute_link(const urdf::ModelInterface& model, const std::string& base_link,
+                               const std::string& origin) {
+  std::string deepest;
+  int deepest_depth = 0;
+  bool tie = false;
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& link, int depth) {
+        for (const auto& joint : link->child_joints) {
+          const auto child = model.getLink(joint->child_link_name);
+          if (!child) continue;
+          const int child_depth = depth + (joint->type == urdf::Joint::REVOLUTE ? 1 : 0);
+          if (joint->type == urdf::Joint::REVOLUTE) {
+            if (child_depth > deepest_depth) {
+              deepest = child->name;
+              deepest_depth = child_depth;
+              tie = false;
+            } else if (child_depth == deepest_depth) {
+              tie = true;
+            }
+          }
+          visit(child, child_depth);
+        }
+      };
+  const auto base = model.getLink(base_link);
+  require_input(base != nullptr, origin + ": link '" + base_link + "' not found");
+  visit(base, 0);
+  require_input(!deepest.empty(), origin + ": no revolute joint below link '" + base_link + "'");
+  require_input(!tie, origin + ": two branches below '" + base_link + "' have " +
+                          std::to_string(deepest_depth) +
+                          " revolute joints; set robot.flange_link to the flange link");
+  return deepest;
+}
+
+std::vector<std::string> mesh_files(const urdf::ModelInterface& model) {
+  std::vector<std::string> files;
+  auto add = [&](const urdf::GeometrySharedPtr& geometry) {
+    if (geometry && geometry->type == urdf::Geometry::MESH)
+      files.push_back(static_cast<const urdf::Mesh&>(*geometry).filename);
+  };
+  for (const auto& [name, link] : model.links_) {
+    for (const auto& visual : link->visual_array)
+      if (visual) add(visual->geometry);
+    for (const auto& collision : link->collision_array)
+      if (collision) add(collision->geometry);
+  }
+  return files;
 }
 
 std::string read_text_file(const std::string& path) {

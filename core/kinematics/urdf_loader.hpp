@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 namespace gv2r::core::urdf_loader {
 
@@ -20,6 +21,14 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& urdf_xml, const std::stri
 urdf::ModelInterfaceSharedPtr parse_file(const std::string& path);
 /// The whole text of a file; throws InputError naming the file when it cannot be read.
 std::string read_text_file(const std::string& path);
+
+/// The child link of the deepest revolute joint below `base_link` (the flange of a serial arm).
+/// Throws InputError when there is none or when two branches are equally deep.
+std::string last_revolute_link(const urdf::ModelInterface& model, const std::string& base_link,
+                               const std::string& origin);
+
+/// The mesh file names of every visual and collision shape (e.g. "package://..."), in link order.
+std::vector<std::string> mesh_files(const urdf::ModelInterface& model);
 
 /// urdfdom pose -> Eigen isometry (T_parent_child).
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose);

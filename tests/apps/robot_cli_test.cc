@@ -11,6 +11,7 @@
 
 #include "core/kinematics/kinematic_chain.hpp"
 #include "tests/fixtures/cli.hpp"
+#include "tests/fixtures/vendor_urdf.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -51,6 +52,43 @@ TEST(RobotFkCli, PrintsTheRowMajorPoseOfTheTcpOrALink) {
       nlohmann::json::parse(general.out).at("T_base_link").get<std::vector<double>>();
   for (int i = 0; i < 16; ++i)
     EXPECT_NEAR(printed[static_cast<size_t>(i)], expected[static_cast<size_t>(i)], 1e-12);
+}
+
+TEST(RobotFkCli, ReadsAVendorStyleUrdfWithoutATcpLink) {
+  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR) / ("vendor_urdf" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path urdf = dir / "rm_75.urdf";
+  std::ofstream(urdf) << gv2r::fixtures::vendor_style_rm75_urdf();
+  const std::string joints = " --joints -0.3,0.5,0.2,1.1,-0.4,0.9,2.0";
+  const CliResult flange = run_cli("robot fk --urdf " + urdf.string() + " --link Link7" + joints);
+  ASSERT_EQ(flange.exit_code, 0) << flange.err;
+  EXPECT_NE(flange.err.find("warning: " + urdf.string() + ": 16 mesh files"), std::string::npos)
+      << flange.err;
+  const auto project =
+      gv2r::core::KinematicChain::from_urdf_file(gv2r::core::KinematicChain::default_urdf_path());
+  Eigen::VectorXd q(7);
+  q << -0.3, 0.5, 0.2, 1.1, -0.4, 0.9, 2.0;
+  // Link7 is link_7 turned half a turn about its z (tests/fixtures/vendor_urdf.hpp).
+  const gv2r::core::Pose T_link7 =
+      project.fk(q, "link_7") * gv2r::core::Pose(gv2r::fixtures::vendor_link_rotation(7));
+  const auto printed =
+      nlohmann::json::parse(flange.out).at("T_base_link").get<std::vector<double>>();
+  const auto expected = gv2r::core::pose_to_row_major(T_link7);
+  for (size_t i = 0; i < 16; ++i) EXPECT_NEAR(printed[i], expected[i], 1e-9) << i;
+  // The TCP: robot.tcp_offset_m along the flange's z, which both frames share.
+  const CliResult tcp = run_cli("robot fk --urdf " + urdf.string() + joints);
+  ASSERT_EQ(tcp.exit_code, 0) << tcp.err;
+  const auto tcp_row_major =
+      nlohmann::json::parse(tcp.out).at("T_base_link").get<std::vector<double>>();
+  const auto expected_tcp = gv2r::core::pose_to_row_major(project.fk(q));
+  for (size_t i : {3u, 7u, 11u}) EXPECT_NEAR(tcp_row_major[i], expected_tcp[i], 1e-9) << i;
+  // ... and --set moves it.
+  const CliResult longer =
+      run_cli("robot fk --urdf " + urdf.string() + joints + " --set robot.tcp_offset_m=[0,0,0]");
+  ASSERT_EQ(longer.exit_code, 0) << longer.err;
+  EXPECT_NEAR(nlohmann::json::parse(longer.out).at("T_base_link")[11].get<double>(), expected[11],
+              1e-9);
+  fs::remove_all(dir);
 }
 
 TEST(RobotFkCli, BadInputIsExitTwoWithOneLine) {

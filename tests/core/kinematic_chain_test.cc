@@ -239,13 +239,15 @@ TEST(KinematicChainUrdfErrors, NameTheFileAndTheJoint) {
   EXPECT_NE(message.find("tcp"), std::string::npos) << message;
 
   // Asking for a tip that is not there.
-  message = input_error_of(
-      [&] { KinematicChain::from_urdf_string(good, "x.urdf", "base_link", "hand"); });
+  message = input_error_of([&] {
+    KinematicChain::from_urdf_string(good, "x.urdf", ToolFrame{"hand", Pose::Identity()});
+  });
   EXPECT_NE(message.find("'hand'"), std::string::npos) << message;
 
   // A prismatic joint on the chain is not supported.
-  message = input_error_of(
-      [&] { KinematicChain::from_urdf_string(good, "x.urdf", "base_link", "finger_left"); });
+  message = input_error_of([&] {
+    KinematicChain::from_urdf_string(good, "x.urdf", ToolFrame{"finger_left", Pose::Identity()});
+  });
   EXPECT_NE(message.find("finger_left_joint"), std::string::npos) << message;
 }
 
