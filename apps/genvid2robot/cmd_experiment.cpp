@@ -85,7 +85,7 @@ const bool kRegistered = register_command(
                "error, 2 on a bad definition or usage.");
        cmd->add_option("definition", options->definition, "Experiment definition (YAML)")
            ->required();
-       cmd->add_option("--out", options->out, "Output folder")->required();
+       add_output_dir_option(*cmd, options->out, "Output folder")->required();
        cmd->add_option("-j,--jobs", options->workers, "Trials run concurrently (worker threads)")
            ->capture_default_str();
        cmd->add_flag("--resume", options->resume,

@@ -25,7 +25,7 @@ const bool kRegistered = register_command(
            "in definition order, identical duplicates collapsed, conflicting duplicates an "
            "error; then the tables");
        cmd->add_option("inputs", options->inputs, "Run folders (each with trials.csv)")->required();
-       cmd->add_option("--out", options->out, "Output folder (may be one of the inputs)")
+       add_output_dir_option(*cmd, options->out, "Output folder (may be one of the inputs)")
            ->required();
        options->config.add_to(*cmd);
        return [options] {

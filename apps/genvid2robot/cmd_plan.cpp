@@ -70,7 +70,7 @@ const bool kRegistered = register_command(
            "--candidates", options->candidates,
            "Candidate videos: run verify on them first (its outputs go to <out>/verify/)");
        verification->excludes(candidates);
-       cmd->add_option("--out", options->out, "Output directory")->required();
+       add_output_dir_option(*cmd, options->out, "Output directory")->required();
        cmd->add_option("--grasps", options->grasps,
                        "AnyGrasp / graspnetAPI grasp group saved with numpy (N x 17 .npy, camera "
                        "frame); replaces the built-in sampler");

@@ -208,7 +208,7 @@ const bool kRegistered = register_command(
        cmd->add_option("--perturb", args->perturb, "Initial layout: fixed | mild | moderate")
            ->capture_default_str();
        cmd->add_option("--method", args->method, method_names_help())->capture_default_str();
-       cmd->add_option("--out", args->out, "Output directory (default out/run-<task>)");
+       add_output_dir_option(*cmd, args->out, "Output directory (default out/run-<task>)");
        cmd->add_option("--candidates", args->candidates,
                        "Directory of candidate videos from a real video model (DESIGN "
                        "\"Candidates\") instead of the twin's generated-video stand-in");

@@ -78,7 +78,7 @@ void add_scene_options(CLI::App& command, SimArguments& args) {
   command.add_option("--seed", args.seed, "Scene seed (layout, textures, sensor noise)")
       ->required();
   command.add_option("--perturb", args.perturb, "Layout perturbation: fixed | mild | moderate");
-  command.add_option("--out", args.out, "Output directory")->required();
+  add_output_dir_option(command, args.out, "Output directory")->required();
   args.config.add_to(command);
 }
 
@@ -277,7 +277,7 @@ const bool kRegistered = register_command(
                             "Layout perturbation: fixed | mild | moderate");
        videogen->add_option("--count", args->count, "Number of candidate videos to write")
            ->required();
-       videogen->add_option("--out", args->out, "Output directory")->required();
+       add_output_dir_option(*videogen, args->out, "Output directory")->required();
        args->config.add_to(*videogen);
        auto* oracle = sim_cmd->add_subcommand(
            "oracle-tracks",
@@ -293,7 +293,8 @@ const bool kRegistered = register_command(
            ->required();
        oracle->add_option("--scene", args->scene, "The first observation (camera.json intrinsics)")
            ->required();
-       oracle->add_option("--out", args->out, "Output folder for <name>.tracks.npy/.visibility.npy")
+       add_output_dir_option(*oracle, args->out,
+                             "Output folder for <name>.tracks.npy/.visibility.npy")
            ->required();
        oracle->add_option("--candidates", args->candidates,
                           "Also copy <name>.mp4 from this folder into --out");

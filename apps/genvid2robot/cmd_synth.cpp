@@ -103,7 +103,7 @@ const bool kRegistered = register_command(
            "With --from-scene, an object of a real RGB-D frame re-rendered in 2.5D instead: "
            "scene/ at the observation size (default 640x360), candidates lift, tilt, pour, turn, "
            "approach (rigid), bend, stretch (non-rigid) and occluded");
-       cmd->add_option("--out", options->out, "Output directory")->required();
+       add_output_dir_option(*cmd, options->out, "Output directory")->required();
        cmd->add_option("--frames", options->scene.frames, "Frames per candidate video")
            ->capture_default_str();
        options->width =

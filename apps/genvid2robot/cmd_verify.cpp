@@ -71,7 +71,7 @@ const bool kRegistered = register_command(
                        "<name>.visibility.npy [T,K] or [1,T,K] (CoTracker output, anchors.json "
                        "order); "
                        "switches the tracker to 'external'");
-       cmd->add_option("--out", options->out, "Output directory")->required();
+       add_output_dir_option(*cmd, options->out, "Output directory")->required();
        cmd->add_flag("--no-overlays", options->no_overlays,
                      "Do not write overlays/<name>.mp4 (tracked vs reprojected anchors)");
        options->config.add_to(*cmd);

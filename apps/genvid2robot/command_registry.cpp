@@ -1,5 +1,8 @@
 #include "apps/genvid2robot/command_registry.hpp"
 
+#include <filesystem>
+#include <system_error>
+
 #include "core/common/error.hpp"
 #include "core/pipeline/config_check.hpp"
 
@@ -13,6 +16,40 @@ std::vector<Command>& command_registry() {
 bool register_command(Command command) {
   command_registry().push_back(std::move(command));
   return true;
+}
+
+namespace {
+
+struct OutputDir {
+  const CLI::App* command;
+  const std::string* value;
+};
+
+std::vector<OutputDir>& output_dirs() {
+  static std::vector<OutputDir> dirs;
+  return dirs;
+}
+
+}  // namespace
+
+CLI::Option* add_output_dir_option(CLI::App& command, std::string& out,
+                                   const std::string& description) {
+  output_dirs().push_back({&command, &out});
+  return command.add_option("--out", out, description);
+}
+
+void check_output_dirs() {
+  for (const auto& [command, value] : output_dirs()) {
+    if (!command->parsed() || value->empty()) continue;
+    std::error_code ec;
+    if (std::filesystem::symlink_status(*value, ec).type() == std::filesystem::file_type::not_found)
+      continue;  // created by the command
+    const auto status = std::filesystem::status(*value, ec);
+    if (ec)  // a dangling link or a link loop
+      throw core::InputError("--out '" + *value + "': " + ec.message());
+    if (!std::filesystem::is_directory(status))
+      throw core::InputError("--out '" + *value + "': exists and is not a directory");
+  }
 }
 
 void ConfigOptions::add_to(CLI::App& command) {

@@ -24,6 +24,14 @@ std::vector<Command>& command_registry();
 /// Use at namespace scope: `static const bool kRegistered = register_command({...});`.
 bool register_command(Command command);
 
+/// Adds `--out DIR` to `command`: an output directory, created by the command. Before any
+/// command runs, check_output_dirs() refuses a value that names an existing non-directory.
+CLI::Option* add_output_dir_option(CLI::App& command, std::string& out,
+                                   const std::string& description);
+/// Throws InputError ("--out 'PATH': exists and is not a directory") for the parsed command
+/// whose output directory is an existing file, symbolic link loop or other non-directory.
+void check_output_dirs();
+
 /// The `--config FILE` and `--set key=value` options every method command takes.
 struct ConfigOptions {
   std::string config_file;

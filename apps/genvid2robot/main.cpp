@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    gv2r::app::check_output_dirs();
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
   } catch (const gv2r::core::InputError& e) {

@@ -69,8 +69,15 @@ bool natural_less(const std::string& a, const std::string& b) {
 std::vector<fs::path> frame_images_in(const fs::path& dir) {
   std::vector<fs::path> files;
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.is_regular_file() && is_frame_image(entry.path())) files.push_back(entry.path());
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!is_frame_image(entry.path())) continue;
+    std::error_code status_error;
+    const fs::file_status status = entry.status(status_error);
+    require_input(!status_error || status_error != std::errc::too_many_symbolic_link_levels,
+                  entry.path().string() + ": symbolic link cannot be followed (" +
+                      status_error.message() + ")");
+    if (fs::is_regular_file(status)) files.push_back(entry.path());
+  }
   std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
     return natural_less(a.filename().string(), b.filename().string());
   });
@@ -123,9 +130,16 @@ std::vector<Candidate> list_candidates(const fs::path& dir) {
   std::vector<Candidate> candidates;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const fs::path& path = entry.path();
-    if (entry.is_regular_file() && is_video_file(path)) {
+    std::error_code status_error;
+    const fs::file_status status = entry.status(status_error);
+    // A link loop among the candidates, or a dangling link named like a video: refused.
+    require_input(
+        !status_error ||
+            (status_error != std::errc::too_many_symbolic_link_levels && !is_video_file(path)),
+        path.string() + ": symbolic link cannot be followed (" + status_error.message() + ")");
+    if (fs::is_regular_file(status) && is_video_file(path)) {
       candidates.push_back({path.stem().string(), path, false});
-    } else if (entry.is_directory() && !frame_images_in(path).empty()) {
+    } else if (fs::is_directory(status) && !frame_images_in(path).empty()) {
       candidates.push_back({path.filename().string(), path, true});
     }
   }
@@ -252,6 +266,19 @@ void VideoSource::open_and_validate(FitMode fit, double aspect_tolerance) {
                                    0, sy, (0.5 - crop_.y) * sy - 0.5);
 }
 
+void VideoSource::check_timestamp() {
+  const double t_ms = capture_->get(cv::CAP_PROP_POS_MSEC);
+  if (!std::isfinite(t_ms)) return;
+  if (last_timestamp_ms_ && t_ms < *last_timestamp_ms_) {
+    std::ostringstream message;
+    message << path_.string() << ": frame " << next_raw_ << " has timestamp " << t_ms
+            << " ms, before frame " << next_raw_ - 1 << " at " << *last_timestamp_ms_
+            << " ms (non-monotone frame timestamps: a damaged or re-muxed container)";
+    throw InputError(message.str());
+  }
+  last_timestamp_ms_ = t_ms;
+}
+
 bool VideoSource::read_raw(cv::Mat& raw) {
   cv::Mat decoded;
   switch (kind_) {
@@ -272,6 +299,7 @@ bool VideoSource::read_raw(cv::Mat& raw) {
                            " frames decode (truncated or corrupted file)");
         return false;
       }
+      check_timestamp();
       ++next_raw_;
       break;
     }

@@ -85,7 +85,8 @@ class VideoSource {
   /// video. Throws InputError naming the file when a frame image of a folder cannot be read
   /// or has another size, and when a video file ends before the frame count its container
   /// states ("stream shorter than its container says": truncated, or frames in the middle
-  /// that fail to decode).
+  /// that fail to decode) or when a frame's timestamp precedes the previous frame's
+  /// (non-monotone timestamps: the frame order is not the time order).
   bool read(cv::Mat& frame_bgr);
 
   /// Number of frames when known before reading to the end: exact for frame folders and
@@ -109,6 +110,8 @@ class VideoSource {
   enum class Kind { video_file, frame_folder, memory };
   void open_and_validate(FitMode fit, double aspect_tolerance);
   bool read_raw(cv::Mat& raw);
+  /// Video files: throws InputError when the frame just decoded is stamped before the last.
+  void check_timestamp();
   void map_to_camera(const cv::Mat& raw, cv::Mat& frame_bgr) const;
 
   Kind kind_ = Kind::video_file;
@@ -128,6 +131,7 @@ class VideoSource {
   VideoToCamera video_to_camera_;
   std::optional<int> container_frame_count_;
   std::optional<double> fps_;
+  std::optional<double> last_timestamp_ms_;
 };
 
 }  // namespace gv2r::core

@@ -151,6 +151,23 @@ TEST(VideoSource, FramesThatFailToDecodeInTheMiddleAreAnError) {
   EXPECT_LT(frames, 30);
 }
 
+TEST(VideoSource, NonMonotoneFrameTimestampsAreRefused) {
+  const fs::path dir = fresh_dir("timestamps");
+  const auto frames = dot_frames(8, cv::Size(64, 48));
+  fixtures::write_mkv_with_timestamps(dir / "ordered.mkv", frames,
+                                      {0, 40, 80, 120, 160, 200, 240, 280});
+  EXPECT_EQ(read_to_end(dir / "ordered.mkv"), std::make_pair(std::string(), 8));
+  // Frame 4 stamped after frame 5: the frame order is not the time order.
+  fixtures::write_mkv_with_timestamps(dir / "swapped.mkv", frames,
+                                      {0, 40, 80, 120, 250, 200, 240, 280});
+  const auto [message, read] = read_to_end(dir / "swapped.mkv");
+  EXPECT_NE(message.find("swapped.mkv: frame 5 has timestamp 200 ms, before frame 4 at 250 ms"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("non-monotone"), std::string::npos) << message;
+  EXPECT_LE(read, 5);  // frames 0-4 at most (decoding runs one frame ahead)
+}
+
 TEST(VideoSource, ReadsAFrameFolderInOrderExactly) {
   const fs::path dir = fresh_dir("folder") / "c1";
   auto frames = dot_frames(5, cv::Size(80, 60));
@@ -315,6 +332,27 @@ TEST(ListCandidates, FindsVideosAndFrameFoldersSortedByNameIgnoringOtherFiles) {
   EXPECT_EQ(candidates[2].name, "b");
   EXPECT_FALSE(candidates[2].is_frame_folder);
   EXPECT_EQ(candidates[2].path, dir / "b.mp4");
+}
+
+TEST(ListCandidates, ASymbolicLinkLoopIsAnErrorNamingIt) {
+  const fs::path dir = fresh_dir("link-loop");
+  write_mp4(dir / "c.mp4", dot_frames(2, cv::Size(64, 48)));
+  fs::create_symlink("b.mp4", dir / "a.mp4");
+  fs::create_symlink("a.mp4", dir / "b.mp4");
+  const std::string message = error_of([&] { list_candidates(dir); });
+  EXPECT_NE(message.find("symbolic link cannot be followed"), std::string::npos) << message;
+  EXPECT_NE(message.find(".mp4"), std::string::npos) << message;
+  // A loop among a frame folder's images is refused too.
+  fs::remove(dir / "a.mp4");
+  fs::remove(dir / "b.mp4");
+  write_folder(dir / "f", dot_frames(2, cv::Size(64, 48)));
+  fs::create_symlink("9.png", dir / "f" / "9.png");
+  EXPECT_NE(error_of([&] { list_candidates(dir); }).find("f/9.png: symbolic link"),
+            std::string::npos);
+  // A dangling link that is not named like a candidate (an editor's lock file) is ignored.
+  fs::remove(dir / "f" / "9.png");
+  fs::create_symlink("nowhere", dir / ".#notes");
+  EXPECT_EQ(list_candidates(dir).size(), 2u);
 }
 
 TEST(ListCandidates, ADirectoryWithoutVideosIsAnErrorNamingIt) {
