@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "core/common/error.hpp"
+#include "core/io/image_file.hpp"
 #include "core/io/json_file.hpp"
 
 namespace gv2r::core {
@@ -140,9 +141,10 @@ std::vector<std::string> part_order(const fs::path& dir,
 // The part mask at `path` as 0/255, or an empty Mat after adding what is wrong with it.
 cv::Mat read_part_mask(const fs::path& path, const SceneBundle& bundle, const cv::Mat& beyond_range,
                        Problems& problems) {
-  cv::Mat mask = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  std::string unreadable;
+  cv::Mat mask = read_image_file(path, cv::IMREAD_GRAYSCALE, unreadable);
   if (mask.empty()) {
-    problems.add(path.string() + ": unreadable image");
+    problems.add(unreadable);
     return {};
   }
   if (!bundle.rgb.empty() && mask.size() != bundle.rgb.size()) {
@@ -179,13 +181,14 @@ SceneBundle read_scene_bundle(const fs::path& dir) {
   Problems problems;
 
   const fs::path rgb_path = dir / "rgb.png";
-  bundle.rgb = cv::imread(rgb_path.string(), cv::IMREAD_COLOR);
-  if (bundle.rgb.empty()) problems.add(rgb_path.string() + ": missing or unreadable image");
+  std::string unreadable;
+  bundle.rgb = read_image_file(rgb_path, cv::IMREAD_COLOR, unreadable);
+  if (bundle.rgb.empty()) problems.add(unreadable);
 
   const fs::path depth_path = dir / "depth.png";
-  const cv::Mat depth_raw = cv::imread(depth_path.string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat depth_raw = read_image_file(depth_path, cv::IMREAD_UNCHANGED, unreadable);
   if (depth_raw.empty()) {
-    problems.add(depth_path.string() + ": missing or unreadable image");
+    problems.add(unreadable);
   } else if (depth_raw.type() != CV_16UC1) {
     problems.add(depth_path.string() + ": depth must be 16-bit single-channel PNG");
   } else if (!bundle.rgb.empty() && depth_raw.size() != bundle.rgb.size()) {
@@ -200,7 +203,8 @@ SceneBundle read_scene_bundle(const fs::path& dir) {
     problems.add((dir / "camera.json").string() + ": width/height differ from rgb.png");
   }
   cv::Mat beyond_range;  // valid-looking depth no RGB-D sensor measures: treated as invalid
-  if (depth_raw.type() == CV_16UC1 && std::isfinite(bundle.depth_scale) && bundle.depth_scale > 0) {
+  if (!depth_raw.empty() && depth_raw.type() == CV_16UC1 && std::isfinite(bundle.depth_scale) &&
+      bundle.depth_scale > 0) {
     depth_raw.convertTo(bundle.depth_m, CV_32F, bundle.depth_scale);
     beyond_range = bundle.depth_m > kMaxSensorDepthM;
     bundle.depth_m.setTo(0.0f, beyond_range);

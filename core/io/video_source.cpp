@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/common/error.hpp"
+#include "core/io/image_file.hpp"
 
 namespace gv2r::core {
 namespace fs = std::filesystem;
@@ -306,8 +307,9 @@ bool VideoSource::read_raw(cv::Mat& raw) {
     case Kind::frame_folder: {
       if (next_raw_ >= frame_files_.size()) return false;
       const fs::path& file = frame_files_[next_raw_++];
-      decoded = cv::imread(file.string(), cv::IMREAD_COLOR);
-      require_input(!decoded.empty(), file.string() + ": frame image cannot be read");
+      std::string unreadable;
+      decoded = read_image_file(file, cv::IMREAD_COLOR, unreadable);
+      require_input(!decoded.empty(), unreadable);
       if (video_size_.width > 0)
         require_input(decoded.size() == video_size_,
                       file.string() + ": frame is " + size_text(decoded.size()) +

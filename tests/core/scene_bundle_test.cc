@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -85,6 +86,19 @@ TEST(SceneBundle, EightBitDepthIsRejected) {
   const fs::path dir = copy_real_scene("depth8");
   cv::imwrite((dir / "depth.png").string(), cv::Mat(720, 1280, CV_8U, cv::Scalar(100)));
   EXPECT_NE(error_of(dir).find("depth.png: depth must be 16-bit"), std::string::npos);
+}
+
+// libpng gives up part-way through the pixels after OpenCV allocated the 16-bit image: the
+// bundle names the file instead of failing on the empty image it got back.
+TEST(SceneBundle, DepthThatFailsPartWayThroughDecodingIsNamed) {
+  const fs::path dir = copy_real_scene("depthcut");
+  std::ifstream in(dir / "depth.png", std::ios::binary);
+  std::string bytes(std::istreambuf_iterator<char>(in), {});
+  in.close();
+  bytes.erase(bytes.size() / 2, 4);
+  std::ofstream(dir / "depth.png", std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  EXPECT_NE(error_of(dir).find("depth.png: missing or unreadable image"), std::string::npos);
 }
 
 TEST(SceneBundle, DepthOfAnotherSizeIsRejected) {
