@@ -38,5 +38,8 @@ if(TARGET gv2r_exp)
     endif()
   endforeach()
   gv2r_add_test_suite(experiments ${GV2R_EXP_TEST_LIBS} gv2r_core)
+  # Seeded mutations of every input file (tests/fuzz/file_fuzz_test.cc): tried / refused /
+  # correct / crash counts on stdout.
+  gv2r_add_test_suite(fuzz ${GV2R_EXP_TEST_LIBS} gv2r_core)
 endif()
 gv2r_add_test_suite(apps gv2r_core)
