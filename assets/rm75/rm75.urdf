@@ -4,7 +4,9 @@
      Frames follow the modified-DH table; every arm joint is revolute about its local z.
      Collision and visual shapes are primitives sized to the arm, not vendor meshes.
      GRIPPER DIMENSIONS LIVE ONLY IN THIS FILE (section "gripper" below): the code reads the
-     stroke, finger length and TCP offset from here, so measured values replace them in one place. -->
+     stroke and finger geometry from here, so measured values replace them in one place. The TCP
+     offset from the flange is robot.tcp_offset_m in assets/config/default.yaml; the `tcp` link
+     below must agree with it (the kinematic chain refuses the file otherwise). -->
 <robot name="rm75_b">
   <material name="arm_grey"><color rgba="0.82 0.83 0.85 1"/></material>
   <material name="joint_dark"><color rgba="0.25 0.27 0.30 1"/></material>
