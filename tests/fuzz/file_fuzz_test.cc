@@ -48,7 +48,8 @@ const Target kTargets[] = {
     {"candidates/rigidf/5.png", Damage::bytes, Runner::verify, 18, 3},
     {"tracks/rigid.tracks.npy", Damage::npy, Runner::verify_tracks, 25},
     {"tracks/rigid.visibility.npy", Damage::npy, Runner::verify_tracks, 15},
-    {"result.json", Damage::text, Runner::plan, 40},
+    {"plan/result.json", Damage::text, Runner::plan, 30},
+    {"plan/scene/camera.json", Damage::text, Runner::plan, 10},
     {"config.yaml", Damage::text, Runner::config, 15},
     {"default.yaml", Damage::text, Runner::config, 15},
     {"experiment.yaml", Damage::text, Runner::experiment, 30},
@@ -70,27 +71,35 @@ void write_bytes(const fs::path& path, const std::string& bytes) {
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-// The case folder: the seed's inputs, with only the candidate the target is about.
+// The case folder: the seed's inputs the target's runner reads, with only the candidate the
+// target is about.
 void copy_inputs(const SeedCase& seed, const Target& target, const fs::path& dir) {
-  fs::create_directories(dir / "candidates");
-  fs::copy(seed.root / "scene", dir / "scene", fs::copy_options::recursive);
-  const bool folder = target.file.rfind("candidates/rigidf/", 0) == 0;
-  if (folder)
-    fs::copy(seed.root / "candidates" / "rigidf", dir / "candidates" / "rigidf",
-             fs::copy_options::recursive);
-  else
-    fs::copy_file(seed.root / "candidates" / "rigid.mp4", dir / "candidates" / "rigid.mp4");
-  fs::copy(seed.root / "tracks", dir / "tracks", fs::copy_options::recursive);
-  fs::copy_file(seed.root / "result.json", dir / "result.json");
-  std::ofstream(dir / "config.yaml")
-      << "verify:\n  eps_mean_px: 4.0\n  ransac_iterations: 80\n"
-         "tracking:\n  tracker: lk\n  window_px: 15\n"
-         "robot:\n  tcp_offset_m: [0.0, 0.0, 0.13]\n"
-         "ik:\n  home_joints_rad: [0.0, 0.6, 0.0, 1.4, 0.0, 1.1, 0.0]\n";
-  fs::copy_file(fs::path(GV2R_SOURCE_DIR) / "assets" / "config" / "default.yaml",
-                dir / "default.yaml");
-  fs::copy_file(fs::path(GV2R_SOURCE_DIR) / "experiments" / "ci_smoke.yaml",
-                dir / "experiment.yaml");
+  fs::create_directories(dir);
+  if (target.runner == Runner::verify || target.runner == Runner::verify_tracks) {
+    fs::create_directories(dir / "candidates");
+    fs::copy(seed.root / "scene", dir / "scene", fs::copy_options::recursive);
+    if (target.file.rfind("candidates/rigidf/", 0) == 0)
+      fs::copy(seed.root / "candidates" / "rigidf", dir / "candidates" / "rigidf",
+               fs::copy_options::recursive);
+    else
+      fs::copy_file(seed.root / "candidates" / "rigid.mp4", dir / "candidates" / "rigid.mp4");
+    if (target.runner == Runner::verify_tracks)
+      fs::copy(seed.root / "tracks", dir / "tracks", fs::copy_options::recursive);
+  } else if (target.runner == Runner::plan) {
+    fs::copy(seed.root / "plan", dir / "plan", fs::copy_options::recursive);
+  } else if (target.file == "config.yaml") {
+    std::ofstream(dir / "config.yaml")
+        << "verify:\n  eps_mean_px: 4.0\n  ransac_iterations: 80\n"
+           "tracking:\n  tracker: lk\n  window_px: 15\n"
+           "robot:\n  tcp_offset_m: [0.0, 0.0, 0.13]\n"
+           "ik:\n  home_joints_rad: [0.0, 0.6, 0.0, 1.4, 0.0, 1.1, 0.0]\n";
+  } else if (target.file == "default.yaml") {
+    fs::copy_file(fs::path(GV2R_SOURCE_DIR) / "assets" / "config" / "default.yaml",
+                  dir / "default.yaml");
+  } else {
+    fs::copy_file(fs::path(GV2R_SOURCE_DIR) / "experiments" / "ci_smoke.yaml",
+                  dir / "experiment.yaml");
+  }
 }
 
 Mutation mutate(const Target& target, int index, const std::string& bytes, std::mt19937_64& rng) {
@@ -122,7 +131,7 @@ int run_case(const Target& target, const SeedCase& seed, const fs::path& dir,
     case Runner::verify_tracks:
       return verify_case(dir, true, truth, message);
     case Runner::plan:
-      return plan_case(dir, message);
+      return plan_case(dir / "plan", message);
     case Runner::config:
       return config_case(dir / target.file, message);
     case Runner::experiment:
@@ -182,17 +191,13 @@ TEST(FileFuzz, EveryMutatedInputIsRefusedOrHandledCorrectly) {
     std::mt19937_64 rng(base_seed * 1000003u + std::hash<std::string>{}(target.file));
     const fs::path dir = work / "case";
     if (controlled.insert(target.runner).second) {
-      // The unmutated inputs: a correct result (and so a truth the gate meets); the box of
-      // `synth` offers no grasp, so its plan is not achieved (no_grasp) and a plan case checks
-      // what reading and gating result.json does with damage.
+      // The unmutated inputs: a correct result (and so a truth the gate meets).
       fs::remove_all(dir);
       copy_inputs(seed, target, dir);
       const CaseResult control =
           run_sandboxed([&](std::string& message) { return run_case(target, seed, dir, message); },
                         kTimeoutS, kMemoryCapBytes);
-      const Outcome expected =
-          target.runner == Runner::plan ? Outcome::not_achieved : Outcome::correct;
-      EXPECT_EQ(control.outcome, expected) << target.file << ": " << control.message;
+      EXPECT_EQ(control.outcome, Outcome::correct) << target.file << ": " << control.message;
     }
     for (int i = 0; i < target.cases; ++i) {
       fs::remove_all(dir);

@@ -1,8 +1,10 @@
 #pragma once
 // The fuzz suite's seed: a small synthetic case written by `genvid2robot synth` (textured box,
 // 160x120, one rigid candidate as an mp4 and as a frame folder), the verify run that accepts it
-// (result.json, anchors.json), exact CoTracker-style tracks of its anchors projected through
-// the true motion, and that true motion in the base frame. Header-only.
+// (anchors.json), exact CoTracker-style tracks of its anchors projected through the true
+// motion, and that true motion in the base frame; beside it a plannable case (plan/: a box on
+// a table the gripper can take at 320x240, and a result.json whose motion the arm can follow).
+// Header-only.
 
 #include <gtest/gtest.h>
 
@@ -14,8 +16,11 @@
 #include <vector>
 
 #include "core/geometry/pose.hpp"
+#include "core/io/json_file.hpp"
 #include "core/io/npy.hpp"
 #include "tests/fixtures/cli.hpp"
+#include "tests/fixtures/motions.hpp"
+#include "tests/fixtures/synthetic_rgbd.hpp"
 #include "tests/fuzz/sandbox.hpp"
 
 namespace gv2r::fuzz {
@@ -73,6 +78,41 @@ inline void write_true_tracks(const fs::path& root, const nlohmann::json& gt_fra
   core::write_npy(root / "tracks" / "rigid.visibility.npy", visibility, core::NpyDtype::float32);
 }
 
+// plan/scene and plan/result.json, written in a child (the renderer uses OpenCV).
+inline void add_plannable_case(const fs::path& dir) {
+  const CaseResult r = run_sandboxed(
+      [&](std::string&) {
+        core::Intrinsics K;
+        K.width = 320;
+        K.height = 240;
+        K.fx = K.fy = 300.0;
+        K.cx = 159.5;
+        K.cy = 119.5;
+        core::write_scene_bundle(
+            dir / "scene",
+            fixtures::render_on_table(fixtures::Box{}, fixtures::default_camera(), K));
+        core::VerificationResult result;
+        core::CandidateResult c;
+        c.name = "c0";
+        c.accepted = true;
+        for (int t = 0; t < 12; ++t) {
+          core::FrameEstimate f;
+          f.t = t;
+          f.valid = true;
+          f.inliers = 12;
+          f.reprojection_error_px = 1.0;
+          c.frames.push_back(f);
+        }
+        result.candidates = {c};
+        result.selected = "c0";
+        result.motion = fixtures::lift_and_tilt(12, Eigen::Vector3d(0.4, 0.0, 0.04), 0.1, 0.6);
+        core::write_json_file(dir / "result.json", core::to_json(result));
+        return 0;
+      },
+      60, 1L << 31);
+  ASSERT_EQ(r.outcome, Outcome::correct) << r.message;
+}
+
 inline SeedCase make_seed_case(const fs::path& root) {
   SeedCase seed{root, {}, Eigen::Vector3d::Zero()};
   fs::remove_all(root);
@@ -85,7 +125,7 @@ inline SeedCase make_seed_case(const fs::path& root) {
       "verify --no-overlays --scene " + (root / "scene").string() + " --candidates " +
       (root / "candidates").string() + " --out " + (root / "verify").string());
   EXPECT_EQ(verify.exit_code, 0) << verify.output();
-  fs::copy_file(root / "verify" / "result.json", root / "result.json");
+  add_plannable_case(root / "plan");
   const auto gt = read_json(root / "gt.json").at("candidates").at(0);
   EXPECT_EQ(gt.at("name"), "rigid");
   const core::Pose T_base_camera = core::pose_from_row_major(
