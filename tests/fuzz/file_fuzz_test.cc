@@ -58,7 +58,8 @@ const Target kTargets[] = {
 // Known wrong results, not yet fixed: with the default verify.pose_gate=false, random bytes in
 // one mp4 frame of the 160x120 seed give a frame whose pose is 2.2 deg off, and the gate
 // accepts the candidate (its tolerance is 2 deg). The case must stay wrong until the gate is
-// fixed, then leave this list. The names hold for the default GV2R_FUZZ_SEED.
+// fixed, then leave this list. The names hold for the default GV2R_FUZZ_SEED; other seeds find
+// more of the kind (GV2R_FUZZ_SEED=2: candidates/rigid.mp4 #37, 0.7 deg / 10.8 mm).
 const std::set<std::string> kKnownWrong = {"candidates/rigid.mp4 #27"};
 
 constexpr int kTimeoutS = 20;
