@@ -88,6 +88,13 @@ TEST(RobotFkCli, ReadsAVendorStyleUrdfWithoutATcpLink) {
   ASSERT_EQ(longer.exit_code, 0) << longer.err;
   EXPECT_NEAR(nlohmann::json::parse(longer.out).at("T_base_link")[11].get<double>(), expected[11],
               1e-9);
+  // IK on the vendor's chain: the TCP pointing straight down 35 cm in front of the base.
+  const CliResult ik = run_cli("robot ik --urdf " + urdf.string() + " --pose 0.35,0,0.1,0,1,0,0");
+  ASSERT_EQ(ik.exit_code, 0) << ik.output();
+  const auto solved = nlohmann::json::parse(ik.out);
+  EXPECT_TRUE(solved.at("feasible").get<bool>());
+  EXPECT_LT(solved.at("position_error_m").get<double>(), 1e-5);
+  EXPECT_EQ(solved.at("joint_names").at(6), "joint7");
   fs::remove_all(dir);
 }
 
