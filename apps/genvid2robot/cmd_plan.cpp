@@ -99,7 +99,8 @@ const bool kRegistered = register_command(
          }
          const auto chain = core::KinematicChain::from_urdf_file(
              options->urdf, core::ToolFrame::from_config(config));
-         const auto gripper = core::GripperModel::from_urdf_file(options->urdf);
+         const auto gripper =
+             core::GripperModel::from_urdf_file(gripper_urdf(config, options->urdf));
          std::vector<core::GraspCandidate> grasps;
          if (!options->grasps.empty())
            grasps = core::read_anygrasp_npy(options->grasps, scene.T_base_camera, gripper);

@@ -172,7 +172,7 @@ int run(const RunArguments& args) {
   auto estimator = make_method_estimator(args.method);
   const auto chain =
       core::KinematicChain::from_urdf_file(args.urdf, core::ToolFrame::from_config(config));
-  const auto gripper = core::GripperModel::from_urdf_file(args.urdf);
+  const auto gripper = core::GripperModel::from_urdf_file(gripper_urdf(config, args.urdf));
   if (args.backend == "real") return run_real(args, config, out, *estimator, chain, gripper);
   sim::SimTrialRequest request;
   request.task = args.task;

@@ -52,6 +52,11 @@ void check_output_dirs() {
   }
 }
 
+std::string gripper_urdf(const core::Config& config, const std::string& arm_urdf) {
+  const auto configured = config.get<std::string>("robot.gripper_urdf");
+  return configured.empty() ? arm_urdf : configured;
+}
+
 void ConfigOptions::add_to(CLI::App& command) {
   command.add_option("--config", config_file,
                      "YAML file overriding any subset of the default parameters");

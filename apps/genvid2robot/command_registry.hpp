@@ -32,6 +32,9 @@ CLI::Option* add_output_dir_option(CLI::App& command, std::string& out,
 /// whose output directory is an existing file, symbolic link loop or other non-directory.
 void check_output_dirs();
 
+/// The URDF the gripper model is read from: robot.gripper_urdf, or `arm_urdf` when it is empty.
+std::string gripper_urdf(const core::Config& config, const std::string& arm_urdf);
+
 /// The `--config FILE` and `--set key=value` options every method command takes.
 struct ConfigOptions {
   std::string config_file;

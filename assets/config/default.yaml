@@ -94,6 +94,8 @@ robot:                        # the arm model read from the URDF (core/kinematic
                               # revolute joint (link_7 in assets/rm75/rm75.urdf, Link7 in rm_75.urdf)
   tcp_offset_m: [0.0, 0.0, 0.13]  # TCP origin in the flange frame: the centre between the finger pads
   tcp_rpy_rad: [0.0, 0.0, 0.0]    # TCP orientation in the flange frame (URDF roll, pitch, yaw)
+  gripper_urdf: ""            # URDF holding the gripper (fingers, stroke) for plan and run; "" = the
+                              # arm's --urdf. With an arm-only URDF (rm_75.urdf), assets/rm75/rm75.urdf
 
 ik:                           # damped least-squares IK on the RM75 URDF (core/kinematics)
   backcheck_position_m: 0.01  # FK back-check: a frame is feasible within this position error (paper)

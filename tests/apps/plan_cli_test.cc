@@ -12,9 +12,11 @@
 
 #include "core/io/json_file.hpp"
 #include "core/io/npy.hpp"
+#include "core/kinematics/kinematic_chain.hpp"
 #include "tests/fixtures/cli.hpp"
 #include "tests/fixtures/motions.hpp"
 #include "tests/fixtures/synthetic_rgbd.hpp"
+#include "tests/fixtures/vendor_urdf.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -83,6 +85,30 @@ TEST_F(PlanCli, WritesAFeasiblePlan) {
   EXPECT_EQ(j.at("tcp_trajectory").size(), 30u);
   EXPECT_GT(j.at("joint_trajectory").at("points").size(), 30u);
   EXPECT_TRUE(fs::exists(root_ / "out" / "config.yaml"));
+}
+
+// RealMan's arm-only URDF plans with the project's gripper (robot.gripper_urdf): the same
+// TCP trajectory as the project's model; without a gripper it is bad input naming the link.
+TEST_F(PlanCli, PlansWithAVendorArmUrdfAndTheProjectsGripper) {
+  const fs::path urdf = root_ / "rm_75.urdf";
+  std::ofstream(urdf) << fixtures::vendor_style_rm75_urdf();
+  const std::string gripper =
+      " --set robot.gripper_urdf=" + core::KinematicChain::default_urdf_path().string();
+  CliResult r = run_cli(plan("result.json", "--urdf " + urdf.string() + gripper));
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const auto vendor = core::read_json_file(root_ / "out" / "plan.json").at("tcp_trajectory");
+  r = run_cli(plan("result.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const auto project = core::read_json_file(root_ / "out" / "plan.json").at("tcp_trajectory");
+  ASSERT_EQ(vendor.size(), project.size());
+  for (size_t k = 0; k < vendor.size(); ++k)
+    for (size_t i = 0; i < 16; ++i)
+      EXPECT_NEAR(vendor[k].at("T_base_tcp")[i].get<double>(),
+                  project[k].at("T_base_tcp")[i].get<double>(), 1e-6);
+  r = run_cli(plan("result.json", "--urdf " + urdf.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.err.find("link 'link_7' not found"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST_F(PlanCli, InfeasibleOrEmptyVerificationIsExitThree) {
