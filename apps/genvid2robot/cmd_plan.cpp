@@ -70,7 +70,7 @@ const bool kRegistered = register_command(
            "--candidates", options->candidates,
            "Candidate videos: run verify on them first (its outputs go to <out>/verify/)");
        verification->excludes(candidates);
-       cmd->add_option("--out", options->out, "Output directory")->required();
+       add_output_dir_option(*cmd, options->out, "Output directory")->required();
        cmd->add_option("--grasps", options->grasps,
                        "AnyGrasp / graspnetAPI grasp group saved with numpy (N x 17 .npy, camera "
                        "frame); replaces the built-in sampler");
@@ -97,8 +97,10 @@ const bool kRegistered = register_command(
                options->verification,
                core::VerifyParams::from_config(config).at_image_width(scene.intrinsics.width));
          }
-         const auto chain = core::KinematicChain::from_urdf_file(options->urdf);
-         const auto gripper = core::GripperModel::from_urdf_file(options->urdf);
+         const auto chain = core::KinematicChain::from_urdf_file(
+             options->urdf, core::ToolFrame::from_config(config));
+         const auto gripper =
+             core::GripperModel::from_urdf_file(gripper_urdf(config, options->urdf));
          std::vector<core::GraspCandidate> grasps;
          if (!options->grasps.empty())
            grasps = core::read_anygrasp_npy(options->grasps, scene.T_base_camera, gripper);

@@ -199,8 +199,9 @@ int run(const RunArguments& args) {
                                         ? std::filesystem::path("out") / ("run-" + args.task)
                                         : std::filesystem::path(args.out);
   auto estimator = make_method_estimator(args.method);
-  const auto chain = core::KinematicChain::from_urdf_file(args.urdf);
-  const auto gripper = core::GripperModel::from_urdf_file(args.urdf);
+  const auto chain =
+      core::KinematicChain::from_urdf_file(args.urdf, core::ToolFrame::from_config(config));
+  const auto gripper = core::GripperModel::from_urdf_file(gripper_urdf(config, args.urdf));
   if (args.backend == "real") return run_real(args, config, out, *estimator, chain, gripper);
   sim::SimTrialRequest request;
   request.task = args.task;
@@ -236,7 +237,7 @@ const bool kRegistered = register_command(
        cmd->add_option("--perturb", args->perturb, "Initial layout: fixed | mild | moderate")
            ->capture_default_str();
        cmd->add_option("--method", args->method, method_names_help())->capture_default_str();
-       cmd->add_option("--out", args->out, "Output directory (default out/run-<task>)");
+       add_output_dir_option(*cmd, args->out, "Output directory (default out/run-<task>)");
        cmd->add_option("--candidates", args->candidates,
                        "Directory of candidate videos from a real video model "
                        "(docs/architecture.md) instead of the twin's generated-video stand-in");

@@ -25,6 +25,17 @@ std::vector<Command>& command_registry();
 /// Use at namespace scope: `static const bool kRegistered = register_command({...});`.
 bool register_command(Command command);
 
+/// Adds `--out DIR` to `command`: an output directory, created by the command. Before any
+/// command runs, check_output_dirs() refuses a value that names an existing non-directory.
+CLI::Option* add_output_dir_option(CLI::App& command, std::string& out,
+                                   const std::string& description);
+/// Throws InputError ("--out 'PATH': exists and is not a directory") for the parsed command
+/// whose output directory is an existing file, symbolic link loop or other non-directory.
+void check_output_dirs();
+
+/// The URDF the gripper model is read from: robot.gripper_urdf, or `arm_urdf` when it is empty.
+std::string gripper_urdf(const core::Config& config, const std::string& arm_urdf);
+
 /// The `--config FILE` and `--set key=value` options every method command takes.
 struct ConfigOptions {
   std::string config_file;

@@ -158,6 +158,16 @@ verify:
                               # cover the frames seen; reject_reason says so)
                               # [ours: speed only, off so that every statistic covers every frame]
 
+robot:                        # the arm model read from the URDF (core/kinematics): the TCP is this
+                              # fixed offset from a flange link, so a URDF without a `tcp` link (the
+                              # vendor's rm_75.urdf) serves too; a URDF `tcp` link must agree with it
+  flange_link: ""             # link the TCP is attached to; "" = the child link of the chain's last
+                              # revolute joint (link_7 in assets/rm75/rm75.urdf, Link7 in rm_75.urdf)
+  tcp_offset_m: [0.0, 0.0, 0.13]  # TCP origin in the flange frame: the centre between the finger pads
+  tcp_rpy_rad: [0.0, 0.0, 0.0]    # TCP orientation in the flange frame (URDF roll, pitch, yaw)
+  gripper_urdf: ""            # URDF holding the gripper (fingers, stroke) for plan and run; "" = the
+                              # arm's --urdf. With an arm-only URDF (rm_75.urdf), assets/rm75/rm75.urdf
+
 ik:                           # damped least-squares IK on the RM75 URDF (core/kinematics)
                               # [ours: the paper checks with PyBullet IK (Sec. Phase 4); the damped
                               # least-squares solver and its settings below are the project's]
