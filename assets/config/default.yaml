@@ -161,6 +161,8 @@ verify:
 robot:                        # the arm model read from the URDF (core/kinematics): the TCP is this
                               # fixed offset from a flange link, so a URDF without a `tcp` link (the
                               # vendor's rm_75.urdf) serves too; a URDF `tcp` link must agree with it
+                              # [ours: the RM75 model and its gripper, authored from the reference
+                              # kinematics; the paper does not state them]
   flange_link: ""             # link the TCP is attached to; "" = the child link of the chain's last
                               # revolute joint (link_7 in assets/rm75/rm75.urdf, Link7 in rm_75.urdf)
   tcp_offset_m: [0.0, 0.0, 0.13]  # TCP origin in the flange frame: the centre between the finger pads

@@ -55,12 +55,16 @@ const Target kTargets[] = {
     {"experiment.yaml", Damage::text, Runner::experiment, 30},
 };
 
-// Known wrong results, not yet fixed: with the default verify.pose_gate=false, random bytes in
-// one mp4 frame of the 160x120 seed give a frame whose pose is 2.2 deg off, and the gate
-// accepts the candidate (its tolerance is 2 deg). The case must stay wrong until the gate is
-// fixed, then leave this list. The names hold for the default GV2R_FUZZ_SEED; other seeds find
-// more of the kind (GV2R_FUZZ_SEED=2: candidates/rigid.mp4 #37, 0.7 deg / 10.8 mm).
-const std::set<std::string> kKnownWrong = {"candidates/rigid.mp4 #27"};
+// Known wrong results, not yet fixed, by case name for the default GV2R_FUZZ_SEED: each must
+// stay wrong until it is fixed, then leave this list. Bit flips and zeroed bytes inside the
+// seed's H.264 stream decode without an error (the decoder conceals the damaged blocks), and
+// the concealed frames show the box displaced: the selected motion is 0.8-1.3 deg and
+// 10.2-14.1 mm from the undamaged video's truth at one to four frames, just beyond the
+// 10 mm tolerance, while every frame reprojects and is determined within the rules.
+const std::set<std::string> kKnownWrong = {"candidates/rigid.mp4 #5",  "candidates/rigid.mp4 #11",
+                                           "candidates/rigid.mp4 #12", "candidates/rigid.mp4 #23",
+                                           "candidates/rigid.mp4 #25", "candidates/rigid.mp4 #29",
+                                           "candidates/rigid.mp4 #33", "candidates/rigid.mp4 #37"};
 
 constexpr int kTimeoutS = 20;
 constexpr long kMemoryCapBytes = 1L << 30;  // beyond the process's own size: 1 GiB

@@ -1,6 +1,6 @@
 #pragma once
 // The fuzz suite's seed: a small synthetic case written by `genvid2robot synth` (textured box,
-// 160x120, one rigid candidate as an mp4 and as a frame folder), the verify run that accepts it
+// 320x240, one rigid candidate as an mp4 and as a frame folder), the verify run that accepts it
 // (anchors.json), exact CoTracker-style tracks of its anchors projected through the true
 // motion, and that true motion in the base frame; beside it a plannable case (plan/: a box on
 // a table the gripper can take at 320x240, and a result.json whose motion the arm can follow).
@@ -117,7 +117,7 @@ inline SeedCase make_seed_case(const fs::path& root) {
   SeedCase seed{root, {}, Eigen::Vector3d::Zero()};
   fs::remove_all(root);
   const auto synth = fixtures::run_cli(
-      "synth --width 160 --height 120 --frames 12 "
+      "synth --width 320 --height 240 --frames 12 "
       "--rotation-deg 10 --candidates rigid --out " +
       root.string());
   EXPECT_EQ(synth.exit_code, 0) << synth.output();

@@ -184,7 +184,8 @@ std::vector<std::string> run_real_arguments(const std::string& out, const std::s
                                 robot_port, "--camera",     "sim"};
   if (!camera_port.empty()) a.insert(a.end(), {"--camera-port", camera_port});
   // At 320x240 the twin's small objects leave the pose of most frames beyond verify.pose_gate's
-  // rule (1 deg / 5 mm at one sigma); the real path's mechanics are what is tested.
+  // rule (1 deg / 5 mm at one sigma); the real path's mechanics are what is
+  // tested.
   a.insert(a.end(), {"--set", "verify.pose_gate=false"});
   a.insert(a.end(),
            {"--scene", out + "/files/observation", "--candidates", out + "/files/candidates",

@@ -18,8 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // Reduced resolution and frames so that one trial takes seconds of CPU. At 320x240 the twin's small
-// objects leave the pose of most frames beyond verify.pose_gate's rule (1 deg / 5 mm at one sigma);
-// these trials check the pipeline with the paper's verification rules alone.
+// objects leave the pose of most frames beyond verify.pose_gate's rule (a third of the motion
+// tolerance at one sigma); these trials check the pipeline with the paper's verification rules
+// alone.
 core::Config ci_config(const std::vector<std::string>& overrides = {}) {
   core::Config config;
   for (const char* s :
