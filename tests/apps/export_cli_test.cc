@@ -29,22 +29,8 @@ class ExportCli : public ::testing::Test {
     core::write_scene_bundle(root_ / "scene",
                              fixtures::render_on_table(fixtures::Box{}, fixtures::default_camera(),
                                                        fixtures::vga_intrinsics()));
-    core::VerificationResult result;
-    core::CandidateResult c;
-    c.name = "c0";
-    c.accepted = true;
-    for (int t = 0; t < 30; ++t) {
-      core::FrameEstimate f;
-      f.t = t;
-      f.valid = true;
-      f.inliers = 12;
-      f.reprojection_error_px = 1.5;
-      c.frames.push_back(f);
-    }
-    result.candidates = {c};
-    result.selected = "c0";
-    result.motion = fixtures::lift_and_tilt(30, Eigen::Vector3d(0.4, 0.0, 0.04), 0.1, 0.6);
-    core::write_json_file(root_ / "result.json", core::to_json(result));
+    core::write_json_file(root_ / "result.json",
+                          core::to_json(fixtures::accepted_lift_and_tilt_result(30, 1.5)));
     plan_run_ = run_cli("plan --scene " + (root_ / "scene").string() + " --verification " +
                         (root_ / "result.json").string() + " --out " + (root_ / "plan").string());
   }

@@ -91,22 +91,8 @@ inline void add_plannable_case(const fs::path& dir) {
         core::write_scene_bundle(
             dir / "scene",
             fixtures::render_on_table(fixtures::Box{}, fixtures::default_camera(), K));
-        core::VerificationResult result;
-        core::CandidateResult c;
-        c.name = "c0";
-        c.accepted = true;
-        for (int t = 0; t < 12; ++t) {
-          core::FrameEstimate f;
-          f.t = t;
-          f.valid = true;
-          f.inliers = 12;
-          f.reprojection_error_px = 1.0;
-          c.frames.push_back(f);
-        }
-        result.candidates = {c};
-        result.selected = "c0";
-        result.motion = fixtures::lift_and_tilt(12, Eigen::Vector3d(0.4, 0.0, 0.04), 0.1, 0.6);
-        core::write_json_file(dir / "result.json", core::to_json(result));
+        core::write_json_file(dir / "result.json",
+                              core::to_json(fixtures::accepted_lift_and_tilt_result(12, 1.0)));
         return 0;
       },
       60, 1L << 31);
