@@ -45,6 +45,7 @@ core::VerifyRun RekepStyleEstimator::estimate(const core::SceneBundle& observati
   // rigidity gate), warm-started from the previous subgoal's pose.
   pnp.inlier_threshold_px = 1e6;
   pnp.warm_start_min_inlier_ratio = 0.0;
+  const cv::Mat object_mask = observation.object_mask();
 
   auto process = [&](const core::CandidateVideo& candidate,
                      core::VerifyTimings& timings) -> CandidateOutcome {
@@ -52,7 +53,7 @@ core::VerifyRun RekepStyleEstimator::estimate(const core::SceneBundle& observati
     const auto t_track = Clock::now();
     core::VideoSource video = open_candidate_video(candidate, observation, tracking);
     const core::Tracks tracks = core::track_candidate(observation.rgb, run.result.anchors, video,
-                                                      tracking, {}, observation.object_mask());
+                                                      tracking, {}, object_mask);
     timings.tracking_s += seconds_since(t_track);
     const auto t_pose = Clock::now();
     std::vector<core::FrameEstimate> frames(static_cast<size_t>(tracks.frames));

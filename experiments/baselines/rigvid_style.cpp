@@ -48,8 +48,8 @@ core::VerifyRun RigvidStyleEstimator::estimate(const core::SceneBundle& observat
     }
     const auto t_track = Clock::now();
     core::VideoSource video = open_candidate_video(candidate, observation, tracking);
-    const core::Tracks tracks = core::track_candidate(observation.rgb, run.result.anchors, video,
-                                                      tracking, {}, observation.object_mask());
+    const core::Tracks tracks =
+        core::track_candidate(observation.rgb, run.result.anchors, video, tracking, {}, mask);
     timings.tracking_s += seconds_since(t_track);
     t_pose = Clock::now();
     outcome =
