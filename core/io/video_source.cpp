@@ -12,6 +12,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/image_file.hpp"
+#include "core/io/video_damage.hpp"
 
 namespace gv2r::core {
 namespace fs = std::filesystem;
@@ -216,6 +217,12 @@ void VideoSource::open_and_validate(FitMode fit, double aspect_tolerance) {
     if (std::isfinite(count) && count > 0) container_frame_count_ = static_cast<int>(count);
     const double fps = capture_->get(cv::CAP_PROP_FPS);
     if (std::isfinite(fps) && fps > 0) fps_ = fps;
+    if (const auto damage = find_video_damage(path_))
+      throw InputError(what + ": frame " + std::to_string(damage->frame) +
+                       (container_frame_count_ ? " of " + std::to_string(*container_frame_count_)
+                                               : std::string()) +
+                       " is damaged: " + damage->reason +
+                       " (a corrupted file; its pixels would be the decoder's guess)");
   } else if (kind_ == Kind::frame_folder) {
     container_frame_count_ = static_cast<int>(frame_files_.size());
   } else {

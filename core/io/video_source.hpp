@@ -63,7 +63,9 @@ class VideoSource {
   /// `camera_size` is the size of the observation's images. Throws InputError naming the
   /// file when it cannot be opened, holds no frame, holds only one frame, has unreadable or
   /// differently sized frame images, has another aspect ratio and `fit` is `none`, or (video
-  /// files) its first frames fail to decode although the container states more.
+  /// files) its first frames fail to decode although the container states more, or any frame
+  /// is damaged in a way the decoder detects, even where it conceals it (video_damage.hpp;
+  /// the whole stream is decoded once for this check).
   VideoSource(const std::filesystem::path& path, cv::Size camera_size, FitMode fit,
               double aspect_tolerance = kDefaultAspectTolerance);
   /// Opens a listed candidate (same rules).

@@ -131,10 +131,11 @@ TEST(VideoSource, ATruncatedVideoIsRefusedNotShortened) {
   ASSERT_EQ(read_to_end(path), std::make_pair(std::string(), 30));
   overwrite(path, bytes.substr(0, bytes.size() * 6 / 10));  // 60 % of the file
   const auto [message, frames] = read_to_end(path);
-  EXPECT_NE(message.find("c0.avi: stream shorter than its container says: "), std::string::npos)
+  // 60 % of 30 equal frames: frame 17 is the one the file ends in.
+  EXPECT_NE(message.find("c0.avi: frame 17 of 30 is damaged: the file ends inside it (truncated)"),
+            std::string::npos)
       << message;
-  EXPECT_NE(message.find(" of 30 frames"), std::string::npos) << message;
-  EXPECT_LT(frames, 30);
+  EXPECT_EQ(frames, 0) << "refused before any frame is used";
 }
 
 TEST(VideoSource, FramesThatFailToDecodeInTheMiddleAreAnError) {
@@ -145,10 +146,9 @@ TEST(VideoSource, FramesThatFailToDecodeInTheMiddleAreAnError) {
   for (size_t i = begin; i < begin + 20000; ++i) bytes[i] = static_cast<char>(rng.uniform(0, 256));
   overwrite(path, bytes);
   const auto [message, frames] = read_to_end(path);
-  EXPECT_NE(message.find("c1.avi: stream shorter than its container says: "), std::string::npos)
-      << message;
-  EXPECT_NE(message.find(" of 30 frames"), std::string::npos) << message;
-  EXPECT_LT(frames, 30);
+  EXPECT_NE(message.find("c1.avi: frame "), std::string::npos) << message;
+  EXPECT_NE(message.find(" of 30 is damaged: "), std::string::npos) << message;
+  EXPECT_EQ(frames, 0) << "refused before any frame is used";
 }
 
 TEST(VideoSource, NonMonotoneFrameTimestampsAreRefused) {

@@ -55,16 +55,6 @@ const Target kTargets[] = {
     {"experiment.yaml", Damage::text, Runner::experiment, 30},
 };
 
-// Known wrong results, not yet fixed, by case name for the default GV2R_FUZZ_SEED: each must
-// stay wrong until it is fixed, then leave this list. Bit flips and zeroed bytes inside the
-// seed's H.264 stream decode without an error (the decoder conceals the damaged blocks), and
-// the concealed frames show the box displaced: the selected motion is 0.8-1.3 deg and
-// 10.2-14.1 mm from the undamaged video's truth at one to four frames, just beyond the
-// 10 mm tolerance, while every frame reprojects and is determined within the rules.
-const std::set<std::string> kKnownWrong = {"candidates/rigid.mp4 #5",  "candidates/rigid.mp4 #11",
-                                           "candidates/rigid.mp4 #12", "candidates/rigid.mp4 #23",
-                                           "candidates/rigid.mp4 #25", "candidates/rigid.mp4 #29",
-                                           "candidates/rigid.mp4 #33", "candidates/rigid.mp4 #37"};
 
 constexpr int kTimeoutS = 20;
 constexpr long kMemoryCapBytes = 1L << 30;  // beyond the process's own size: 1 GiB
@@ -190,7 +180,7 @@ TEST(FileFuzz, EveryMutatedInputIsRefusedOrHandledCorrectly) {
   const char* seed_env = std::getenv("GV2R_FUZZ_SEED");
   const uint64_t base_seed = seed_env ? std::strtoull(seed_env, nullptr, 10) : 1;
   Counts counts;
-  std::vector<std::string> failures, known;
+  std::vector<std::string> failures;
   std::set<Runner> controlled;
   for (const Target& target : kTargets) {
     std::mt19937_64 rng(base_seed * 1000003u + std::hash<std::string>{}(target.file));
@@ -214,24 +204,18 @@ TEST(FileFuzz, EveryMutatedInputIsRefusedOrHandledCorrectly) {
                         kTimeoutS, kMemoryCapBytes);
       const std::string id = target.file + " #" + std::to_string(i);
       const std::string failure = record(r, counts);
-      if (base_seed == 1 && kKnownWrong.count(id)) {
-        EXPECT_EQ(r.outcome, Outcome::wrong) << id << " is no longer wrong: update kKnownWrong";
-        known.push_back(id + " (" + m.description + "): " + failure);
-      } else if (!failure.empty()) {
-        failures.push_back(id + " (" + m.description + "): " + failure);
-      }
+      if (!failure.empty()) failures.push_back(id + " (" + m.description + "): " + failure);
     }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "fuzz: tried %d, refused %d (exit 2: %d, exit 3: %d, exit 4: %d), correct %d, crash %d, "
-      "hang %d, wrong %d (known %zu), multi-line messages %d; seed %llu, %.1f s\n",
+      "hang %d, wrong %d, multi-line messages %d; seed %llu, %.1f s\n",
       counts.tried, counts.refused(), counts.bad_input, counts.not_achieved, counts.hardware_fault,
-      counts.correct, counts.crash, counts.hang, counts.wrong, known.size(), counts.multi_line,
+      counts.correct, counts.crash, counts.hang, counts.wrong, counts.multi_line,
       static_cast<unsigned long long>(base_seed), seconds);
   for (const std::string& failure : failures) std::printf("  FAIL %s\n", failure.c_str());
-  for (const std::string& failure : known) std::printf("  KNOWN %s\n", failure.c_str());
   EXPECT_GE(counts.tried, 300);
   EXPECT_TRUE(failures.empty()) << failures.size() << " failing cases (listed above)";
   EXPECT_GT(counts.correct, 0);
