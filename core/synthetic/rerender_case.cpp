@@ -8,7 +8,7 @@
 #include "core/io/json_file.hpp"
 #include "core/io/scene_bundle.hpp"
 #include "core/synthetic/rerender_motions.hpp"
-#include "core/synthetic/support_plane.hpp"
+#include "core/geometry/support_plane.hpp"
 #include "core/synthetic/wateringcan_scene_objects.hpp"
 
 namespace gv2r::core {

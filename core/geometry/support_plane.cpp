@@ -1,4 +1,4 @@
-#include "core/synthetic/support_plane.hpp"
+#include "core/geometry/support_plane.hpp"
 
 #include <vector>
 
