@@ -157,6 +157,14 @@ verify:
   early_reject: false         # true: stop a candidate once it cannot enter A (statistics then
                               # cover the frames seen; reject_reason says so)
                               # [ours: speed only, off so that every statistic covers every frame]
+  support_check: true         # reject a candidate whose motion sinks the object's O0 points into
+                              # the support plane fitted to O0's depth (the table it stands on)
+                              # [ours: a physical-plausibility check, not in the paper; a shrinking
+                              # object reads as moving away from the camera, i.e. into the table]
+  max_support_penetration_mm: 20.0  # ... by more than this (the lowest tenth of the object's
+                              # points; an object standing on the table may not move down at all)
+                              # [ours: twice motion_tolerance_mm, so that an accepted motion within
+                              # tolerance never trips it]
 
 robot:                        # the arm model read from the URDF (core/kinematics): the TCP is this
                               # fixed offset from a flange link, so a URDF without a `tcp` link (the

@@ -14,6 +14,7 @@
 #include "core/tracking/track_candidate.hpp"
 #include "core/verify/motion_smoothing.hpp"
 #include "core/verify/rigid_verifier.hpp"
+#include "core/verify/support_check.hpp"
 
 namespace gv2r::core {
 namespace fs = std::filesystem;
@@ -69,6 +70,16 @@ void finish(std::future<double>& overlay, VerifyTimings& timings) {
   if (overlay.valid()) timings.overlay_s += overlay.get();
 }
 
+// The support check of an accepted candidate (support_check.hpp): a violation rejects it.
+void reject_if_implausible(CandidateResult& candidate, const SupportCheck& support,
+                           const VerifyParams& params) {
+  if (!candidate.accepted || !params.filter) return;
+  const auto violation = support.violation(candidate, params.max_support_penetration_mm / 1000.0);
+  if (!violation) return;
+  candidate.accepted = false;
+  candidate.reject_reason = *violation;
+}
+
 }  // namespace
 
 VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& open,
@@ -98,6 +109,8 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
   }
 
   const cv::Mat object_mask = scene.object_mask();
+  const std::optional<SupportCheck> support =
+      verify_params.support_check ? SupportCheck::from_scene(scene, object_mask) : std::nullopt;
   std::future<double> pending_overlay;
   for (size_t i = 0; i < count; ++i) {
     t0 = std::chrono::steady_clock::now();
@@ -113,6 +126,7 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     t0 = std::chrono::steady_clock::now();
     run.result.candidates.push_back(verify_candidate(video.name(), run.result.anchors, tracks,
                                                      scene.intrinsics, verify_params));
+    if (support) reject_if_implausible(run.result.candidates.back(), *support, verify_params);
     run.timings.pnp_s += seconds_since(t0);
 
     if (!frames.empty()) {

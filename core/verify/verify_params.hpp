@@ -56,6 +56,10 @@ struct VerifyParams {
   /// invalid frames for eta_v); its statistics then cover the frames seen and reject_reason
   /// says so. Off by default: the paper reports e_mean of rejected candidates too.
   bool early_reject = false;
+  /// Reject a candidate whose motion sinks the object into O0's support plane by more than
+  /// max_support_penetration_mm (support_check.hpp; an addition to the paper).
+  bool support_check = true;
+  double max_support_penetration_mm = 20.0;
 
   /// The same parameters with every pixel threshold scaled to an image `width` pixels wide.
   VerifyParams at_image_width(int width) const;
