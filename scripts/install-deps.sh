@@ -11,6 +11,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  chromium fonts-dejavu-core
 )
 
 missing=()
