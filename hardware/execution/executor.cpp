@@ -27,17 +27,24 @@ Eigen::VectorXd sample_at(const core::JointTrajectory& trajectory, double t) {
 // execution video and, in the follow phase, the depth measurement).
 class Streamer {
  public:
-  Streamer(Backend& backend, const ExecutionOptions& options, ExecutionObserver* observer)
+  Streamer(Backend& backend, const core::KinematicChain& chain, const ExecutionOptions& options,
+           ExecutionObserver* observer, std::vector<ControlSample>& control)
       : backend_(backend),
+        chain_(chain),
         options_(options),
         observer_(observer),
+        control_(control),
         period_s_(backend.arm->stream_period_s()),
         // 2 % under the arm's cap, so rounding never trips it.
         max_step_rad_(0.98 * backend.arm->max_stream_speed_rad_s() * period_s_) {
     last_ = backend.arm->joint_state().position_rad;
+    record();
   }
 
   double period_s() const { return period_s_; }
+  double clock_s() const { return clock_s_; }
+  /// The phase the following control samples are recorded under (a string literal).
+  void set_phase(const char* phase) { phase_ = phase; }
   const Eigen::VectorXd& last() const { return last_; }
 
   /// Streams q, rate-limited to the arm's speed cap: a larger step (a correction that jumps,
@@ -51,6 +58,7 @@ class Streamer {
     backend_.arm->stream_joint_target(target);
     last_ = target;
     clock_s_ += period_s_;
+    record();
   }
 
   void stream_linear_to(const Eigen::VectorXd& target, double duration_s) {
@@ -81,9 +89,14 @@ class Streamer {
   }
 
  private:
+  void record() { control_.push_back({clock_s_, phase_, last_, chain_.fk(last_)}); }
+
   Backend& backend_;
+  const core::KinematicChain& chain_;
   const ExecutionOptions& options_;
   ExecutionObserver* observer_;
+  std::vector<ControlSample>& control_;
+  const char* phase_ = "pregrasp";
   double period_s_;
   double max_step_rad_;
   Eigen::VectorXd last_;
@@ -166,8 +179,11 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
     // 1-3: approach, descent, grasp.
     backend.gripper->open();
     backend.arm->move_to_joints(grasp->q_pregrasp, options.approach_speed_fraction);
-    Streamer streamer(backend, options, observer);
+    Streamer streamer(backend, chain, options, observer, result.control);
+    result.control_period_s = streamer.period_s();
+    streamer.set_phase("descent");
     streamer.stream_linear_to(grasp->q_grasp, options.descent_duration_s);
+    streamer.set_phase("close");
     streamer.hold(0.2);
     backend.gripper->close(options.grip_force_n);
     if (!backend.gripper->holding_object()) {
@@ -178,7 +194,11 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
     }
 
     // 4: follow the trajectory with the bounded depth correction.
+    streamer.set_phase("to_start");
     streamer.stream_linear_to(trajectory.q.front(), 0.2);
+    streamer.set_phase("follow");
+    // The first follow target (trajectory time 0) is due at the end of the next period.
+    result.follow_start_s = streamer.clock_s() + streamer.period_s();
     const core::Pose T_base_tcp_start = chain.fk(trajectory.q.front());
     const core::Pose T_start_inverse = T_base_tcp_start.inverse();
     const Eigen::Vector3d r_base = T_base_camera.linear() * Eigen::Vector3d::UnitZ();
@@ -254,9 +274,11 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
     }
 
     // 5: hold, and for placing tasks release and retreat along the approach axis.
+    streamer.set_phase("settle");
     streamer.hold(options.settle_s);
     if (options.release_at_end) {
       backend.gripper->open();
+      streamer.set_phase("retreat");
       core::Pose T_retreat = chain.fk(streamer.last());
       const double back =
           (grasp->T_base_pregrasp.translation() - grasp->candidate.T_base_tcp.translation()).norm();

@@ -61,6 +61,19 @@ struct ExecutionSample {
   int anchors_used = 0;
 };
 
+/// One control sample: a joint target streamed to the arm (every stream period), or the joint
+/// state after the blocking move to the pre-grasp (the first sample).
+struct ControlSample {
+  /// When the target is due (the end of its stream period), seconds since the end of the
+  /// blocking move to the pre-grasp.
+  double t_s = 0.0;
+  /// "pregrasp" (joint state read after the blocking move), "descent", "close", "to_start",
+  /// "follow", "settle", "retreat" (placing tasks: after the release).
+  const char* phase = "";
+  Eigen::VectorXd q;                               ///< the joint target sent, rad
+  core::Pose T_base_tcp = core::Pose::Identity();  ///< FK of q
+};
+
 /// Receives what the executor does, for recording and evaluation (never feeds back).
 class ExecutionObserver {
  public:
@@ -79,6 +92,9 @@ struct ExecutionResult {
   std::string failure_detail;
   std::optional<StopReport> stop;  ///< backend_fault: the stop sent after the fault
   std::vector<ExecutionSample> samples;
+  std::vector<ControlSample> control;  ///< every streamed target, in order
+  double control_period_s = 0.0;       ///< the arm's stream period
+  double follow_start_s = 0.0;         ///< control time (ControlSample::t_s) of trajectory time 0
   int measured_samples = 0;
   double depth_error_rms_m = 0.0;  ///< camera-measured e_d over the measured samples
   double max_correction_m = 0.0;   ///< largest |correction| commanded

@@ -6,6 +6,7 @@
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/io/json_file.hpp"
+#include "hardware/execution/execution_record.hpp"
 
 namespace gv2r::hw {
 namespace fs = std::filesystem;
@@ -234,9 +235,8 @@ nlohmann::json trial_to_json(const TrialResult& trial, const TrialSetup& setup,
                     {"execution", t.execution_s},
                     {"total", t.total_s}};
   if (trial.execution)
-    j["execution"] = {{"completed", trial.execution->completed},
-                      {"follow_duration_s", trial.execution->follow_duration_s},
-                      {"samples", trial.execution->samples.size()}};
+    j["execution"] = execution_to_json(
+        *trial.execution, trial.plan ? trial.plan->joint_names : std::vector<std::string>{});
   for (const auto& [key, value] : evaluation.items())
     if (key != "motion_error" && key != "execution_error") j["evaluation"][key] = value;
   j["config"] = config.to_json();
