@@ -1,0 +1,142 @@
+#include "experiments/report/execution_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "experiments/report/line_plot.hpp"
+#include "experiments/report/report_json.hpp"
+#include "experiments/report/svg_canvas.hpp"
+
+namespace gv2r::exp {
+namespace {
+
+struct JointSeries {
+  std::vector<double> t;
+  std::vector<std::vector<double>> q;  // per joint
+};
+
+JointSeries planned_joints(const nlohmann::json& plan, double offset_s, int dof) {
+  JointSeries s;
+  s.q.resize(dof);
+  const auto& trajectory = plan.value("joint_trajectory", nlohmann::json::object());
+  if (!trajectory.is_object() || !trajectory.contains("points")) return s;
+  for (const auto& point : trajectory["points"]) {
+    const auto q = numbers_or_empty(point, "q");
+    if (static_cast<int>(q.size()) != dof) continue;
+    s.t.push_back(offset_s + number_or_nan(point, "t"));
+    for (int k = 0; k < dof; ++k) s.q[k].push_back(q[k]);
+  }
+  return s;
+}
+
+JointSeries executed_joints(const nlohmann::json& execution, int dof) {
+  JointSeries s;
+  s.q.resize(dof);
+  for (const auto& sample : execution.value("control", nlohmann::json::array())) {
+    const auto q = numbers_or_empty(sample, "q");
+    if (static_cast<int>(q.size()) != dof) continue;
+    s.t.push_back(number_or_nan(sample, "t"));
+    for (int k = 0; k < dof; ++k) s.q[k].push_back(q[k]);
+  }
+  return s;
+}
+
+LinePlot joint_plot(const std::string& name, int k, bool planned_only) {
+  LinePlot p;
+  p.id = "fig-joint-" + std::to_string(k + 1);
+  p.title = name;
+  p.x_label = planned_only ? "trajectory time (s)" : "time since the pre-grasp (s)";
+  p.y_label = "rad";
+  p.width = 372;
+  p.height = 230;
+  return p;
+}
+
+// The URDF limits as threshold lines, the y range on the data with a margin (limits far away
+// are then off the plot) and the closest approach to a limit in the title.
+void add_limits(LinePlot& p, const core::ChainJoint& joint) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const LineSeries& s : p.series)
+    for (double q : s.y)
+      if (std::isfinite(q)) lo = std::min(lo, q), hi = std::max(hi, q);
+  if (!(lo <= hi)) return;
+  const double pad = std::max(0.25, 0.3 * (hi - lo));
+  p.y_min = std::max(lo - pad, joint.lower_rad - 0.05);
+  p.y_max = std::min(hi + pad, joint.upper_rad + 0.05);
+  p.thresholds.push_back({joint.lower_rad, "URDF limit", "#d62728"});
+  p.thresholds.push_back({joint.upper_rad, "", "#d62728"});
+  const double margin = std::min(lo - joint.lower_rad, joint.upper_rad - hi);
+  p.title += ": closest " + svg_number(margin, 2) + " rad to its " +
+             (lo - joint.lower_rad < joint.upper_rad - hi ? "lower" : "upper") + " limit [" +
+             svg_number(joint.lower_rad, 2) + ", " + svg_number(joint.upper_rad, 2) + "]";
+}
+
+}  // namespace
+
+void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chain, HtmlPage& page) {
+  const nlohmann::json plan = folder.plan.value_or(nlohmann::json::object());
+  const nlohmann::json execution = folder.trial.value("execution", nlohmann::json::object());
+  std::vector<std::string> names;
+  if (plan.contains("joint_names") && plan["joint_names"].is_array())
+    for (const auto& n : plan["joint_names"])
+      names.push_back(n.is_string() ? n.get<std::string>() : "?");
+  if (names.empty() && chain) names = chain->joint_names();
+  const int dof = static_cast<int>(names.size());
+  const double start = execution.is_object() ? number_or_nan(execution, "follow_start_s") : 0.0;
+  const JointSeries planned = planned_joints(plan, std::isfinite(start) ? start : 0.0, dof);
+  const JointSeries executed =
+      execution.is_object() ? executed_joints(execution, dof) : JointSeries{};
+  if (dof == 0 || (planned.t.empty() && executed.t.empty())) {
+    page.missing("No joint trajectory: " +
+                 (folder.plan ? std::string("plan.json has no joint trajectory and trial.json no "
+                                            "execution.control")
+                              : folder.problem("plan")));
+    return;
+  }
+  if (!chain) page.missing("Joint limits not drawn: the robot model could not be loaded.");
+  for (int k = 0; k < dof; ++k) {
+    LinePlot p = joint_plot(names[k], k, executed.t.empty());
+    if (!executed.t.empty()) p.series.push_back({"executed", "#1f77b4", executed.t, executed.q[k]});
+    LineSeries plan_series{"planned", "#ff7f0e", planned.t, planned.q[k]};
+    plan_series.dashed = true;
+    if (!planned.t.empty()) p.series.push_back(plan_series);
+    if (chain && k < chain->dof()) add_limits(p, chain->joints()[k]);
+    page.figure(render_line_plot(p), "");
+  }
+}
+
+void add_depth_plot(const TrialFolder& folder, HtmlPage& page) {
+  const nlohmann::json execution = folder.trial.value("execution", nlohmann::json::object());
+  if (!execution.is_object() || !execution.contains("measurements") ||
+      execution["measurements"].empty()) {
+    page.missing(
+        "No depth-compensation record: trial.json has no execution.measurements (no "
+        "execution, or a trial written before they were recorded).");
+    return;
+  }
+  LinePlot p;
+  p.id = "fig-depth";
+  p.title = "Depth compensation: measured error e_d and commanded correction";
+  p.x_label = "trajectory time (s)";
+  p.y_label = "mm along the camera axis";
+  p.height = 300;
+  LineSeries error{"measured e_d (held object)", "#1f77b4"}, correction{"correction", "#2ca02c"};
+  error.dots = true;
+  for (const auto& m : execution["measurements"]) {
+    const double t = number_or_nan(m, "t");
+    error.x.push_back(t);
+    error.y.push_back(number_or_nan(m, "depth_error_mm"));  // null: not measured, a gap
+    correction.x.push_back(t);
+    correction.y.push_back(number_or_nan(m, "correction_mm"));
+    if (!m.value("measured", false)) p.markers.push_back({t, "not measured", "#d62728"});
+  }
+  p.series = {error, correction};
+  const double d_max_mm = 1000.0 * folder.config.get<double>("depth_compensation.max_correction_m");
+  p.thresholds = {{d_max_mm, "+d_max", "#d62728"}, {-d_max_mm, "-d_max", "#d62728"}};
+  const bool on = folder.config.get<bool>("depth_compensation.enabled");
+  page.figure(render_line_plot(p),
+              std::string("Compensation ") + (on ? "on" : "off (measured only)") +
+                  "; one sample per camera read (depth_compensation.measure_period_s).");
+}
+
+}  // namespace gv2r::exp
