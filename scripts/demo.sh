@@ -24,4 +24,9 @@ echo "exit code $code (0 = task achieved, 3 = no executable trajectory or task n
 echo "outputs: $out/run/trial.json, $out/run/execution.mp4, $out/run/plan.json,"
 echo "         $out/run/videogen/candidates/ (what the pipeline read), $out/run/observation/"
 echo "truth (evaluation only, never read by the pipeline): $out/run/videogen/ground_truth/"
+if [ -f "$out/run/report.html" ]; then
+  echo "trial report (open in a browser, works offline): $out/run/report.html"
+else
+  echo "trial report: not written (see the messages above)"
+fi
 exit $code

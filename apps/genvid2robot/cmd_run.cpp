@@ -8,7 +8,8 @@
 //       [--mono-depth DIR] [--verdicts DIR] [--execute] [--method M] [--out DIR]
 // writes DIR/trial.json (outcome, failure class, candidates, errors, timings, config),
 // DIR/execution.mp4, DIR/observation/, DIR/verify/batch<k>/, DIR/plan.json and, in the twin,
-// DIR/videogen/ (the stand-in's candidates and, apart, its ground truth). Exit 0 when the task
+// DIR/videogen/ (the stand-in's candidates and, apart, its ground truth), DIR/report.html
+// (run_report.hpp; its path printed last). Exit 0 when the task
 // succeeded (real: the execution completed; dry run: every motion command of the rehearsed
 // execution within the client's limits, none sent), 3 when the run produced no executable
 // trajectory, the task failed or a dry run found violations, 2 on bad input, 4 on a hardware
@@ -20,6 +21,7 @@
 
 #include "apps/genvid2robot/command_registry.hpp"
 #include "apps/genvid2robot/method_estimators.hpp"
+#include "apps/genvid2robot/run_report.hpp"
 #include "core/common/error.hpp"
 #include "hardware/execution/file_trial.hpp"
 #include "hardware/realman/real_backend.hpp"
@@ -226,7 +228,8 @@ const bool kRegistered = register_command(
            "run",
            "One whole trial: snapshot, anchors, candidate videos, tracking, rigid verification, "
            "grasp, induction, IK, execution with bounded depth compensation, task check -> "
-           "trial.json and execution.mp4. Exit 0 on task success, 3 when no executable "
+           "trial.json, execution.mp4 and report.html (the trial report, its path printed last). "
+           "Exit 0 on task success, 3 when no executable "
            "trajectory was found or the task failed, 4 on a hardware fault (the arm is "
            "stopped; the message says whether the stop was acknowledged).");
        cmd->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")->required();
@@ -265,7 +268,10 @@ const bool kRegistered = register_command(
                      "rehearses the execution through the client, checking and logging every "
                      "motion command and sending none)");
        args->config.add_to(*cmd);
-       return [args] { return run(*args); };
+       return [args] {
+         const std::string out = args->out.empty() ? "out/run-" + args->task : args->out;
+         return run_with_trial_report(out, args->urdf, [args] { return run(*args); });
+       };
      }});
 
 }  // namespace

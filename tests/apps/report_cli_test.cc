@@ -1,0 +1,139 @@
+// `genvid2robot report` and the report `run` writes: refused on a folder that is not a trial
+// (exit 2), and a small twin trial's report rendered by headless Chromium (installed by
+// scripts/install-deps.sh): a non-blank screenshot and every figure element in the DOM.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <string>
+
+#include "tests/fixtures/cli.hpp"
+
+namespace gv2r {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(ReportCli, NotATrialFolderIsExit2) {
+  const fs::path dir = fresh("report_cli_empty");
+  const auto r = fixtures::run_cli("report '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.err.find(dir.string() + ": not a trial folder (no trial.json)"), std::string::npos)
+      << r.err;
+  const auto missing = fixtures::run_cli("report");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output();
+}
+
+// The first of `names` found on PATH (empty when none).
+std::string find_program(std::initializer_list<const char*> names) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (const char* name : names) {
+    size_t start = 0;
+    while (start <= dirs.size()) {
+      const size_t end = std::min(dirs.find(':', start), dirs.size());
+      const fs::path candidate = fs::path(dirs.substr(start, end - start)) / name;
+      if (!candidate.parent_path().empty() && fs::exists(candidate)) return candidate.string();
+      start = end + 1;
+    }
+  }
+  return "";
+}
+
+int run_shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+}
+
+// The twin trial of the CI tests (320x240, 40 frames, the paper's verification rules).
+const char* kSmallTrial =
+    "run --task lifting --backend sim --seed 2 --no-video --set sim.image_width=320 --set "
+    "sim.image_height=240 --set videogen.frames=40 --set run.candidates_per_batch=3 --set "
+    "run.candidate_budget=3 --set verify.pose_gate=false";
+
+TEST(ReportCli, TrialReportRendersInHeadlessChromium) {
+  const std::string chromium = find_program({"chromium", "chromium-browser"});
+  ASSERT_FALSE(chromium.empty())
+      << "chromium is not installed: run scripts/install-deps.sh (it installs the Debian "
+         "packages chromium and fonts-dejavu-core this test renders the report with)";
+  const fs::path dir = fresh("report_cli_trial");
+  const fs::path trial = dir / "trial";
+  const auto run = fixtures::run_cli(std::string(kSmallTrial) + " --out '" + trial.string() + "'");
+  ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 3) << run.output();
+  // run writes the report itself and prints its path last.
+  const std::string last = run.out.substr(run.out.rfind('\n', run.out.size() - 2) + 1);
+  EXPECT_EQ(last, "report: " + (trial / "report.html").string() + "\n") << run.out;
+  EXPECT_TRUE(fs::is_regular_file(trial / "report.html"));
+
+  const fs::path html = dir / "report.html";
+  const auto report =
+      fixtures::run_cli("report '" + trial.string() + "' --out '" + html.string() + "'");
+  ASSERT_EQ(report.exit_code, 0) << report.output();
+  EXPECT_EQ(report.out, "report: " + html.string() + "\n");
+
+  const std::string flags =
+      " --headless --no-sandbox --disable-gpu --no-first-run "
+      "--hide-scrollbars --user-data-dir='" +
+      (dir / "profile").string() + "' ";
+  const fs::path png = dir / "screenshot.png";
+  const std::string url = "'file://" + fs::absolute(html).string() + "'";
+  ASSERT_EQ(run_shell("timeout 60 '" + chromium + "'" + flags + "--screenshot='" + png.string() +
+                      "' --window-size=1200,3000 " + url + " >/dev/null 2>&1"),
+            0);
+  const cv::Mat shot = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(shot.empty()) << png;
+  EXPECT_EQ(shot.cols, 1200);
+  cv::Mat grey;
+  cv::cvtColor(shot, grey, cv::COLOR_BGR2GRAY);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  EXPECT_GT(hi - lo, 100) << "the screenshot is blank";
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(grey, mean, stddev);
+  EXPECT_GT(stddev[0], 10.0) << "the screenshot is nearly a single colour";
+
+  const fs::path dom = dir / "dom.html";
+  ASSERT_EQ(run_shell("timeout 60 '" + chromium + "'" + flags + "--dump-dom " + url + " >'" +
+                      dom.string() + "' 2>/dev/null"),
+            0);
+  const std::string text = fixtures::read_whole_file(dom);
+  for (const std::string id :
+       {"fig-observation", "fig-timings", "fig-rvalid", "fig-error-", "fig-inliers-"}) {
+    // (fig-error-<c>, fig-inliers-<c>: the first estimated candidate's)
+    const bool prefix = id.back() == '-';
+    const size_t at = text.find("id=\"" + id + (prefix ? "" : "\""));
+    ASSERT_NE(at, std::string::npos) << id << " missing from the rendered page";
+    const size_t end = text.find("</svg>", at);
+    ASSERT_NE(end, std::string::npos) << id;
+    EXPECT_GT(end - at, 1000u) << id << " is nearly empty";
+  }
+  const size_t sheet = text.find("id=\"fig-candidates\"");
+  ASSERT_NE(sheet, std::string::npos);
+  EXPECT_NE(text.find("class=\"card", sheet), std::string::npos);
+  EXPECT_NE(text.find("<img alt=", sheet), std::string::npos) << "no candidate thumbnail";
+  EXPECT_NE(text.find("data:image/png;base64,"), std::string::npos);
+  ASSERT_NE(text.find("id=\"summary\""), std::string::npos);
+  EXPECT_EQ(text.find("<script"), std::string::npos);
+  // Every figure the trial has data for, or the note that says why not.
+  const bool executed = text.find("id=\"fig-tcp\"") != std::string::npos;
+  EXPECT_TRUE(executed || text.find("No executed TCP motion") != std::string::npos);
+  if (executed) {
+    for (const std::string id : {"fig-joint-1", "fig-joint-7", "fig-depth",
+                                 "fig-motion-translation", "fig-motion-rotation"})
+      EXPECT_NE(text.find("id=\"" + id + "\""), std::string::npos) << id;
+  }
+}
+
+}  // namespace
+}  // namespace gv2r
