@@ -49,13 +49,15 @@ std::string fmt(double v, int decimals = 2) {
   return std::isfinite(v) ? svg_number(v, decimals) : "n/a";
 }
 
+// The terms of C_n (result.json score_terms) and the statistics acceptance is decided on.
 std::string score_terms(const core::CandidateResult& c) {
-  return "<table><tr><th>e_mean</th><th>e_max</th><th>r_valid</th><th>L_invalid</th>"
-         "<th>E_smooth</th><th>C_n</th></tr><tr><td class=\"num\">" +
-         fmt(c.e_mean) + " px</td><td class=\"num\">" + fmt(c.e_max) +
-         " px</td><td class=\"num\">" + fmt(100 * c.r_valid, 0) + " %</td><td class=\"num\">" +
-         std::to_string(c.L_invalid) + "</td><td class=\"num\">" + fmt(c.smoothness) +
-         "</td><td class=\"num\">" + fmt(c.score, 3) + "</td></tr></table>";
+  std::string t =
+      "<table class=\"terms\"><tr><th>e_mean px</th><th>e_max px</th><th>r_valid</th>"
+      "<th>L_inv</th><th>E_smooth</th><th>C_n</th></tr><tr>";
+  for (const std::string& cell : {fmt(c.e_mean), fmt(c.e_max), fmt(100 * c.r_valid, 0) + " %",
+                                  std::to_string(c.L_invalid), fmt(c.smoothness), fmt(c.score, 3)})
+    t += "<td class=\"num\">" + cell + "</td>";
+  return t + "</tr></table>";
 }
 
 std::string card(const TrialFolder& folder, const nlohmann::json& c,

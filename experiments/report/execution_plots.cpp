@@ -47,7 +47,7 @@ LinePlot joint_plot(const std::string& name, int k, bool planned_only) {
   p.title = name;
   p.x_label = planned_only ? "trajectory time (s)" : "time since the pre-grasp (s)";
   p.y_label = "rad";
-  p.width = 372;
+  p.width = 360;
   p.height = 230;
   return p;
 }
@@ -66,9 +66,8 @@ void add_limits(LinePlot& p, const core::ChainJoint& joint) {
   p.thresholds.push_back({joint.lower_rad, "URDF limit", "#d62728"});
   p.thresholds.push_back({joint.upper_rad, "", "#d62728"});
   const double margin = std::min(lo - joint.lower_rad, joint.upper_rad - hi);
-  p.title += ": closest " + svg_number(margin, 2) + " rad to its " +
-             (lo - joint.lower_rad < joint.upper_rad - hi ? "lower" : "upper") + " limit [" +
-             svg_number(joint.lower_rad, 2) + ", " + svg_number(joint.upper_rad, 2) + "]";
+  p.title += ": " + svg_number(margin, 2) + " rad from its " +
+             (lo - joint.lower_rad < joint.upper_rad - hi ? "lower" : "upper") + " limit";
 }
 
 }  // namespace
@@ -101,7 +100,11 @@ void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chai
     plan_series.dashed = true;
     if (!planned.t.empty()) p.series.push_back(plan_series);
     if (chain && k < chain->dof()) add_limits(p, chain->joints()[k]);
-    page.figure(render_line_plot(p), "");
+    const std::string limits =
+        chain && k < chain->dof() ? "URDF limits [" + svg_number(chain->joints()[k].lower_rad, 2) +
+                                        ", " + svg_number(chain->joints()[k].upper_rad, 2) + "] rad"
+                                  : "no limits";
+    page.figure(render_line_plot(p), limits);
   }
 }
 

@@ -117,11 +117,14 @@ std::vector<std::pair<double, double>> to_view(const std::vector<cv::Point2d>& p
 void draw_paths_and_grasp(SvgCanvas& svg, const Projected& p, const cv::Rect2d& region,
                           double scale) {
   const Stroke halo{"#000", 4.5, "", 0.55};
-  for (const auto& [points, colour, dash] : {std::tuple{&p.planned, kPlannedColour, ""},
-                                             std::tuple{&p.executed, kExecutedColour, "5 4"}}) {
+  // The planned path wide, the executed one narrow and dashed on top: both stay visible where
+  // the execution follows the plan.
+  for (const auto& [points, colour, dash, width] :
+       {std::tuple{&p.planned, kPlannedColour, "", 4.5},
+        std::tuple{&p.executed, kExecutedColour, "5 4", 1.8}}) {
     const auto view = to_view(*points, region, scale);
-    svg.polyline(view, halo);
-    svg.polyline(view, Stroke{colour, 2.2, dash});
+    svg.polyline(view, Stroke{"#000", width + 2.5, "", 0.55});
+    svg.polyline(view, Stroke{colour, width, dash});
     if (!view.empty()) {
       svg.circle(view.front().first, view.front().second, 4, colour, &halo);
       svg.rect(view.back().first - 4, view.back().second - 4, 8, 8, colour);
