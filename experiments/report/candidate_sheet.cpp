@@ -64,8 +64,8 @@ std::string card(const TrialFolder& folder, const nlohmann::json& c,
                  const std::map<std::string, core::Candidate>& videos,
                  const std::string& selected) {
   const std::string name = string_or(c, "name", "?");
-  const bool screened_in = c.value("screen_pass", false);
-  const bool accepted = c.value("accepted", false);
+  const bool screened_in = bool_or(c, "screen_pass", false);
+  const bool accepted = bool_or(c, "accepted", false);
   std::string cls = "card";
   if (accepted) cls += " accepted";
   if (name == selected) cls += " selected";

@@ -18,9 +18,9 @@ struct JointSeries {
 JointSeries planned_joints(const nlohmann::json& plan, double offset_s, int dof) {
   JointSeries s;
   s.q.resize(dof);
-  const auto& trajectory = plan.value("joint_trajectory", nlohmann::json::object());
-  if (!trajectory.is_object() || !trajectory.contains("points")) return s;
-  for (const auto& point : trajectory["points"]) {
+  const nlohmann::json& points = field(field(plan, "joint_trajectory"), "points");
+  if (!points.is_array()) return s;
+  for (const auto& point : points) {
     const auto q = numbers_or_empty(point, "q");
     if (static_cast<int>(q.size()) != dof) continue;
     s.t.push_back(offset_s + number_or_nan(point, "t"));
@@ -32,7 +32,8 @@ JointSeries planned_joints(const nlohmann::json& plan, double offset_s, int dof)
 JointSeries executed_joints(const nlohmann::json& execution, int dof) {
   JointSeries s;
   s.q.resize(dof);
-  for (const auto& sample : execution.value("control", nlohmann::json::array())) {
+  if (!field(execution, "control").is_array()) return s;
+  for (const auto& sample : field(execution, "control")) {
     const auto q = numbers_or_empty(sample, "q");
     if (static_cast<int>(q.size()) != dof) continue;
     s.t.push_back(number_or_nan(sample, "t"));
@@ -74,10 +75,10 @@ void add_limits(LinePlot& p, const core::ChainJoint& joint) {
 
 void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chain, HtmlPage& page) {
   const nlohmann::json plan = folder.plan.value_or(nlohmann::json::object());
-  const nlohmann::json execution = folder.trial.value("execution", nlohmann::json::object());
+  const nlohmann::json& execution = field(folder.trial, "execution");
   std::vector<std::string> names;
-  if (plan.contains("joint_names") && plan["joint_names"].is_array())
-    for (const auto& n : plan["joint_names"])
+  if (field(plan, "joint_names").is_array())
+    for (const auto& n : field(plan, "joint_names"))
       names.push_back(n.is_string() ? n.get<std::string>() : "?");
   if (names.empty() && chain) names = chain->joint_names();
   const int dof = static_cast<int>(names.size());
@@ -109,9 +110,8 @@ void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chai
 }
 
 void add_depth_plot(const TrialFolder& folder, HtmlPage& page) {
-  const nlohmann::json execution = folder.trial.value("execution", nlohmann::json::object());
-  if (!execution.is_object() || !execution.contains("measurements") ||
-      execution["measurements"].empty()) {
+  const nlohmann::json& execution = field(folder.trial, "execution");
+  if (!field(execution, "measurements").is_array() || field(execution, "measurements").empty()) {
     page.missing(
         "No depth-compensation record: trial.json has no execution.measurements (no "
         "execution, or a trial written before they were recorded).");
@@ -125,13 +125,13 @@ void add_depth_plot(const TrialFolder& folder, HtmlPage& page) {
   p.height = 300;
   LineSeries error{"measured e_d (held object)", "#1f77b4"}, correction{"correction", "#2ca02c"};
   error.dots = true;
-  for (const auto& m : execution["measurements"]) {
+  for (const auto& m : field(execution, "measurements")) {
     const double t = number_or_nan(m, "t");
     error.x.push_back(t);
     error.y.push_back(number_or_nan(m, "depth_error_mm"));  // null: not measured, a gap
     correction.x.push_back(t);
     correction.y.push_back(number_or_nan(m, "correction_mm"));
-    if (!m.value("measured", false)) p.markers.push_back({t, "not measured", "#d62728"});
+    if (!bool_or(m, "measured", false)) p.markers.push_back({t, "not measured", "#d62728"});
   }
   p.series = {error, correction};
   const double d_max_mm = 1000.0 * folder.config.get<double>("depth_compensation.max_correction_m");

@@ -116,8 +116,8 @@ void add_object_motion_plots(const TrialFolder& folder, HtmlPage& page) {
 }
 
 void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
-  const auto& execution = folder.trial.value("execution", nlohmann::json::object());
-  if (!execution.is_object() || !execution.contains("control") || execution["control"].empty()) {
+  const nlohmann::json& execution = field(folder.trial, "execution");
+  if (!field(execution, "control").is_array() || field(execution, "control").empty()) {
     page.missing(
         "No executed TCP motion: trial.json has no execution.control (the trial did not "
         "execute, or was written before the executed trajectory was recorded).");
@@ -131,7 +131,7 @@ void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
   p.height = 300;
   LineSeries axes[3];
   std::string phase;
-  for (const auto& s : execution["control"]) {
+  for (const auto& s : field(execution, "control")) {
     const auto T = pose_or_none(s, "T_base_tcp");
     const double t = number_or_nan(s, "t");
     for (int k = 0; k < 3; ++k) {
@@ -149,17 +149,16 @@ void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
     p.series.push_back(axes[k]);
   }
   const nlohmann::json plan = folder.plan.value_or(nlohmann::json::object());
-  const auto waypoint_t =
-      numbers_or_empty(plan.value("joint_trajectory", nlohmann::json()), "waypoint_time_s");
+  const auto waypoint_t = numbers_or_empty(field(plan, "joint_trajectory"), "waypoint_time_s");
   const double start = number_or_nan(execution, "follow_start_s");
-  if (plan.contains("tcp_trajectory") && plan["tcp_trajectory"].size() == waypoint_t.size() &&
-      std::isfinite(start)) {
+  if (field(plan, "tcp_trajectory").is_array() &&
+      field(plan, "tcp_trajectory").size() == waypoint_t.size() && std::isfinite(start)) {
     for (int k = 0; k < 3; ++k) {
       LineSeries planned{std::string(kAxisNames[k]) + " planned", kAxisColours[k]};
       planned.dashed = true;
       planned.width = 1.2;
       for (size_t i = 0; i < waypoint_t.size(); ++i)
-        if (const auto T = pose_or_none(plan["tcp_trajectory"][i], "T_base_tcp")) {
+        if (const auto T = pose_or_none(field(plan, "tcp_trajectory")[i], "T_base_tcp")) {
           planned.x.push_back(start + waypoint_t[i]);
           planned.y.push_back(T->translation()[k]);
         }
@@ -168,7 +167,7 @@ void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
   }
   std::string phases;
   phase.clear();
-  for (const auto& s : execution["control"])
+  for (const auto& s : field(execution, "control"))
     if (string_or(s, "phase") != phase) {
       phase = string_or(s, "phase");
       phases +=

@@ -38,9 +38,9 @@ std::optional<cv::Point2d> project(const core::SceneBundle& o, const Eigen::Vect
 void project_paths(const TrialFolder& folder, Projected& out) {
   const core::SceneBundle& o = *folder.observation;
   const nlohmann::json& plan = folder.plan ? *folder.plan : nlohmann::json();
-  if (plan.is_object() && plan["grasp"].is_object()) {
-    if (const auto T = pose_or_none(plan["grasp"], "T_base_tcp")) {
-      const double half = 0.5 * number_or_nan(plan["grasp"], "width_m");
+  if (field(plan, "grasp").is_object()) {
+    if (const auto T = pose_or_none(field(plan, "grasp"), "T_base_tcp")) {
+      const double half = 0.5 * number_or_nan(field(plan, "grasp"), "width_m");
       const Eigen::Vector3d c = T->translation(), x = T->linear().col(0), z = T->linear().col(2);
       for (const Eigen::Vector3d& p :
            {c, Eigen::Vector3d(c + half * x), Eigen::Vector3d(c - half * x),
@@ -49,13 +49,13 @@ void project_paths(const TrialFolder& folder, Projected& out) {
       if (out.grasp.size() != 4 || !std::isfinite(half)) out.grasp.clear();
     }
   }
-  if (plan.is_object() && plan["tcp_trajectory"].is_array())
-    for (const auto& s : plan["tcp_trajectory"])
+  if (field(plan, "tcp_trajectory").is_array())
+    for (const auto& s : field(plan, "tcp_trajectory"))
       if (const auto T = pose_or_none(s, "T_base_tcp"))
         if (auto uv = project(o, T->translation())) out.planned.push_back(*uv);
-  const auto& execution = folder.trial.value("execution", nlohmann::json::object());
-  if (execution.is_object() && execution["control"].is_array())
-    for (const auto& s : execution["control"])
+  const nlohmann::json& execution = field(folder.trial, "execution");
+  if (field(execution, "control").is_array())
+    for (const auto& s : field(execution, "control"))
       if (string_or(s, "phase") == "follow")
         if (const auto T = pose_or_none(s, "T_base_tcp"))
           if (auto uv = project(o, T->translation())) out.executed.push_back(*uv);

@@ -12,6 +12,20 @@
 
 namespace gv2r::exp {
 
+/// j[key] when j is an object holding it, else null (never inserts, never throws).
+inline const nlohmann::json& field(const nlohmann::json& j, const char* key) {
+  static const nlohmann::json kNull;
+  if (!j.is_object()) return kNull;
+  const auto it = j.find(key);
+  return it == j.end() ? kNull : *it;
+}
+
+/// j[key] when a boolean, else `fallback`.
+inline bool bool_or(const nlohmann::json& j, const char* key, bool fallback) {
+  const nlohmann::json& v = field(j, key);
+  return v.is_boolean() ? v.get<bool>() : fallback;
+}
+
 /// j[key] when j is an object and the field a number, else NaN.
 inline double number_or_nan(const nlohmann::json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>()

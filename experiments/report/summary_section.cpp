@@ -18,29 +18,29 @@ std::vector<std::vector<std::string>> summary_rows(const nlohmann::json& t) {
   rows.push_back({"task / method", string_or(t, "task") + " / " + string_or(t, "method")});
   rows.push_back({"seed / layout",
                   (t.contains("seed") ? t["seed"].dump() : "?") + " / " + string_or(t, "perturb")});
-  const bool success = t.value("success", false);
+  const bool success = bool_or(t, "success", false);
   rows.push_back({"outcome", success ? "SUCCESS"
                                      : "FAILED (" + string_or(t, "failure", "?") + ") " +
                                            string_or(t, "failure_detail")});
   int screened_out = 0, accepted = 0;
   for (const auto& c : t["candidates"]) {
-    screened_out += c.value("screen_pass", true) ? 0 : 1;
-    accepted += c.value("accepted", false) ? 1 : 0;
+    screened_out += bool_or(c, "screen_pass", true) ? 0 : 1;
+    accepted += bool_or(c, "accepted", false) ? 1 : 0;
   }
-  rows.push_back({"candidates", std::to_string(t.value("candidates_drawn", 0)) + " drawn, " +
+  rows.push_back({"candidates", num(number_or_nan(t, "candidates_drawn"), 0, "") + " drawn, " +
                                     std::to_string(screened_out) + " rejected by the screen, " +
                                     std::to_string(accepted) + " accepted; selected " +
                                     string_or(t, "selected", "none")});
-  if (t["task_check"].is_object())
-    rows.push_back({"task check", string_or(t["task_check"], "summary")});
-  if (const auto& m = t["motion_error"]; m.is_object())
+  if (field(t, "task_check").is_object())
+    rows.push_back({"task check", string_or(field(t, "task_check"), "summary")});
+  if (const auto& m = field(t, "motion_error"); m.is_object())
     rows.push_back({"motion error (evaluation only)",
                     num(number_or_nan(m, "rotation_deg"), 2, " deg") + ", " +
                         num(number_or_nan(m, "translation_mm"), 1, " mm") + " mean"});
-  if (const auto& e = t["execution_error"]; e.is_object())
+  if (const auto& e = field(t, "execution_error"); e.is_object())
     rows.push_back({"execution error along the camera axis",
                     num(number_or_nan(e, "depth_axis_mm"), 1, " mm RMS") + " (compensation " +
-                        (e.value("compensated", false) ? "on" : "off") + ", max correction " +
+                        (bool_or(e, "compensated", false) ? "on" : "off") + ", max correction " +
                         num(number_or_nan(e, "max_correction_mm"), 1, " mm") + ")"});
   return rows;
 }
@@ -69,7 +69,7 @@ BarChart r_valid_chart(const nlohmann::json& trial, double eta_valid) {
   for (const auto& c : trial["candidates"])
     if (c.contains("r_valid"))
       chart.bars.push_back({string_or(c, "name"), 100.0 * number_or_nan(c, "r_valid"),
-                            c.value("accepted", false) ? "#2ca02c" : "#d62728"});
+                            bool_or(c, "accepted", false) ? "#2ca02c" : "#d62728"});
   return chart;
 }
 
@@ -81,10 +81,10 @@ void add_summary_section(const TrialFolder& folder, HtmlPage& page) {
   for (const auto& row : summary_rows(t))
     table += "<tr><th>" + escape_xml(row[0]) + "</th><td>" + escape_xml(row[1]) + "</td></tr>";
   page.raw(table + "</table>\n");
-  if (t.contains("timings_s") && t["timings_s"].is_object())
-    page.figure(render_bar_chart(timing_chart(t["timings_s"])),
+  if (field(t, "timings_s").is_object())
+    page.figure(render_bar_chart(timing_chart(field(t, "timings_s"))),
                 "Wall-clock time per module (trial.json timings_s); total " +
-                    num(number_or_nan(t["timings_s"], "total"), 2, " s") + ".");
+                    num(number_or_nan(field(t, "timings_s"), "total"), 2, " s") + ".");
   else
     page.missing("No timings: trial.json has no timings_s.");
   const BarChart r_valid = r_valid_chart(t, folder.config.get<double>("verify.eta_valid"));

@@ -4,6 +4,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
+#include "experiments/report/report_json.hpp"
 
 namespace gv2r::exp {
 namespace fs = std::filesystem;
@@ -23,7 +24,7 @@ const VerifiedBatch* TrialFolder::batch_of(const std::string& name) const {
 }
 
 const VerifiedBatch* TrialFolder::selected_batch() const {
-  const auto& selected = trial["selected"];
+  const nlohmann::json& selected = field(trial, "selected");
   return selected.is_string() ? batch_of(selected.get<std::string>()) : nullptr;
 }
 
@@ -69,10 +70,9 @@ void read_batches(TrialFolder& folder) {
 
 void find_videogen(TrialFolder& folder) {
   fs::path videogen = folder.dir / "videogen";
-  const auto& eval = folder.trial.value("evaluation", nlohmann::json::object());
-  if (eval.is_object() && eval.contains("videogen") && eval["videogen"].is_object() &&
-      eval["videogen"].value("dir", "") != "") {
-    const fs::path recorded = eval["videogen"]["dir"].get<std::string>();
+  const std::string dir = string_or(field(field(folder.trial, "evaluation"), "videogen"), "dir");
+  if (!dir.empty()) {
+    const fs::path recorded = dir;
     if (fs::is_directory(recorded)) videogen = recorded;
   }
   if (fs::is_directory(videogen / "candidates"))

@@ -53,7 +53,12 @@ fs::path write_trial_report(const fs::path& trial_dir, const fs::path& out, cons
   } catch (const std::exception&) {
     chain.reset();  // the joint figures say the limits are missing
   }
-  const std::string html = render_trial_report(folder, chain ? &*chain : nullptr);
+  std::string html;
+  try {
+    html = render_trial_report(folder, chain ? &*chain : nullptr);
+  } catch (const nlohmann::json::exception& e) {  // a field of another type than written
+    throw core::InputError(trial_dir.string() + ": malformed trial folder: " + e.what());
+  }
   const fs::path path = out.empty() ? trial_dir / "report.html" : out;
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   std::ofstream file(path, std::ios::binary);

@@ -107,6 +107,24 @@ TEST(TrialReport, OutOptionWritesElsewhere) {
   EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
 
+TEST(TrialReport, MistypedFieldsGiveNotesNotCrashes) {
+  const fs::path dir = testing::fresh_dir("report_mistyped");
+  core::write_json_file(
+      dir / "trial.json",
+      {{"task", "lifting"},
+       {"candidates", {{{"name", 3}, {"screen_pass", "yes"}, {"accepted", 1}}, "c9"}},
+       {"selected", 4},
+       {"task_check", "fine"},
+       {"timings_s", {1, 2}},
+       {"execution", {{"control", "garbage"}, {"measurements", {{{"t", "x"}}}}}}});
+  core::write_json_file(dir / "plan.json", {{"joint_trajectory", {{"points", 5}}}, {"grasp", 1}});
+  const std::string html = testing::read_text(write_trial_report(dir));
+  EXPECT_NE(html.find("No executed TCP motion: "), std::string::npos);
+  EXPECT_NE(html.find("No timings: "), std::string::npos);
+  EXPECT_NE(html.find("No recovered object motion: "), std::string::npos);
+  EXPECT_NE(html.find("id=\"fig-depth\""), std::string::npos);  // one sample, its t not a number
+}
+
 TEST(TrialReport, FolderWithoutTrialJsonIsRefused) {
   const fs::path dir = testing::fresh_dir("report_not_a_trial");
   core::write_json_file(dir / "result.json", nlohmann::json::object());
