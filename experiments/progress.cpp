@@ -5,26 +5,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/progress_bar.hpp"
+
 namespace gv2r::exp {
 
 ProgressStyle progress_style_for_fd(int fd) {
   return ::isatty(fd) ? ProgressStyle::bar : ProgressStyle::lines;
 }
 
-std::string format_duration(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return "?";
-  const long s = std::lround(seconds);
-  char buffer[32];
-  if (seconds < 10.0)
-    std::snprintf(buffer, sizeof(buffer), "%.1fs", seconds);
-  else if (s < 60)
-    std::snprintf(buffer, sizeof(buffer), "%lds", s);
-  else if (s < 3600)
-    std::snprintf(buffer, sizeof(buffer), "%ldm%02lds", s / 60, s % 60);
-  else
-    std::snprintf(buffer, sizeof(buffer), "%ldh%02ldm", s / 3600, (s % 3600) / 60);
-  return buffer;
-}
+std::string format_duration(double seconds) { return core::format_duration(seconds); }
 
 ProgressReporter::ProgressReporter(std::ostream& out, ProgressStyle style, std::string experiment,
                                    int total)
