@@ -9,11 +9,14 @@
 #include "core/anchors/anchor_overlay.hpp"
 #include "core/anchors/anchor_sampler.hpp"
 #include "core/common/error.hpp"
+#include "core/common/log.hpp"
+#include "core/common/stage_log.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/io/json_file.hpp"
 #include "core/tracking/track_candidate.hpp"
 #include "core/verify/motion_smoothing.hpp"
 #include "core/verify/rigid_verifier.hpp"
+#include "core/verify/selection_explanation.hpp"
 
 namespace gv2r::core {
 namespace fs = std::filesystem;
@@ -64,6 +67,16 @@ void write_overlay_video(const fs::path& path, const std::vector<cv::Mat>& frame
   }
 }
 
+// "40 frames, 18 of 20 anchors visible at the end".
+std::string tracks_summary(const Tracks& tracks, double min_confidence) {
+  int visible = 0;
+  const int last = tracks.frames - 1;
+  for (int k = 0; last >= 0 && k < tracks.anchors; ++k)
+    visible += tracks.alpha(last, k) >= min_confidence ? 1 : 0;
+  return std::to_string(tracks.frames) + " frames, " + std::to_string(visible) + " of " +
+         std::to_string(tracks.anchors) + " anchors visible at the end";
+}
+
 // Waits for an overlay video being written (rethrowing its error) and books its time.
 void finish(std::future<double>& overlay, VerifyTimings& timings) {
   if (overlay.valid()) timings.overlay_s += overlay.get();
@@ -84,8 +97,11 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
   const VerifyParams verify_params = VerifyParams::from_config(config);
 
   auto t0 = std::chrono::steady_clock::now();
+  StageLog anchors_stage("anchors");
   run.result.anchors = sample_anchors(scene, anchor_params);
   run.timings.anchors_s = seconds_since(t0);
+  anchors_stage.done(std::to_string(run.result.anchors.size()) + " anchors on " +
+                     std::to_string(scene.parts.size()) + " parts");
 
   const bool write = !options.out_dir.empty();
   if (write) {
@@ -101,19 +117,32 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
   std::future<double> pending_overlay;
   for (size_t i = 0; i < count; ++i) {
     t0 = std::chrono::steady_clock::now();
+    set_current_stage("tracking");  // opening decodes the video: bad input is found here
     VideoSource video = open(i);
+    const std::string of = "(" + std::to_string(i + 1) + "/" + std::to_string(count) + ")";
+    StageLog tracking_stage("tracking", video.name() + " " + of);
     std::vector<cv::Mat> frames;  // kept only for the overlay video
-    FrameCallback keep;
-    if (write && options.write_overlays)
-      keep = [&frames](int, const cv::Mat& frame) { frames.push_back(frame); };
-    const Tracks tracks =
-        track_candidate(scene.rgb, run.result.anchors, video, tracking_params, keep, object_mask);
+    const bool keep_frames = write && options.write_overlays;
+    const int frame_total = video.frame_count().value_or(0);
+    const std::string progress_label = "tracking " + video.name();
+    const FrameCallback on_frame = [&](int t, const cv::Mat& frame) {
+      if (keep_frames) frames.push_back(frame);
+      log_progress(progress_label, t + 1, frame_total);
+    };
+    const Tracks tracks = track_candidate(scene.rgb, run.result.anchors, video, tracking_params,
+                                          on_frame, object_mask);
     run.timings.tracking_s += seconds_since(t0);
+    tracking_stage.done(tracks_summary(tracks, verify_params.min_confidence));
 
     t0 = std::chrono::steady_clock::now();
+    StageLog verify_stage("verification", video.name() + " " + of);
     run.result.candidates.push_back(verify_candidate(video.name(), run.result.anchors, tracks,
                                                      scene.intrinsics, verify_params));
     run.timings.pnp_s += seconds_since(t0);
+    const CandidateResult& verified = run.result.candidates.back();
+    if (log_enabled(LogLevel::detail))
+      for (const FrameEstimate& f : verified.frames) log_detail(frame_detail(verified.name, f));
+    verify_stage.done(candidate_verdict(verified));
 
     if (!frames.empty()) {
       // Drawn and encoded beside the next candidate's decoding and tracking (one at a time,
@@ -134,6 +163,7 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
   finish(pending_overlay, run.timings);
 
   t0 = std::chrono::steady_clock::now();
+  StageLog selection_stage("selection");
   const int selected = select_candidate(run.result.candidates, verify_params);
   if (selected >= 0) {
     const CandidateResult& chosen = run.result.candidates[static_cast<size_t>(selected)];
@@ -144,6 +174,8 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
   run.timings.pnp_s += seconds_since(t0);
   run.timings.total_s = seconds_since(start);
   if (write) write_json_file(options.out_dir / "result.json", to_json(run.result));
+  selection_stage.done(
+      selection_explanation(run.result.candidates, run.result.selected, verify_params));
   return run;
 }
 

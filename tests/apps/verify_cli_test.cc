@@ -20,6 +20,24 @@ namespace fs = std::filesystem;
 using gv2r::fixtures::CliResult;
 using gv2r::fixtures::run_cli;
 
+std::string last_line(const std::string& text) {
+  const std::string trimmed =
+      text.empty() || text.back() != '\n' ? text : text.substr(0, text.size() - 1);
+  const std::size_t start = trimmed.rfind('\n');
+  return start == std::string::npos ? trimmed : trimmed.substr(start + 1);
+}
+
+int count_lines_with(const std::string& text, const std::string& needle) {
+  int count = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    if (text.substr(start, end - start).find(needle) != std::string::npos) ++count;
+    start = end + 1;
+  }
+  return count;
+}
+
 class VerifyCli : public ::testing::Test {
  protected:
   static void TearDownTestSuite() { fs::remove_all(root_); }
@@ -58,6 +76,52 @@ TEST_F(VerifyCli, AcceptsTheRigidCandidateAndExitsZero) {
   EXPECT_TRUE(fs::exists(root_ / "out" / "config.yaml"));
 }
 
+TEST_F(VerifyCli, PrintsEachStageAsItStartsAndEndsAndWhyTheSelectedOneWon) {
+  const auto r = run_cli(verify(scene(), root_ / "case" / "candidates"));
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  // Stage lines on stderr, stamped, plain (not a terminal: no bar), in order.
+  std::size_t at = 0;
+  for (const std::string line :
+       {"] anchors ...\n", "] anchors: ", "] tracking nonrigid (1/2) ...\n",
+        "] tracking nonrigid (1/2): 48 frames, ", "] verification nonrigid (1/2): rejected: ",
+        "] tracking rigid (2/2) ...\n", "] verification rigid (2/2): accepted, e_mean ",
+        "] selection: selected rigid: the only accepted candidate, C "}) {
+    const std::size_t found = r.err.find(line, at);
+    EXPECT_NE(found, std::string::npos) << line << " after " << at << " in\n" << r.err;
+    if (found != std::string::npos) at = found;
+  }
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("rigid t=1 "), std::string::npos) << r.err;  // no detail without -v
+  // The summary on stdout says why too.
+  EXPECT_NE(r.out.find("selected rigid: the only accepted candidate, C "), std::string::npos)
+      << r.out;
+}
+
+TEST_F(VerifyCli, QuietPrintsOnlyTheFinalLineAndLogTxtKeepsTheVerboseLog) {
+  const auto r = run_cli(verify(scene(), root_ / "case" / "candidates", "-q"));
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(std::ranges::count(r.out, '\n'), 1) << r.out;
+  EXPECT_EQ(r.out.rfind("selected: rigid;", 0), 0u) << r.out;
+  const std::string log = gv2r::fixtures::read_whole_file(root_ / "out" / "log.txt");
+  for (const char* line : {"] anchors ...", "] verification rigid (2/2): accepted", "] rigid t=1 ",
+                           "] selected: rigid;"})
+    EXPECT_NE(log.find(line), std::string::npos) << line << " in\n" << log;
+  // -v prints the per-frame detail; -q and -v exclude each other.
+  const auto verbose = run_cli(verify(scene(), root_ / "case" / "candidates", "-v"));
+  EXPECT_NE(verbose.err.find("] rigid t=1 "), std::string::npos) << verbose.err;
+  EXPECT_EQ(run_cli(verify(scene(), root_ / "case" / "candidates", "-q -v")).exit_code, 2);
+}
+
+TEST_F(VerifyCli, BadInputFoundLateIsOneLineWithQuiet) {
+  const fs::path garbage = candidates_with("garbage_quiet");
+  std::ofstream(garbage / "broken.mp4") << "this is not a video";
+  const auto r = run_cli(verify(scene(), garbage, "-q"));
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_EQ(std::ranges::count(r.output(), '\n'), 1) << r.output();
+  EXPECT_NE(r.err.find("broken.mp4"), std::string::npos) << r.err;
+}
+
 TEST_F(VerifyCli, NoAcceptedCandidateExitsThree) {
   const fs::path dir = candidates_with("only_nonrigid");
   fs::copy(root_ / "case" / "candidates" / "nonrigid.mp4", dir / "nonrigid.mp4");
@@ -67,10 +131,15 @@ TEST_F(VerifyCli, NoAcceptedCandidateExitsThree) {
 }
 
 TEST_F(VerifyCli, BadInputsExitTwoWithOneLineNamingTheProblem) {
+  // The message is one line, the last; stage lines printed before the input was found bad
+  // (a video that does not decode is found when it is opened) may precede it on stderr.
   auto expect_error = [](const CliResult& r, const std::string& needle) {
     EXPECT_EQ(r.exit_code, 2) << r.output();
-    EXPECT_NE(r.output().find(needle), std::string::npos) << r.output();
-    EXPECT_EQ(std::ranges::count(r.output(), '\n'), 1) << r.output();
+    EXPECT_EQ(r.out, "");
+    const std::string last = last_line(r.err);
+    EXPECT_EQ(last.rfind("genvid2robot: error: ", 0), 0u) << r.err;
+    EXPECT_NE(last.find(needle), std::string::npos) << r.err;
+    EXPECT_EQ(count_lines_with(r.err, "error"), 1) << r.err;
   };
   expect_error(run_cli(verify(root_ / "nope", root_ / "case" / "candidates")),
                "scene directory does not exist");
