@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "core/common/error.hpp"
+#include "core/common/log_sinks.hpp"
+#include "core/common/stage_log.hpp"
 #include "experiments/merge.hpp"
 #include "experiments/tables_output.hpp"
 #include "experiments/text_file.hpp"
@@ -59,6 +61,17 @@ void fill_identity(TrialRecord& record, const PlannedTrial& trial) {
   record.perturb = trial.id.perturb;
   record.trial_index = trial.id.trial_index;
   record.seed = trial.seed;
+}
+
+// A trial's log: its folder's log.txt and, when given, the console, prefixed with its id.
+std::vector<std::shared_ptr<core::LogSink>> trial_log_sinks(
+    const fs::path& trial_dir, const TrialId& id, const std::shared_ptr<core::LogSink>& console) {
+  std::vector<std::shared_ptr<core::LogSink>> sinks{
+      std::make_shared<core::FileLogSink>(trial_dir / "log.txt")};
+  if (console)
+    sinks.push_back(
+        std::make_shared<core::PrefixLogSink>(id.to_string(), console, core::LogLevel::detail));
+  return sinks;
 }
 
 }  // namespace
@@ -162,6 +175,9 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
   for (const auto& [dir, count] : reused.taken_per_dir)
     log << definition.name << ": " << count << " trials taken from " << dir.string()
         << " (same variant, seed and configuration)\n";
+  core::log_info(definition.name + ": " + std::to_string(summary.planned) + " trials planned, " +
+                 std::to_string(pending.size()) + " to run on " +
+                 std::to_string(std::max(1, options.workers)) + " workers");
   ProgressReporter progress(log, options.progress, definition.name,
                             static_cast<int>(pending.size()));
   if (summary.already_done > 0)
@@ -190,6 +206,7 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
       spec.shared = shared_dirs.at(trial.trial_key);
       const auto trial_started = std::chrono::steady_clock::now();
       TrialRecord record;
+      core::LogScope trial_log(trial_log_sinks(spec.trial_dir, trial.id, options.trial_console));
       try {
         core::Config config;
         config.merge_yaml(variant_configs.at(trial.id.variant),
@@ -252,7 +269,10 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
   for (const auto& record : records)
     if (record.failure == FailureClass::error && is_planned(definition, record.id()))
       ++summary.errors;
-  if (options.write_tables) write_tables(out, definition, records, chart, log);
+  if (options.write_tables) {
+    core::StageLog stage("tables", "of " + std::to_string(records.size()) + " trials");
+    write_tables(out, definition, records, chart, log);
+  }
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return summary;

@@ -13,9 +13,11 @@
 //   <table>.md/.csv/.tex, tables.md, success_rates.png   (tables_output.hpp)
 
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <vector>
 
+#include "core/common/log.hpp"
 #include "core/config/config.hpp"
 #include "experiments/definition.hpp"
 #include "experiments/method_registry.hpp"
@@ -35,7 +37,10 @@ struct RunOptions {
                               // configures the runner and the tables
   ProgressStyle progress = ProgressStyle::lines;
   std::ostream* log = nullptr;  // progress and warnings; nullptr = std::cerr
-  bool write_tables = true;     // tables after the run (from the whole trials.csv)
+  /// Each trial's log (core/common/log.hpp) goes to its folder's log.txt and, when set, to this
+  /// sink, each line prefixed with the trial's id (e.g. the console with -v).
+  std::shared_ptr<core::LogSink> trial_console;
+  bool write_tables = true;  // tables after the run (from the whole trials.csv)
   /// --reuse DIR: finished trials taken from these runs instead of run (trial_reuse.hpp)
   std::vector<std::filesystem::path> reuse_dirs;
 };

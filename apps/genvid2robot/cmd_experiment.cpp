@@ -5,10 +5,11 @@
 
 #include <unistd.h>
 
-#include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "apps/genvid2robot/command_log.hpp"
 #include "apps/genvid2robot/command_registry.hpp"
 #include "core/common/error.hpp"
 #include "experiments/definition.hpp"
@@ -30,6 +31,7 @@ struct ExperimentOptions {
   int trials_per_task = 0;
   std::string progress = "auto";
   ConfigOptions config;
+  LogOptions log;
 };
 
 exp::ProgressStyle progress_style(const std::string& name) {
@@ -41,6 +43,7 @@ exp::ProgressStyle progress_style(const std::string& name) {
 }
 
 int run(const ExperimentOptions& options) {
+  CommandLog log(options.log);
   const auto& methods = exp::MethodRegistry::global();
   exp::ExperimentDefinition definition =
       exp::read_definition_file(options.definition, exp::DefinitionChecks{&methods, true});
@@ -54,18 +57,22 @@ int run(const ExperimentOptions& options) {
   core::require_input(options.trials_per_task >= 0, "--trials-per-task must be positive");
   run.trials_per_task = options.trials_per_task;
   run.base_config = options.config.resolve();
-  run.progress = progress_style(options.progress);
+  run.progress = options.log.quiet ? exp::ProgressStyle::none : progress_style(options.progress);
+  if (options.log.verbose) run.trial_console = log.console();
+  log.write_to(options.out, /*append=*/options.resume);
   const exp::RunSummary summary = exp::run_experiment(definition, methods, run);
-  std::cout << definition.name << ": " << summary.planned << " trials planned";
-  if (run.shard.count > 1) std::cout << " in shard " << options.shard;
-  std::cout << ", " << summary.already_done << " already done, ";
-  if (!run.reuse_dirs.empty()) std::cout << summary.reused << " taken from --reuse, ";
-  std::cout << summary.ran << " run (" << summary.succeeded << " succeeded) in "
-            << exp::format_duration(summary.wall_time_s) << "; results in " << options.out << "\n";
+  std::ostringstream line;
+  line << definition.name << ": " << summary.planned << " trials planned";
+  if (run.shard.count > 1) line << " in shard " << options.shard;
+  line << ", " << summary.already_done << " already done, ";
+  if (!run.reuse_dirs.empty()) line << summary.reused << " taken from --reuse, ";
+  line << summary.ran << " run (" << summary.succeeded << " succeeded) in "
+       << exp::format_duration(summary.wall_time_s) << "; results in " << options.out;
+  core::log_final(line.str());
   if (summary.errors > 0) {
-    std::cerr << "genvid2robot: " << summary.errors
-              << " trials raised an internal error (see the error column of " << options.out
-              << "/trials.csv); run them again with --resume --retry-errors\n";
+    core::log_error("genvid2robot: " + std::to_string(summary.errors) +
+                    " trials raised an internal error (see the error column of " + options.out +
+                    "/trials.csv); run them again with --resume --retry-errors");
     return 1;
   }
   return 0;
@@ -78,7 +85,9 @@ const bool kRegistered = register_command(
            "experiment",
            "Run an experiment definition (experiments/*.yaml): every trial of every variant, "
            "in parallel, each finished trial appended to DIR/trials.csv, then the tables "
-           "(Markdown, CSV, LaTeX) and the success-rate chart. Method '" +
+           "(Markdown, CSV, LaTeX) and the charts. DIR/log.txt keeps the run's log and each "
+           "trial folder its own log.txt (-v also prints the trials' stage lines, prefixed with "
+           "the trial). Method '" +
                std::string(exp::kNullMethodName) +
                "' is a built-in dry run that executes nothing (every trial: not_run). Exit 0 "
                "when every trial ran (whatever its outcome), 1 when a trial raised an internal "
@@ -105,6 +114,7 @@ const bool kRegistered = register_command(
                        "auto (a bar on a terminal, lines otherwise), bar, lines or none")
            ->capture_default_str();
        options->config.add_to(*cmd);
+       options->log.add_to(*cmd);
        return [options] { return run(*options); };
      }});
 

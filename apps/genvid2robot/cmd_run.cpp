@@ -6,7 +6,8 @@
 //   run --task T --backend real --robot-host IP [--robot-port P] [--camera realsense|replay|sim]
 //       [--camera-host H] [--camera-port Q] [--calibration FILE] --scene DIR --candidates DIR
 //       [--mono-depth DIR] [--verdicts DIR] [--execute] [--method M] [--out DIR]
-// writes DIR/trial.json (outcome, failure class, candidates, errors, timings, config),
+// writes DIR/trial.json (outcome, failure class and the stage reached, candidates, errors,
+// timings, config; also when the run throws), DIR/log.txt (the verbose log),
 // DIR/execution.mp4, DIR/observation/, DIR/verify/batch<k>/, DIR/plan.json and, in the twin,
 // DIR/videogen/ (the stand-in's candidates and, apart, its ground truth). Exit 0 when the task
 // succeeded (real: the execution completed; dry run: every motion command of the rehearsed
@@ -14,12 +15,12 @@
 // trajectory, the task failed or a dry run found violations, 2 on bad input, 4 on a hardware
 // fault (the arm was stopped; the message says whether the stop was acknowledged).
 
-#include <cstdio>
 #include <filesystem>
-#include <iostream>
 
+#include "apps/genvid2robot/command_log.hpp"
 #include "apps/genvid2robot/command_registry.hpp"
 #include "apps/genvid2robot/method_estimators.hpp"
+#include "apps/genvid2robot/run_summary.hpp"
 #include "core/common/error.hpp"
 #include "hardware/execution/file_trial.hpp"
 #include "hardware/realman/real_backend.hpp"
@@ -46,52 +47,8 @@ struct RunArguments {
   std::string scene, mono_depth, verdicts;
   bool execute = false;
   ConfigOptions config;
+  LogOptions log;
 };
-
-double number_or_nan(const nlohmann::json& j, const char* key) {
-  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>()
-                                                                : std::nan("");
-}
-
-void print_summary(const nlohmann::json& trial, const std::filesystem::path& out) {
-  std::printf("run: %s, method %s, seed %llu, layout %s\n",
-              trial["task"].get<std::string>().c_str(), trial["method"].get<std::string>().c_str(),
-              static_cast<unsigned long long>(trial["seed"].get<std::uint64_t>()),
-              trial["perturb"].get<std::string>().c_str());
-  int accepted = 0, screened_out = 0;
-  for (const auto& c : trial["candidates"]) {
-    if (!c["screen_pass"].get<bool>()) ++screened_out;
-    if (c.value("accepted", false)) ++accepted;
-  }
-  std::printf(
-      "candidates: %d drawn, %d rejected by the semantic screen, %d accepted; selected %s\n",
-      trial["candidates_drawn"].get<int>(), screened_out, accepted,
-      trial["selected"].is_null() ? "none" : trial["selected"].get<std::string>().c_str());
-  if (const auto& m = trial["motion_error"]; m.is_object())
-    std::printf("motion error (recovered vs true, evaluation only): %.2f deg, %.1f mm mean\n",
-                number_or_nan(m, "rotation_deg"), number_or_nan(m, "translation_mm"));
-  if (const auto& e = trial["execution_error"]; e.is_object())
-    std::printf("execution error along the camera axis: %.1f mm RMS (compensation %s)\n",
-                number_or_nan(e, "depth_axis_mm"), e.value("compensated", false) ? "on" : "off");
-  if (const auto& c = trial["task_check"]; c.is_object())
-    std::printf("task check: %s\n", c["summary"].get<std::string>().c_str());
-  const auto& t = trial["timings_s"];
-  std::printf(
-      "timings: video %.2f s, anchors %.2f s, tracking %.2f s, pnp %.2f s, grasp %.2f s, ik %.2f "
-      "s, execution %.2f s, total %.2f s\n",
-      number_or_nan(t, "video"), number_or_nan(t, "anchors"), number_or_nan(t, "tracking"),
-      number_or_nan(t, "pnp"), number_or_nan(t, "grasp"), number_or_nan(t, "ik"),
-      number_or_nan(t, "execution"), number_or_nan(t, "total"));
-  if (trial["success"].get<bool>())
-    std::printf("outcome: SUCCESS\n");
-  else
-    std::printf("outcome: FAILED (%s) -- %s\n", trial["failure"].get<std::string>().c_str(),
-                trial["failure_detail"].get<std::string>().c_str());
-  std::printf("wrote %s/trial.json%s\n", out.string().c_str(),
-              std::filesystem::exists(out / "execution.mp4")
-                  ? (", " + (out / "execution.mp4").string()).c_str()
-                  : "");
-}
 
 // A fault while the arm could be moving is exit 4 (after trial.json and the summary).
 void throw_if_hardware_fault(const hw::TrialResult& result) {
@@ -105,29 +62,30 @@ void throw_if_hardware_fault(const hw::TrialResult& result) {
 // plan, or the rehearsal stopped early), 4 on a controller fault.
 int report_dry_run(const hw::Backend& backend, const hw::FileTrialOutcome& outcome) {
   if (!outcome.result.plan || !outcome.result.plan->feasible) {
-    std::printf("dry run (no --execute): no feasible plan; nothing checked, nothing sent\n");
+    core::log_final("dry run (no --execute): no feasible plan; nothing checked, nothing sent");
     return 3;
   }
   const auto* arm = dynamic_cast<const hw::realman::RealManArm*>(backend.arm.get());
   core::require_input(arm != nullptr, "dry run: the real backend has no RealMan arm");
   const hw::realman::DryRunReport report = arm->session()->dry_run_report();
   if (!report.violations.empty()) {
-    std::printf("dry run: %zu commands checked, %zu sent, %zu violation%s of the limits:\n",
-                report.checked, report.sent, report.violations.size(),
-                report.violations.size() == 1 ? "" : "s");
-    for (const auto& violation : report.violations) std::printf("  %s\n", violation.c_str());
+    core::log_final("dry run: " + std::to_string(report.checked) + " commands checked, " +
+                    std::to_string(report.sent) + " sent, " +
+                    std::to_string(report.violations.size()) + " violation" +
+                    (report.violations.size() == 1 ? "" : "s") + " of the limits:");
+    for (const auto& violation : report.violations) core::log_final("  " + violation);
     return 3;
   }
   throw_if_hardware_fault(outcome.result);
   const auto& execution = outcome.result.execution;
   if (!execution || !execution->completed) {
-    std::printf("dry run: %zu commands checked, %zu sent; the rehearsal stopped early: %s\n",
-                report.checked, report.sent,
-                execution ? execution->failure_detail.c_str() : "no execution");
+    core::log_final("dry run: " + std::to_string(report.checked) + " commands checked, " +
+                    std::to_string(report.sent) + " sent; the rehearsal stopped early: " +
+                    (execution ? execution->failure_detail : "no execution"));
     return 3;
   }
-  std::printf("dry run: %zu commands checked, %zu sent, plan within limits\n", report.checked,
-              report.sent);
+  core::log_final("dry run: " + std::to_string(report.checked) + " commands checked, " +
+                  std::to_string(report.sent) + " sent, plan within limits");
   return 0;
 }
 
@@ -175,8 +133,8 @@ int run_real(const RunArguments& args, const core::Config& config, const std::fi
   if (scale * fastest > 0.8 * cap) {
     const double capped = 0.8 * cap / fastest;
     planning.set("trajectory.velocity_scale=" + std::to_string(capped));
-    std::printf("note: trajectory.velocity_scale %.3f -> %.3f (joint-speed cap %.2f rad/s)\n",
-                scale, capped, cap);
+    core::log_info("note: trajectory.velocity_scale " + std::to_string(scale) + " -> " +
+                   std::to_string(capped) + " (joint-speed cap " + std::to_string(cap) + " rad/s)");
   }
   hw::FileTrialOutcome outcome;
   try {
@@ -185,19 +143,21 @@ int run_real(const RunArguments& args, const core::Config& config, const std::fi
     throw core::HardwareFault(e.what());  // the session has already sent set_arm_stop
   }
   planning.write_resolved(out);
-  print_summary(outcome.trial_json, out);
+  log_run_summary(outcome.result, outcome.trial_json, core::VerifyParams::from_config(config), out);
   if (!args.execute) return report_dry_run(backend, outcome);
   throw_if_hardware_fault(outcome.result);
   return outcome.result.success ? 0 : 3;
 }
 
 int run(const RunArguments& args) {
+  CommandLog log(args.log);
   const core::Config config = args.config.resolve();
   core::require_input(args.backend == "sim" || args.backend == "real",
                       "--backend " + args.backend + ": expected sim or real");
   const std::filesystem::path out = args.out.empty()
                                         ? std::filesystem::path("out") / ("run-" + args.task)
                                         : std::filesystem::path(args.out);
+  log.write_to(out);
   auto estimator = make_method_estimator(args.method);
   const auto chain =
       core::KinematicChain::from_urdf_file(args.urdf, core::ToolFrame::from_config(config));
@@ -214,7 +174,7 @@ int run(const RunArguments& args) {
   const sim::SimTrialOutcome outcome =
       sim::run_sim_trial(request, config, *estimator, chain, gripper);
   config.write_resolved(out);
-  print_summary(outcome.trial_json, out);
+  log_run_summary(outcome.result, outcome.trial_json, core::VerifyParams::from_config(config), out);
   throw_if_hardware_fault(outcome.result);
   return outcome.result.success ? 0 : 3;
 }
@@ -226,7 +186,9 @@ const bool kRegistered = register_command(
            "run",
            "One whole trial: snapshot, anchors, candidate videos, tracking, rigid verification, "
            "grasp, induction, IK, execution with bounded depth compensation, task check -> "
-           "trial.json and execution.mp4. Exit 0 on task success, 3 when no executable "
+           "trial.json, log.txt and execution.mp4. Each stage is printed as it starts and ends "
+           "(stderr; a progress bar on a terminal), then why each candidate was accepted or "
+           "rejected and why the selected one won. Exit 0 on task success, 3 when no executable "
            "trajectory was found or the task failed, 4 on a hardware fault (the arm is "
            "stopped; the message says whether the stop was acknowledged).");
        cmd->add_option("--task", args->task, "pouring | lifting | delivery | sweeping")->required();
@@ -265,6 +227,7 @@ const bool kRegistered = register_command(
                      "rehearses the execution through the client, checking and logging every "
                      "motion command and sending none)");
        args->config.add_to(*cmd);
+       args->log.add_to(*cmd);
        return [args] { return run(*args); };
      }});
 

@@ -11,6 +11,7 @@
 #include "core/pipeline/directory_candidate_source.hpp"
 #include "core/pipeline/verdict_file_screen.hpp"
 #include "hardware/execution/execution_video.hpp"
+#include "hardware/execution/failed_trial.hpp"
 
 namespace gv2r::hw {
 
@@ -31,9 +32,13 @@ std::optional<double> median_depth_change_m(const cv::Mat& depth_a_m, const cv::
   return changes[changes.size() / 2];
 }
 
-FileTrialOutcome run_file_trial(Backend& backend, const FileTrialRequest& request,
-                                core::MotionEstimator& estimator, const core::KinematicChain& chain,
-                                const core::GripperModel& gripper, const core::Config& config) {
+namespace {
+
+// The trial itself; run_file_trial records its failure when it throws.
+FileTrialOutcome run_trial_on_files(Backend& backend, const FileTrialRequest& request,
+                                    core::MotionEstimator& estimator,
+                                    const core::KinematicChain& chain,
+                                    const core::GripperModel& gripper, const core::Config& config) {
   core::require_input(!request.scene_dir.empty(), "--scene: the first observation is required");
   core::require_input(!request.candidates_dir.empty(), "--candidates: a directory is required");
   core::SceneBundle scene = core::read_scene_bundle(request.scene_dir);
@@ -84,6 +89,16 @@ FileTrialOutcome run_file_trial(Backend& backend, const FileTrialRequest& reques
   if (!request.setup.out_dir.empty())
     core::write_json_file(request.setup.out_dir / "trial.json", outcome.trial_json);
   return outcome;
+}
+
+}  // namespace
+
+FileTrialOutcome run_file_trial(Backend& backend, const FileTrialRequest& request,
+                                core::MotionEstimator& estimator, const core::KinematicChain& chain,
+                                const core::GripperModel& gripper, const core::Config& config) {
+  return with_failed_trial_record(request.setup.out_dir, request.setup, [&] {
+    return run_trial_on_files(backend, request, estimator, chain, gripper, config);
+  });
 }
 
 }  // namespace gv2r::hw

@@ -4,8 +4,11 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/common/log.hpp"
+#include "core/common/stage_log.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/io/json_file.hpp"
+#include "hardware/execution/trial_log.hpp"
 
 namespace gv2r::hw {
 namespace fs = std::filesystem;
@@ -76,9 +79,13 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
   if (write) fs::create_directories(setup.out_dir);
 
   auto t0 = Clock::now();
-  trial.observation = in.snapshot();
-  trial.timings.snapshot_s = seconds_since(t0);
-  if (write) core::write_scene_bundle(setup.out_dir / "observation", trial.observation);
+  {
+    core::StageLog stage("snapshot");
+    trial.observation = in.snapshot();
+    trial.timings.snapshot_s = seconds_since(t0);
+    if (write) core::write_scene_bundle(setup.out_dir / "observation", trial.observation);
+    stage.done(snapshot_summary(trial.observation));
+  }
   const std::string instruction = trial.observation.instruction;
 
   // Stage 1-2: draw, screen and estimate until a candidate is selected or the budget is spent.
@@ -88,22 +95,30 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
     const int count =
         std::min(setup.candidates_per_batch, setup.candidate_budget - trial.candidates_drawn);
     t0 = Clock::now();
+    core::StageLog video_stage("videogen",
+                               draw_label(count, trial.candidates_drawn, setup.candidate_budget));
     const std::vector<core::CandidateVideo> drawn = in.candidates->draw(static_cast<size_t>(count));
     trial.timings.video_s += seconds_since(t0);
+    video_stage.done(std::to_string(drawn.size()) + " drawn");
     if (drawn.empty()) break;  // the source is exhausted
     trial.candidates_drawn += static_cast<int>(drawn.size());
     std::vector<core::CandidateVideo> batch;
+    core::set_current_stage("screen");
     for (const core::CandidateVideo& c : drawn) {
       const core::ScreenVerdict verdict = in.screen->screen(c, instruction);
       trial.screened.push_back({c.name, verdict.pass, verdict.reason});
+      log_screen_verdict(c.name, verdict);
       if (verdict.pass) batch.push_back(c);
     }
     if (batch.empty()) continue;
     core::VerifyRunOptions options;
     if (write) options.out_dir = setup.out_dir / "verify" / ("batch" + std::to_string(batch_index));
     options.write_overlays = setup.write_overlays;
+    core::StageLog estimate_stage("estimate", "batch " + std::to_string(batch_index) + ": " +
+                                                  std::to_string(batch.size()) + " candidates");
     ++batch_index;
     core::VerifyRun run = in.estimator->estimate(trial.observation, batch, config, options);
+    estimate_stage.done(run.result.selected ? "selected " + *run.result.selected : "none accepted");
     trial.timings.anchors_s += run.timings.anchors_s;
     trial.timings.tracking_s += run.timings.tracking_s;
     trial.timings.pnp_s += run.timings.pnp_s;
@@ -121,20 +136,26 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
                                      std::to_string(trial.candidates_drawn) + " candidates drawn"
                                : "none of the " + std::to_string(trial.candidates_drawn) +
                                      " candidates drawn passed verification";
+    trial.stage = core::current_stage();
     trial.timings.total_s = seconds_since(start);
     return trial;
   }
 
   // Stage 3: grasp, induction, IK feasibility, smoothing.
-  trial.plan = core::make_plan(trial.observation, trial.verification, config, chain, gripper);
-  trial.timings.grasp_s = trial.plan->timings.grasp_s;
-  trial.timings.ik_s = trial.plan->timings.ik_s;
-  if (write) core::write_plan(setup.out_dir, *trial.plan, config);
+  {
+    core::StageLog stage("plan", "(grasp, TCP induction, IK, smoothing)");
+    trial.plan = core::make_plan(trial.observation, trial.verification, config, chain, gripper);
+    trial.timings.grasp_s = trial.plan->timings.grasp_s;
+    trial.timings.ik_s = trial.plan->timings.ik_s;
+    if (write) core::write_plan(setup.out_dir, *trial.plan, config);
+    stage.done(plan_summary(*trial.plan));
+  }
   if (!trial.plan->feasible) {
     const std::string why = trial.plan->failure.value_or("workspace_limit");
     trial.failure = why == "no_grasp" ? "grasp_failure" : "workspace_limit";
     trial.failure_detail = why == "no_grasp" ? "no mask-valid grasp candidate"
                                              : "the induced trajectory is not IK-feasible";
+    trial.stage = core::current_stage();
     trial.timings.total_s = seconds_since(start);
     return trial;
   }
@@ -143,8 +164,12 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
   // checks and logs every motion command without sending it: the execution is rehearsed.
   t0 = Clock::now();
   FanOut fan_out(in.observers);
-  trial.execution = execute_plan(*in.backend, chain, *trial.plan, trial.verification.anchors,
-                                 trial.observation.rgb, execution_options, &fan_out);
+  {
+    core::StageLog stage("execution", setup.execute ? "" : "(dry run)");
+    trial.execution = execute_plan(*in.backend, chain, *trial.plan, trial.verification.anchors,
+                                   trial.observation.rgb, execution_options, &fan_out);
+    stage.done(execution_summary(*trial.execution));
+  }
   trial.timings.execution_s = seconds_since(t0);
   if (trial.execution->failure) {
     const bool fault = *trial.execution->failure == "backend_fault";
@@ -158,12 +183,19 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
       trial.failure_detail =
           "dry run: every motion command was checked and logged, none was sent; nothing moved";
     }
+    trial.stage = core::current_stage();
     trial.timings.total_s = seconds_since(start);
     return trial;
   }
 
   // Task check (simulation: physics state; none on real hardware).
-  if (in.task_check) trial.task_check = in.task_check();
+  if (in.task_check) {
+    core::StageLog stage("task_check");
+    trial.task_check = in.task_check();
+    stage.done(trial.task_check ? (trial.task_check->success ? "achieved: " : "not achieved: ") +
+                                      trial.task_check->summary
+                                : "none available");
+  }
   if (!trial.failure) {
     if (trial.task_check && !trial.task_check->success) {
       trial.failure = "task_not_achieved";
@@ -171,6 +203,7 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
     }
   }
   trial.success = !trial.failure.has_value();
+  trial.stage = core::current_stage();
   trial.timings.total_s = seconds_since(start);
   return trial;
 }
@@ -185,6 +218,7 @@ nlohmann::json trial_to_json(const TrialResult& trial, const TrialSetup& setup,
   j["success"] = trial.success;
   j["failure"] = optional_string(trial.failure);
   j["failure_detail"] = trial.failure_detail;
+  j["stage"] = trial.stage;
   j["candidates_drawn"] = trial.candidates_drawn;
   j["selected"] = optional_string(trial.verification.selected);
   nlohmann::json candidates = nlohmann::json::array();

@@ -84,6 +84,9 @@ struct TrialResult {
   /// docs/architecture.md trial.json failure classes; "error" for a backend fault during execution.
   std::optional<std::string> failure;
   std::string failure_detail;
+  /// The last stage the trial entered (core/common/stage_log.hpp): snapshot, videogen, screen,
+  /// anchors, tracking, verification, selection, plan, execution, task_check.
+  std::string stage;
   core::SceneBundle observation;
   int candidates_drawn = 0;
   std::vector<ScreenRecord> screened;            ///< every drawn candidate's verdict

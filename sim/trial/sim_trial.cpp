@@ -8,6 +8,7 @@
 #include "core/pipeline/accept_all_screen.hpp"
 #include "core/pipeline/directory_candidate_source.hpp"
 #include "hardware/execution/execution_video.hpp"
+#include "hardware/execution/failed_trial.hpp"
 #include "sim/backend/sim_backend.hpp"
 #include "sim/evaluation/execution_truth.hpp"
 #include "sim/evaluation/motion_error.hpp"
@@ -44,12 +45,11 @@ nlohmann::json candidate_truths(const hw::TrialResult& result, const fs::path& g
   return out;
 }
 
-}  // namespace
-
-SimTrialOutcome run_sim_trial(const SimTrialRequest& request, const core::Config& config,
-                              core::MotionEstimator& estimator, const core::KinematicChain& chain,
-                              const core::GripperModel& gripper) {
-  core::require_input(!request.out_dir.empty(), "run: an output directory is required");
+// The trial itself; run_sim_trial records its failure when it throws.
+SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Config& config,
+                                  core::MotionEstimator& estimator,
+                                  const core::KinematicChain& chain,
+                                  const core::GripperModel& gripper) {
   const LayoutLevel level = parse_layout_level(request.perturb);
   hw::TrialSetup setup = hw::TrialSetup::from_config(config);
   setup.task = request.task;
@@ -161,6 +161,22 @@ SimTrialOutcome run_sim_trial(const SimTrialRequest& request, const core::Config
   outcome.trial_json = hw::trial_to_json(r, setup, config, evaluation);
   core::write_json_file(request.out_dir / "trial.json", outcome.trial_json);
   return outcome;
+}
+
+}  // namespace
+
+SimTrialOutcome run_sim_trial(const SimTrialRequest& request, const core::Config& config,
+                              core::MotionEstimator& estimator, const core::KinematicChain& chain,
+                              const core::GripperModel& gripper) {
+  core::require_input(!request.out_dir.empty(), "run: an output directory is required");
+  hw::TrialSetup identity;
+  identity.task = request.task;
+  identity.method = request.method;
+  identity.seed = request.seed;
+  identity.perturb = request.perturb;
+  return hw::with_failed_trial_record(request.out_dir, identity, [&] {
+    return run_trial_in_twin(request, config, estimator, chain, gripper);
+  });
 }
 
 }  // namespace gv2r::sim

@@ -5,6 +5,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/common/error.hpp"
+#include "core/common/log.hpp"
 #include "core/io/json_file.hpp"
 #include "sim/twin/twin.hpp"
 
@@ -109,7 +110,12 @@ std::string SimVideoGenerator::describe() const {
 
 std::vector<core::CandidateVideo> SimVideoGenerator::draw(std::size_t count) {
   std::vector<core::CandidateVideo> out;
-  for (std::size_t k = 0; k < count; ++k) out.push_back(render(drawn_++));
+  for (std::size_t k = 0; k < count; ++k) {
+    core::log_progress("videogen", static_cast<int>(k), static_cast<int>(count));
+    out.push_back(render(drawn_++));
+    core::log_detail("videogen: rendered " + out.back().name);
+  }
+  core::log_progress("videogen", static_cast<int>(count), static_cast<int>(count));
   return out;
 }
 
