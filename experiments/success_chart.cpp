@@ -1,77 +1,60 @@
 #include "experiments/success_chart.hpp"
 
-#include <sys/wait.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
+#include <map>
 
+#include "experiments/chart_colours.hpp"
+#include "experiments/gnuplot_runner.hpp"
 #include "experiments/metrics.hpp"
 #include "experiments/trial_plan.hpp"
 
 namespace gv2r::exp {
 namespace {
 
-std::string shell_quote(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) {
-    if (c == '\'')
-      quoted += "'\\''";
-    else
-      quoted += c;
-  }
-  return quoted + "'";
-}
-
-// A gnuplot double-quoted string.
-std::string gnuplot_quote(const std::string& text) {
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
-
-std::string percent(double fraction) {
+std::string number(const char* pattern, double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.2f", 100.0 * fraction);
+  std::snprintf(buffer, sizeof(buffer), pattern, value);
   return buffer;
 }
 
-int exit_status(int system_result) {
-  if (system_result == -1) return -1;
-  return WIFEXITED(system_result) ? WEXITSTATUS(system_result) : -1;
+// The success rate of one variant on one task (planned trials only), Wilson interval included.
+MetricValue success_rate(const ExperimentDefinition& definition,
+                         const std::vector<TrialRecord>& records, const std::string& variant,
+                         const std::string& task) {
+  std::vector<const TrialRecord*> selected;
+  for (const auto& record : records)
+    if (record.variant == variant && record.task == task && is_planned(definition, record.id()))
+      selected.push_back(&record);
+  return aggregate_metric(*find_metric("success"), selected);
 }
 
 }  // namespace
 
 std::string success_chart_data(const ExperimentDefinition& definition,
                                const std::vector<TrialRecord>& records) {
-  const MetricInfo& success = *find_metric("success");
   TableSpec labels;  // default labels
-  std::string data = "# task";
-  for (const auto& variant : definition.variants)
-    data += "  " + variant.name + " " + variant.name + "_low " + variant.name + "_high";
-  data += "   (success rate and 95 % Wilson interval, %)\n";
-  for (const auto& task : definition.tasks) {
-    data += gnuplot_quote(axis_entry_label(definition, labels, TableAxis::task, task));
-    for (const auto& variant : definition.variants) {
-      std::vector<const TrialRecord*> selected;
-      for (const auto& record : records)
-        if (record.variant == variant.name && record.task == task &&
-            is_planned(definition, record.id()))
-          selected.push_back(&record);
-      const MetricValue value = aggregate_metric(success, selected);
-      if (value.has_value)
-        for (const double v : {value.value, value.ci_low, value.ci_high}) {
-          data += ' ';
-          data += percent(v);
-        }
+  std::string data =
+      "# One block per variant (gnuplot index = variant order); per task: x, label, success rate "
+      "%, 95 % Wilson interval low and high %, successes, trials, \"successes/trials\"\n";
+  for (std::size_t v = 0; v < definition.variants.size(); ++v) {
+    const Variant& variant = definition.variants[v];
+    data += (v ? "\n\n" : "") + std::string("# variant ") + variant.name + " (method " +
+            variant.method + ")\n";
+    for (std::size_t t = 0; t < definition.tasks.size(); ++t) {
+      const std::string& task = definition.tasks[t];
+      const MetricValue rate = success_rate(definition, records, variant.name, task);
+      const int successes = static_cast<int>(rate.count), trials = rate.n;
+      data += std::to_string(t) + " " +
+              gnuplot_quote(axis_entry_label(definition, labels, TableAxis::task, task));
+      if (rate.has_value)
+        for (const double fraction : {rate.value, rate.ci_low, rate.ci_high})
+          data += " " + number("%.2f", 100.0 * fraction);
       else
         data += " NaN NaN NaN";
+      data += " " + std::to_string(successes) + " " + std::to_string(trials) + " \"" +
+              std::to_string(successes) + "/" + std::to_string(trials) + "\"\n";
     }
-    data += "\n";
   }
   return data;
 }
@@ -86,24 +69,45 @@ std::string success_chart_script(const ExperimentDefinition& definition,
         std::to_string(options.height_px) + " font \"sans,11\"\n";
   gp += "set output " + gnuplot_quote(png_file.string()) + "\n";
   gp += "set title " +
-        gnuplot_quote("Success rate per task (" + definition.name + "), 95 % Wilson intervals") +
+        gnuplot_quote("Success rate per task (" + definition.name +
+                      "), 95 % Wilson intervals, label: successes/trials") +
         "\n";
-  gp += "set ylabel \"Success rate (%)\"\nset yrange [0:105]\nset grid ytics\n";
-  gp += "set style data histogram\nset style histogram errorbars gap 2 lw 1\n";
-  gp += "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset key outside right top\n";
-  gp += "set datafile missing \"NaN\"\n";
-  // One cluster per task at x = 0 .. tasks-1.
-  char xrange[64];
-  std::snprintf(xrange, sizeof(xrange), "set xrange [-0.6:%.1f]\n",
-                static_cast<double>(definition.tasks.size()) - 0.4);
-  gp += xrange;
+  gp += "set ylabel \"Success rate (%)\"\nset yrange [0:119]\nset ytics 0,20,100\n";
+  gp += "set grid ytics\nset key outside right top\nset datafile missing \"NaN\"\n";
+  // One cluster per task at x = 0 .. tasks-1, the variants side by side within it.
+  std::string xtics = "set xtics (";
+  for (std::size_t t = 0; t < definition.tasks.size(); ++t)
+    xtics += (t ? ", " : "") +
+             gnuplot_quote(
+                 axis_entry_label(definition, TableSpec{}, TableAxis::task, definition.tasks[t])) +
+             " " + std::to_string(t);
+  gp += xtics + ")\n";
+  gp += "set xrange [-0.6:" + number("%.1f", static_cast<double>(definition.tasks.size()) - 0.4) +
+        "]\n";
+  const double count = static_cast<double>(definition.variants.size());
+  const double width = 0.8 / std::max(1.0, count);
+  gp += "bar_width = " + number("%.4f", width) + "\n";
   gp += "plot ";
+  std::map<std::string, int> seen_per_method;
   for (std::size_t v = 0; v < definition.variants.size(); ++v) {
-    const std::size_t column = 2 + 3 * v;
-    gp += (v == 0 ? gnuplot_quote(data_file.string()) : std::string("''")) + " using " +
-          std::to_string(column) + ":" + std::to_string(column + 1) + ":" +
-          std::to_string(column + 2) + (v == 0 ? ":xtic(1)" : "") + " title " +
-          gnuplot_quote(definition.variants[v].display_label());
+    const Variant& variant = definition.variants[v];
+    const std::string colour = gnuplot_quote(method_colour(variant.method));
+    const std::string fill = chart_fill_style(seen_per_method[variant.method]++);
+    const std::string source = (v == 0 ? gnuplot_quote(data_file.string()) : std::string("''")) +
+                               " index " + std::to_string(v);
+    const std::string x =
+        "($1 + " + number("%.4f", (static_cast<double>(v) - (count - 1) / 2) * width) + ")";
+    // The bar, its Wilson interval, an outline at 0 % (a 0 % bar stays visible) and the label.
+    gp += source + " using " + x + ":3:(bar_width) with boxes fs " + fill + " lc rgb " + colour +
+          " title " + gnuplot_quote(variant.display_label()) + ", \\\n     ";
+    gp += "'' index " + std::to_string(v) + " using " + x +
+          ":3:4:5 with yerrorbars lc rgb \"#000000\" pt -1 notitle, \\\n     ";
+    gp += "'' index " + std::to_string(v) + " using " + x +
+          ":($3 == 0 ? 1.0 : 1/0):(bar_width) with boxes fs empty border lc rgb " + colour +
+          " lw 2 notitle, \\\n     ";
+    gp += "'' index " + std::to_string(v) + " using " + x +
+          ":($5 + 2):(sprintf(\"%.0f%%\\n%s\", $3, stringcolumn(8))) with labels center "
+          "offset 0,0.8 font \",9\" notitle";
     gp += v + 1 < definition.variants.size() ? ", \\\n     " : "\n";
   }
   return gp;
@@ -115,29 +119,10 @@ bool write_success_chart(const std::filesystem::path& dir, const ExperimentDefin
   if (options.gnuplot.empty()) return false;
   const auto data_file = dir / "success_rates.dat";
   const auto script_file = dir / "success_rates.gp";
-  const auto png_file = dir / "success_rates.png";
   std::ofstream(data_file) << success_chart_data(definition, records);
   std::ofstream(script_file) << success_chart_script(definition, data_file.filename(),
-                                                     png_file.filename(), options);
-  const std::string probe = "command -v " + shell_quote(options.gnuplot) + " >/dev/null 2>&1";
-  if (exit_status(std::system(probe.c_str())) != 0) {
-    log << "warning: " << options.gnuplot << " not found; skipping " << png_file.string()
-        << " (install gnuplot-nox, or draw it later with: cd " << dir.string()
-        << " && gnuplot success_rates.gp)\n";
-    return false;
-  }
-  std::filesystem::remove(png_file);
-  // Run in `dir` so the script's relative file names work there and when rerun by hand.
-  const std::string command = "cd " + shell_quote(dir.string()) + " && " +
-                              shell_quote(options.gnuplot) + " success_rates.gp >gnuplot.log 2>&1";
-  const int status = exit_status(std::system(command.c_str()));
-  if (status != 0 || !std::filesystem::exists(png_file)) {
-    log << "warning: gnuplot failed (exit " << status << ", see " << (dir / "gnuplot.log").string()
-        << "); skipping " << png_file.string() << "\n";
-    return false;
-  }
-  std::filesystem::remove(dir / "gnuplot.log");
-  return true;
+                                                     "success_rates.png", options);
+  return run_gnuplot(dir, "success_rates.gp", "success_rates.png", options, log);
 }
 
 }  // namespace gv2r::exp

@@ -1,8 +1,10 @@
 #pragma once
 // The success-rate bar chart (success_rates.png): one group of bars per task, one bar per
-// variant, with 95 % Wilson intervals as error bars, drawn by gnuplot run as an external
-// program on a generated script (success_rates.gp + success_rates.dat, kept beside the PNG so
-// the chart can be restyled by hand).
+// variant in its method's colour (chart_colours.hpp: the same in every chart), with 95 % Wilson
+// intervals as error bars, an outline at 0 % so that a 0 % bar stays visible, and a label with
+// the rate and successes/trials on each bar. Drawn by gnuplot run as an external program on a
+// generated script (success_rates.gp + success_rates.dat, kept beside the PNG so the chart can
+// be restyled by hand).
 
 #include <filesystem>
 #include <ostream>
@@ -20,7 +22,8 @@ struct ChartOptions {
   int height_px = 540;
 };
 
-/// The gnuplot data: one line per task, "label" then rate, low, high (percent) per variant.
+/// The gnuplot data: one block per variant (gnuplot `index`), one line per task: x, "label",
+/// rate, Wilson low, high (percent; NaN without trials), successes, trials, "successes/trials".
 std::string success_chart_data(const ExperimentDefinition& definition,
                                const std::vector<TrialRecord>& records);
 /// The gnuplot script that draws `data_file` into `png_file`.

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "experiments/failure_chart.hpp"
 #include "experiments/merge.hpp"
 #include "experiments/table_builder.hpp"
 #include "experiments/table_render.hpp"
@@ -56,8 +57,12 @@ std::vector<std::filesystem::path> write_tables(const std::filesystem::path& dir
   }
   write_text(dir / "tables.md", all_markdown);
   written.push_back(dir / "tables.md");
-  if (definition.chart && write_success_chart(dir, definition, records, chart, log))
+  if (definition.chart && wants_success_chart(definition) &&
+      write_success_chart(dir, definition, records, chart, log))
     written.push_back(dir / "success_rates.png");
+  if (definition.chart && wants_failure_chart(definition) &&
+      write_failure_chart(dir, definition, records, chart, log))
+    written.push_back(dir / "failure_classes.png");
   return written;
 }
 

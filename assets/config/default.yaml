@@ -339,8 +339,8 @@ netcam:                       # camera=sim of the real backend: RGB-D frames ove
 
 experiments:                  # the experiment runner and its tables (experiments/, `genvid2robot experiment`)
                               # [ours: the experiment runner of this project; not in the paper]
-  gnuplot: gnuplot            # program that draws success_rates.png (gnuplot-nox); "" = no chart
-  chart_width_px: 960         # size of the success-rate chart
+  gnuplot: gnuplot            # program that draws the charts, success_rates.png and failure_classes.png (gnuplot-nox); "" = no chart
+  chart_width_px: 960         # size of the charts
   chart_height_px: 540
   keep_shared_dirs: false     # keep each trial's shared folder (e.g. its generated candidates) after its last variant ran
   share_candidates: true      # variants of a trial reuse its generated candidates (rendered once into the shared folder); false = each renders its own

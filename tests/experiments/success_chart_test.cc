@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "experiments/chart_colours.hpp"
 #include "test_support.hpp"
 
 namespace gv2r::exp {
@@ -26,23 +27,90 @@ std::vector<TrialRecord> records() {
   return result;
 }
 
-TEST(SuccessChart, DataHasRateAndIntervalPerTaskAndVariant) {
+TEST(SuccessChart, DataHasRateIntervalAndCountsPerTaskAndVariant) {
   const MethodRegistry registry = testing::fake_registry();
   const auto definition = testing::small_definition(registry);
   const std::string data = success_chart_data(definition, records());
   // good 2/2 -> 100 [34.24, 100]; bad 1/2 -> 50 [9.45, 90.55]; lifting has no trials.
-  EXPECT_NE(data.find("\"Pouring\" 100.00 34.24 100.00 50.00 9.45 90.55\n"), std::string::npos)
+  EXPECT_NE(data.find("# variant good (method fake_good)\n0 \"Pouring\" 100.00 34.24 100.00 2 2 "
+                      "\"2/2\"\n1 \"Lifting\" NaN NaN NaN 0 0 \"0/0\"\n"),
+            std::string::npos)
       << data;
-  EXPECT_NE(data.find("\"Lifting\" NaN NaN NaN NaN NaN NaN\n"), std::string::npos) << data;
+  EXPECT_NE(data.find("\n\n\n# variant bad (method fake_bad)\n0 \"Pouring\" 50.00 9.45 90.55 1 2 "
+                      "\"1/2\"\n"),
+            std::string::npos)
+      << data;
 }
 
-TEST(SuccessChart, ScriptPlotsEveryVariant) {
+// The plot clause of `title` in a script (from the bar with that title to the next bar).
+std::string bar_clause(const std::string& gp, const std::string& title) {
+  const std::size_t end = gp.find("title \"" + title + "\"");
+  if (end == std::string::npos) return "";
+  const std::size_t start = gp.rfind("using", end);
+  return gp.substr(start, end - start);
+}
+
+std::string colour_of(const std::string& clause) {
+  const std::size_t at = clause.find("lc rgb \"#");
+  return at == std::string::npos ? "" : clause.substr(at + 8, 7);
+}
+
+TEST(SuccessChart, AMethodHasTheSameColourWhateverTheVariantOrder) {
+  const MethodRegistry registry = testing::fake_registry();
+  auto definition = testing::small_definition(registry);
+  definition.variants[0].method = "genvid2robot";
+  definition.variants[1].method = "rekep_style";
+  const std::string first = success_chart_script(definition, "d.dat", "c.png", ChartOptions{});
+  std::swap(definition.variants[0], definition.variants[1]);
+  const std::string swapped = success_chart_script(definition, "d.dat", "c.png", ChartOptions{});
+  EXPECT_EQ(colour_of(bar_clause(first, "Good")), method_colour("genvid2robot"));
+  EXPECT_EQ(colour_of(bar_clause(swapped, "Good")), method_colour("genvid2robot"));
+  EXPECT_EQ(colour_of(bar_clause(first, "bad")), colour_of(bar_clause(swapped, "bad")));
+  EXPECT_NE(method_colour("genvid2robot"), method_colour("rekep_style"));
+  // The swapped order reads its data block by index: Good is block 1 there.
+  EXPECT_NE(swapped.find("'' index 1 using ($1 + 0.2000):3:(bar_width) with boxes fs solid 0.85 "
+                         "border lc rgb \"" +
+                         method_colour("genvid2robot") + "\" title \"Good\""),
+            std::string::npos)
+      << swapped;
+}
+
+TEST(SuccessChart, TwoVariantsOfOneMethodShareItsColourAndDifferByFill) {
+  const MethodRegistry registry = testing::fake_registry();
+  auto definition = testing::small_definition(registry);
+  definition.variants[1].method = definition.variants[0].method;
+  const std::string gp = success_chart_script(definition, "d.dat", "c.png", ChartOptions{});
+  EXPECT_EQ(colour_of(bar_clause(gp, "Good")), colour_of(bar_clause(gp, "bad")));
+  EXPECT_NE(bar_clause(gp, "Good").find("fs solid"), std::string::npos) << gp;
+  EXPECT_NE(bar_clause(gp, "bad").find("fs pattern"), std::string::npos) << gp;
+}
+
+TEST(SuccessChart, ZeroBarsAreVisibleAndEveryBarHasItsIntervalAndCount) {
   const MethodRegistry registry = testing::fake_registry();
   const auto definition = testing::small_definition(registry);
   const std::string gp = success_chart_script(definition, "d.dat", "c.png", ChartOptions{});
-  EXPECT_NE(gp.find("set output \"c.png\""), std::string::npos);
-  EXPECT_NE(gp.find("\"d.dat\" using 2:3:4:xtic(1) title \"Good\""), std::string::npos) << gp;
-  EXPECT_NE(gp.find("'' using 5:6:7 title \"bad\""), std::string::npos) << gp;
+  for (const std::string index : {"index 0", "index 1"}) {
+    const std::string x = index == "index 0" ? "($1 + -0.2000)" : "($1 + 0.2000)";
+    // Wilson interval: columns 4 and 5 as error bars.
+    EXPECT_NE(gp.find(index + " using " + x + ":3:4:5 with yerrorbars"), std::string::npos) << gp;
+    // A 0 % bar: an outlined box of 1 % height in the variant's colour.
+    EXPECT_NE(gp.find(index + " using " + x +
+                      ":($3 == 0 ? 1.0 : 1/0):(bar_width) with boxes fs "
+                      "empty border lc rgb"),
+              std::string::npos)
+        << gp;
+    // The label: the rate and successes/trials (column 8), above the interval.
+    EXPECT_NE(gp.find(index + " using " + x +
+                      ":($5 + 2):(sprintf(\"%.0f%%\\n%s\", $3, stringcolumn(8))) with labels"),
+              std::string::npos)
+        << gp;
+  }
+  EXPECT_NE(gp.find("set xtics (\"Pouring\" 0, \"Lifting\" 1)"), std::string::npos) << gp;
+  // A 0 % bar in the data: rate 0 with its count, so the outline and "0/2" are drawn.
+  std::vector<TrialRecord> none = records();
+  for (auto& r : none) r.success = false;
+  EXPECT_NE(success_chart_data(definition, none).find("0 \"Pouring\" 0.00 0.00 65.76 0 2 \"0/2\""),
+            std::string::npos);
 }
 
 TEST(SuccessChart, MissingGnuplotIsAWarningNotAFailure) {

@@ -1,0 +1,55 @@
+#include "experiments/chart_colours.hpp"
+
+#include <array>
+#include <map>
+
+namespace gv2r::exp {
+
+std::string method_colour(std::string_view method) {
+  static const std::map<std::string, std::string, std::less<>> table = {
+      {"genvid2robot", "#1f77b4"},    // blue
+      {"rigvid_style", "#ff7f0e"},    // orange
+      {"novaflow_style", "#2ca02c"},  // green
+      {"rekep_style", "#d62728"},     // red
+      {"null_method", "#7f7f7f"},     // grey
+  };
+  if (const auto it = table.find(method); it != table.end()) return it->second;
+  static const std::array<const char*, 5> others = {"#9467bd", "#8c564b", "#e377c2", "#bcbd22",
+                                                    "#17becf"};
+  std::size_t hash = 0;
+  for (const char c : method) hash = hash * 31 + static_cast<unsigned char>(c);
+  return others[hash % others.size()];
+}
+
+std::string failure_class_colour(FailureClass failure) {
+  switch (failure) {
+    case FailureClass::none:
+      return "#2ca02c";
+    case FailureClass::no_accepted_candidate:
+      return "#9467bd";
+    case FailureClass::keypoint_loss:
+      return "#ff7f0e";
+    case FailureClass::workspace_limit:
+      return "#d62728";
+    case FailureClass::grasp_failure:
+      return "#8c564b";
+    case FailureClass::task_not_achieved:
+      return "#e377c2";
+    case FailureClass::not_run:
+      return "#c7c7c7";
+    case FailureClass::error:
+      return "#000000";
+  }
+  return "#7f7f7f";
+}
+
+std::string chart_fill_style(int index_within_method) {
+  if (index_within_method <= 0) return "solid 0.85 border";
+  static const std::array<int, 4> patterns = {4, 5, 6, 7};
+  return "pattern " +
+         std::to_string(
+             patterns[static_cast<std::size_t>(index_within_method - 1) % patterns.size()]) +
+         " border";
+}
+
+}  // namespace gv2r::exp

@@ -1,0 +1,22 @@
+#pragma once
+// The colours of the experiment charts, fixed by name so that a method (or a failure class)
+// has the same colour in every chart whatever the order of the variants: GenVid2Robot is always
+// blue. Several variants of one method in one chart share its colour and differ by fill
+// pattern (chart_fill_pattern).
+
+#include <string>
+#include <string_view>
+
+#include "experiments/failure_class.hpp"
+
+namespace gv2r::exp {
+
+/// "#rrggbb" of a method (methods not in the table: a colour derived from the name, stable).
+std::string method_colour(std::string_view method);
+/// "#rrggbb" of a failure class (success is green).
+std::string failure_class_colour(FailureClass failure);
+/// gnuplot fill style of the k-th variant (0-based) of one method in a chart: "solid 0.85" for
+/// the first, then patterns.
+std::string chart_fill_style(int index_within_method);
+
+}  // namespace gv2r::exp
