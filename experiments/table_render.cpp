@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "experiments/paper_reference.hpp"
+
 namespace gv2r::exp {
 namespace {
 
@@ -128,7 +130,8 @@ std::string render_markdown(const ExperimentDefinition& definition, const BuiltT
   const TableSpec& spec = table.spec;
   std::string md = "## " + (spec.caption.empty() ? spec.name : spec.caption) + "\n\n";
   md += "Experiment `" + definition.name + "`, table `" + spec.name + "`";
-  if (!definition.paper.empty()) md += "; reproduces the paper's " + definition.paper;
+  if (!definition.paper.empty())
+    md += "; reproduces the paper's " + plain_paper_reference(definition.paper);
   md += ".";
   if (!definition.description.empty()) md += " " + definition.description;
   md += "\n\n";
