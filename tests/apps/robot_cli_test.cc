@@ -157,6 +157,64 @@ TEST(RobotIkCli, UnreachablePoseIsExitThree) {
   EXPECT_GT(j.at("position_error_m").get<double>(), 0.01);
 }
 
+TEST(RobotIkCli, AnUnreachablePoseSaysHowFarFromTheShoulderAndHowFarTheArmReaches) {
+  const CliResult r = run_cli("robot ik --pose 1.5,0,0.1,0,1,0,0 --set ik.restarts=2");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& d = j.at("diagnosis");
+  EXPECT_EQ(d.at("cause"), "out_of_reach") << r.out;
+  const double distance = d.at("shoulder").at("distance_m").get<double>();
+  const double reach = d.at("shoulder").at("reach_m").get<double>();
+  EXPECT_GT(distance, reach) << r.out;
+  EXPECT_GT(distance, 1.2);  // 1.5 m out, the shoulder about 0.25 m up
+  EXPECT_LT(reach, 1.0);
+  const std::string reason = j.at("reason").get<std::string>();
+  EXPECT_NE(reason.find("m from the shoulder"), std::string::npos) << reason;
+  EXPECT_EQ(reason, d.at("explanation").get<std::string>());
+  // ... and says it on stderr, in one line.
+  EXPECT_NE(r.err.find("ik: infeasible (out_of_reach): out of reach: the target is"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(RobotIkCli, AFeasiblePoseHasNoReasonAndAQuietStderr) {
+  const CliResult r = run_cli("robot ik --pose 0.35,0,0.1,0,1,0,0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.at("reason").is_null());
+  EXPECT_EQ(j.at("diagnosis").at("cause"), "feasible");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(RobotIkCli, QuatOrderXyzwTakesRosOrder) {
+  // 180 degrees about x: (qw,qx,qy,qz) = (0,1,0,0); ROS writes it (qx,qy,qz,qw) = (1,0,0,0).
+  const CliResult wxyz = run_cli("robot ik --pose 0.35,0,0.1,0,1,0,0");
+  const CliResult xyzw = run_cli("robot ik --pose 0.35,0,0.1,1,0,0,0 --quat-order xyzw");
+  ASSERT_EQ(wxyz.exit_code, 0) << wxyz.err;
+  ASSERT_EQ(xyzw.exit_code, 0) << xyzw.err;
+  const auto a = nlohmann::json::parse(wxyz.out).at("T_base_link").get<std::vector<double>>();
+  const auto b = nlohmann::json::parse(xyzw.out).at("T_base_link").get<std::vector<double>>();
+  ASSERT_EQ(a.size(), 16u);
+  for (size_t i = 0; i < 16; ++i) EXPECT_NEAR(a[i], b[i], 1e-4) << i;
+  EXPECT_NEAR(b[10], -1.0, 1e-4);  // approach straight down in both orders
+  expect_one_line_error(run_cli("robot ik --pose 0.35,0,0.1,1,0,0,0 --quat-order zyxw"),
+                        "--quat-order zyxw: expected wxyz or xyzw");
+  expect_one_line_error(run_cli("robot ik --pose 0.35,0,0.1,0,1,0,0.5 --quat-order xyzw"),
+                        "(qx,qy,qz,qw, --quat-order xyzw) must have unit norm");
+}
+
+TEST(RobotIkCli, HelpStatesTheQuaternionOrder) {
+  const CliResult robot = run_cli("robot --help");
+  EXPECT_NE(robot.out.find("x,y,z,qw,qx,qy,qz (scalar first)"), std::string::npos) << robot.out;
+  EXPECT_NE(robot.out.find("--quat-order xyzw"), std::string::npos) << robot.out;
+  const CliResult ik = run_cli("robot ik --help");
+  EXPECT_NE(ik.out.find("x,y,z,qw,qx,qy,qz"), std::string::npos) << ik.out;
+  EXPECT_NE(ik.out.find("x,y,z,qx,qy,qz,qw"), std::string::npos) << ik.out;
+  EXPECT_NE(ik.out.find("--quat-order"), std::string::npos) << ik.out;
+  EXPECT_NE(ik.out.find("from the shoulder"), std::string::npos) << ik.out;
+}
+
 TEST(RobotIkCli, HugeTargetsAreInfeasibleWithAReason) {
   for (const std::string pose :
        {"1e155,0,0.2,0,1,0,0", "1e300,0,0.2,0,1,0,0", "0,1e200,0.2,0,1,0,0"}) {
