@@ -44,12 +44,12 @@ std::string failure_class_colour(FailureClass failure) {
 }
 
 std::string chart_fill_style(int index_within_method) {
-  if (index_within_method <= 0) return "solid 0.85 border";
+  if (index_within_method <= 0) return "solid 0.85 border -1";
   static const std::array<int, 4> patterns = {4, 5, 6, 7};
   return "pattern " +
          std::to_string(
              patterns[static_cast<std::size_t>(index_within_method - 1) % patterns.size()]) +
-         " border";
+         " border -1";
 }
 
 }  // namespace gv2r::exp

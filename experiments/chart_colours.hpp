@@ -15,8 +15,8 @@ namespace gv2r::exp {
 std::string method_colour(std::string_view method);
 /// "#rrggbb" of a failure class (success is green).
 std::string failure_class_colour(FailureClass failure);
-/// gnuplot fill style of the k-th variant (0-based) of one method in a chart: "solid 0.85" for
-/// the first, then patterns.
+/// gnuplot fill style of the k-th variant (0-based) of one method in a chart: "solid 0.85
+/// border -1" (a black outline) for the first, then hatch patterns in the method's colour.
 std::string chart_fill_style(int index_within_method);
 
 }  // namespace gv2r::exp

@@ -72,13 +72,21 @@ std::string failure_chart_data(const ExperimentDefinition& definition,
                                const std::vector<TrialRecord>& records) {
   const std::vector<FailureClass> classes = failure_chart_classes(definition, records);
   std::string data = "# bar";
-  for (const FailureClass failure : classes)
-    data += " " + std::string(failure == FailureClass::none ? "success" : to_string(failure));
+  // (data += ' ' then the number, not " " + ...: GCC 12 warns falsely, -Wrestrict)
+  for (const FailureClass failure : classes) {
+    data += ' ';
+    data += failure == FailureClass::none ? std::string_view("success") : to_string(failure);
+  }
   data += " n   (trials per outcome class)\n";
   for (const Bar& bar : bars(definition, records)) {
     data += gnuplot_quote(bar.label);
-    for (const FailureClass failure : classes) data += " " + std::to_string(count_of(bar, failure));
-    data += " " + std::to_string(bar.trials.size()) + "\n";
+    for (const FailureClass failure : classes) {
+      data += ' ';
+      data += std::to_string(count_of(bar, failure));
+    }
+    data += ' ';
+    data += std::to_string(bar.trials.size());
+    data += '\n';
   }
   return data;
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "experiments/chart_colours.hpp"
 #include "experiments/gnuplot_runner.hpp"
@@ -48,12 +49,15 @@ std::string success_chart_data(const ExperimentDefinition& definition,
       data += std::to_string(t) + " " +
               gnuplot_quote(axis_entry_label(definition, labels, TableAxis::task, task));
       if (rate.has_value)
-        for (const double fraction : {rate.value, rate.ci_low, rate.ci_high})
-          data += " " + number("%.2f", 100.0 * fraction);
+        for (const double fraction : {rate.value, rate.ci_low, rate.ci_high}) {
+          data += ' ';
+          data += number("%.2f", 100.0 * fraction);
+        }
       else
         data += " NaN NaN NaN";
-      data += " " + std::to_string(successes) + " " + std::to_string(trials) + " \"" +
-              std::to_string(successes) + "/" + std::to_string(trials) + "\"\n";
+      const std::string count = std::to_string(successes) + "/" + std::to_string(trials);
+      data += ' ';
+      data += std::to_string(successes) + ' ' + std::to_string(trials) + " \"" + count + "\"\n";
     }
   }
   return data;
@@ -88,26 +92,34 @@ std::string success_chart_script(const ExperimentDefinition& definition,
   const double width = 0.8 / std::max(1.0, count);
   gp += "bar_width = " + number("%.4f", width) + "\n";
   gp += "plot ";
+  // The variant named after its method (the method as it is) is solid, its ablations hatched.
   std::map<std::string, int> seen_per_method;
+  std::set<std::string> has_plain;
+  for (const Variant& variant : definition.variants)
+    if (variant.name == variant.method) has_plain.insert(variant.method);
   for (std::size_t v = 0; v < definition.variants.size(); ++v) {
     const Variant& variant = definition.variants[v];
     const std::string colour = gnuplot_quote(method_colour(variant.method));
-    const std::string fill = chart_fill_style(seen_per_method[variant.method]++);
+    const int fill_index =
+        variant.name == variant.method
+            ? 0
+            : (has_plain.count(variant.method) ? 1 : 0) + seen_per_method[variant.method]++;
+    const std::string fill = chart_fill_style(fill_index);
     const std::string source = (v == 0 ? gnuplot_quote(data_file.string()) : std::string("''")) +
                                " index " + std::to_string(v);
     const std::string x =
         "($1 + " + number("%.4f", (static_cast<double>(v) - (count - 1) / 2) * width) + ")";
     // The bar, its Wilson interval, an outline at 0 % (a 0 % bar stays visible) and the label.
-    gp += source + " using " + x + ":3:(bar_width) with boxes fs " + fill + " lc rgb " + colour +
+    gp += source + " using " + x + ":3:(bar_width) with boxes lc rgb " + colour + " fs " + fill +
           " title " + gnuplot_quote(variant.display_label()) + ", \\\n     ";
     gp += "'' index " + std::to_string(v) + " using " + x +
           ":3:4:5 with yerrorbars lc rgb \"#000000\" pt -1 notitle, \\\n     ";
     gp += "'' index " + std::to_string(v) + " using " + x +
-          ":($3 == 0 ? 1.0 : 1/0):(bar_width) with boxes fs empty border lc rgb " + colour +
-          " lw 2 notitle, \\\n     ";
+          ":($3 == 0 ? 1.0 : 1/0):(bar_width) with boxes lc rgb " + colour +
+          " lw 2 fs empty border lc rgb " + colour + " notitle, \\\n     ";
     gp += "'' index " + std::to_string(v) + " using " + x +
           ":($5 + 2):(sprintf(\"%.0f%%\\n%s\", $3, stringcolumn(8))) with labels center "
-          "offset 0,0.8 font \",9\" notitle";
+          "offset 0,0.8 font \",8\" notitle";
     gp += v + 1 < definition.variants.size() ? ", \\\n     " : "\n";
   }
   return gp;

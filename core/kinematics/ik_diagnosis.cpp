@@ -7,6 +7,7 @@ namespace gv2r::core {
 namespace {
 
 constexpr double kAtLimitRad = 1e-3;
+constexpr double kReachToleranceM = 1e-6;  // the stretched arm reaches exactly its reach
 
 std::string format(const char* pattern, double value) {
   char text[64];
@@ -80,7 +81,7 @@ IkDiagnosis diagnose_ik(const KinematicChain& chain, const Pose& target, const I
   if (!target.matrix().allFinite()) {
     d.cause = "non_finite";
     d.explanation = "the target pose is not finite";
-  } else if (d.shoulder_distance_m > d.reach_from_shoulder_m) {
+  } else if (d.shoulder_distance_m > d.reach_from_shoulder_m + kReachToleranceM) {
     d.cause = "out_of_reach";
     d.explanation = "out of reach: the target is " + format("%.4g", d.shoulder_distance_m) +
                     " m from the shoulder (joint '" + d.shoulder_joint + "'), the arm reaches " +

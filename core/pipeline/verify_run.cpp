@@ -119,7 +119,8 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     t0 = std::chrono::steady_clock::now();
     set_current_stage("tracking");  // opening decodes the video: bad input is found here
     VideoSource video = open(i);
-    const std::string of = "(" + std::to_string(i + 1) + "/" + std::to_string(count) + ")";
+    std::string of = "(";  // (not "(" + ...: GCC 12 warns falsely, -Wrestrict)
+    of += std::to_string(i + 1) + "/" + std::to_string(count) + ")";
     StageLog tracking_stage("tracking", video.name() + " " + of);
     std::vector<cv::Mat> frames;  // kept only for the overlay video
     const bool keep_frames = write && options.write_overlays;

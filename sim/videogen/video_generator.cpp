@@ -113,7 +113,8 @@ std::vector<core::CandidateVideo> SimVideoGenerator::draw(std::size_t count) {
   for (std::size_t k = 0; k < count; ++k) {
     core::log_progress("videogen", static_cast<int>(k), static_cast<int>(count));
     out.push_back(render(drawn_++));
-    core::log_detail("videogen: rendered " + out.back().name);
+    core::log_info("videogen: rendered " + out.back().name + " (" + std::to_string(k + 1) + "/" +
+                   std::to_string(count) + ")");
   }
   core::log_progress("videogen", static_cast<int>(count), static_cast<int>(count));
   return out;

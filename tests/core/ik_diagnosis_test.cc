@@ -77,7 +77,10 @@ TEST_F(IkDiagnosisTest, ASolutionHeldAtAJointLimitNamesTheJoint) {
   result.q = q;
   result.feasible = false;
   result.infeasible_reason = "back-check failed: rotation error 0.9 rad > 0.4 rad";
-  const Pose target = chain.fk(chain.mid_range());
+  Eigen::VectorXd bent = chain.mid_range();  // elbow and shoulder bent: well within reach
+  bent[1] = 0.6;
+  bent[3] = 1.2;
+  const Pose target = chain.fk(bent);
   const IkDiagnosis d = diagnose_ik(chain, target, result);
   EXPECT_EQ(d.cause, "joint_limit");
   ASSERT_EQ(d.at_limits.size(), 1u);

@@ -84,7 +84,7 @@ TEST(Log, ProgressIsABarOnATerminalAndNothingOtherwise) {
   }
   EXPECT_EQ(plain.err.str().find("tracking c1"), std::string::npos) << plain.err.str();
   const std::string bar = terminal.err.str();
-  EXPECT_NE(bar.find("\rtracking c1 ["), std::string::npos) << bar;
+  EXPECT_NE(bar.find("\r\033[Ktracking c1 ["), std::string::npos) << bar;  // redrawn in place
   EXPECT_NE(bar.find("2/4"), std::string::npos) << bar;
   EXPECT_NE(bar.find("ETA"), std::string::npos) << bar;
   // The bar is cleared before the next line.

@@ -68,10 +68,10 @@ TEST(SuccessChart, AMethodHasTheSameColourWhateverTheVariantOrder) {
   EXPECT_EQ(colour_of(bar_clause(first, "bad")), colour_of(bar_clause(swapped, "bad")));
   EXPECT_NE(method_colour("genvid2robot"), method_colour("rekep_style"));
   // The swapped order reads its data block by index: Good is block 1 there.
-  EXPECT_NE(swapped.find("'' index 1 using ($1 + 0.2000):3:(bar_width) with boxes fs solid 0.85 "
-                         "border lc rgb \"" +
-                         method_colour("genvid2robot") + "\" title \"Good\""),
-            std::string::npos)
+  EXPECT_NE(
+      swapped.find("'' index 1 using ($1 + 0.2000):3:(bar_width) with boxes lc rgb \"" +
+                   method_colour("genvid2robot") + "\" fs solid 0.85 border -1 title \"Good\""),
+      std::string::npos)
       << swapped;
 }
 
@@ -94,10 +94,15 @@ TEST(SuccessChart, ZeroBarsAreVisibleAndEveryBarHasItsIntervalAndCount) {
     // Wilson interval: columns 4 and 5 as error bars.
     EXPECT_NE(gp.find(index + " using " + x + ":3:4:5 with yerrorbars"), std::string::npos) << gp;
     // A 0 % bar: an outlined box of 1 % height in the variant's colour.
-    EXPECT_NE(gp.find(index + " using " + x +
-                      ":($3 == 0 ? 1.0 : 1/0):(bar_width) with boxes fs "
-                      "empty border lc rgb"),
+    const std::size_t zero = gp.find(index + " using " + x + ":($3 == 0 ? 1.0 : 1/0)");
+    ASSERT_NE(zero, std::string::npos) << gp;
+    const std::string clause = gp.substr(zero, gp.find("notitle", zero) - zero);
+    EXPECT_NE(clause.find("fs empty border lc rgb \"" + colour_of(clause) + "\""),
               std::string::npos)
+        << clause;
+    EXPECT_NE(
+        gp.find(index + " using " + x + ":($3 == 0 ? 1.0 : 1/0):(bar_width) with boxes lc rgb "),
+        std::string::npos)
         << gp;
     // The label: the rate and successes/trials (column 8), above the interval.
     EXPECT_NE(gp.find(index + " using " + x +
