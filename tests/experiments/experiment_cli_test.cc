@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "experiments/trials_csv.hpp"
@@ -35,6 +36,23 @@ const std::string kDryRun =
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   text.replace(text.find(from), from.size(), to);
   return text;
+}
+
+TEST(ExperimentCli, QuietPrintsTheFinalLineOnlyAndLogTxtKeepsTheRun) {
+  const fs::path dir = testing::fresh_dir("cli_quiet");
+  write_text(dir / "dry.yaml", kDryRun);
+  const CliResult result =
+      run_cli("experiment '" + (dir / "dry.yaml").string() + "' --out '" + (dir / "run").string() +
+                  "' -q --set 'experiments.gnuplot=\"\"'",
+              dir);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "");  // no progress lines
+  EXPECT_EQ(std::count(result.out.begin(), result.out.end(), '\n'), 1) << result.out;
+  EXPECT_EQ(result.out.rfind("dry: 8 trials planned, 0 already done, 8 run", 0), 0u) << result.out;
+  const std::string log = read_text(dir / "run" / "log.txt");
+  for (const char* line : {"] dry: 8 trials planned, 8 to run on 1 workers",
+                           "] tables of 8 trials ...", "] dry: 8 trials planned, 0 already done"})
+    EXPECT_NE(log.find(line), std::string::npos) << line << " in\n" << log;
 }
 
 TEST(ExperimentCli, DryRunWritesTrialsAndTables) {
