@@ -102,6 +102,328 @@ bool match_brightness(const FramePyramid& reference, const FramePyramid& frame,
   return true;
 }
 
+cv::Point2f point_of(const Eigen::Vector2d& uv) {
+  return cv::Point2f(static_cast<float>(uv.x()), static_cast<float>(uv.y()));
+}
+
+// track_lk, step by step (the numbered steps of lk_tracker.hpp): the per-frame step runs the
+// per-anchor steps 1-3 for every anchor tracked into the previous frame, then the
+// re-acquisition (step 4) of the anchors lost before, then the visibility bookkeeping of the
+// lost ones. Holds the I0 templates, each anchor's state, the tracks and diagnostics so far and
+// the working buffers (sized once).
+class LkTracker {
+ public:
+  LkTracker(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, const TrackingParams& params,
+            const cv::Mat& object_mask, std::optional<int> frame_count, LkDiagnostics* diagnostics);
+  LkTracker(const LkTracker&) = delete;
+  LkTracker& operator=(const LkTracker&) = delete;
+
+  /// Tracks every anchor into the next video frame (t = frames()).
+  void track_frame(const cv::Mat& frame);
+  int frames() const { return t_; }
+  /// The tracks of every frame so far; the tracker is spent after this.
+  Tracks take_tracks();
+
+ private:
+  // Per-frame step.
+  void begin_frame_rows();
+  // Per-anchor step: 1. start, 2. refinement, 3. confidence.
+  void track_anchor(int k);
+  bool refine_and_check(int k, const AnchorTemplate& against, AffineWarp warp, bool full_match,
+                        const Eigen::Vector2d& previous);
+  double forward_backward_error(const Eigen::Vector2d& uv, const Eigen::Vector2d& previous);
+  void accept_tracked(int k, const AffineWarp& warp, const Eigen::Vector2d& previous, double alpha);
+  // Re-acquisition (step 4) and visibility bookkeeping.
+  void reacquire(int k);
+  AffineWarp reacquisition_start(int k);
+  void keep_lost_positions();
+  // Diagnostics of the current frame.
+  void note_ncc(int k, double ncc);
+  void note_fb_error(int k, double fb_error);
+
+  AnchorState& state(int k) { return states_[static_cast<size_t>(k)]; }
+  size_t slot(int k) const { return row_ + static_cast<size_t>(k); }
+
+  const AnchorSet& anchors_;
+  const TrackingParams& params_;
+  LkDiagnostics* diagnostics_;
+  const int K_;
+  const cv::Size size_;
+  const PyramidLkOptions lk_options_;
+  const TemplateAlignOptions align_options_;
+  TemplateAlignOptions search_options_;
+  const int reacquire_level_;
+
+  FramePyramid reference_;  // I0
+  std::vector<AnchorTemplate> templates_;
+  std::vector<AnchorState> states_;
+  std::vector<Eigen::Vector2d> all_uv_;  // the tracks so far, [t * K + k]
+  std::vector<double> all_alpha_;
+
+  // The current frame t: its pyramid, the previous frame's (I0, brightness-matched to frame 0,
+  // before frame 0) and the first slot of its row in the tracks.
+  FramePyramid pyramids_[2];
+  FramePyramid reference_matched_;
+  const FramePyramid* prev_ = &reference_;
+  const FramePyramid* cur_ = nullptr;
+  int current_ = 0;
+  int t_ = 0;
+  size_t row_ = 0;
+
+  // Working buffers, sized once.
+  LkWindow window_;  // rebuilt per use without allocating
+  std::vector<unsigned char> good_now_, was_lost_;
+  std::vector<Eigen::Vector2d> neighbour_src_, neighbour_dst_;
+  std::vector<std::pair<double, int>> by_distance_;
+  AnchorTemplate::Workspace workspace_;
+};
+
+LkTracker::LkTracker(const cv::Mat& first_frame_bgr, const AnchorSet& anchors,
+                     const TrackingParams& params, const cv::Mat& object_mask,
+                     std::optional<int> frame_count, LkDiagnostics* diagnostics)
+    : anchors_(anchors),
+      params_(params),
+      diagnostics_(diagnostics),
+      K_(static_cast<int>(anchors.size())),
+      size_(first_frame_bgr.size()),
+      lk_options_{params.window_px, params.pyramid_levels, params.max_iterations,
+                  params.epsilon_px},
+      align_options_{params.max_iterations, params.epsilon_px, 0.5},
+      search_options_(align_options_),
+      reacquire_level_(std::min(1, params.pyramid_levels)),
+      good_now_(static_cast<size_t>(K_)),
+      was_lost_(static_cast<size_t>(K_)) {
+  search_options_.max_iterations = std::min(params.max_iterations, kSearchIterations);
+  // Pixels at the mask's outline mix object and background (and a segmentation's outline is
+  // uncertain by a pixel or two): the templates keep the object's interior only.
+  cv::Mat support;
+  if (!object_mask.empty()) cv::erode(object_mask, support, cv::Mat(), {-1, -1}, kMaskErosionPx);
+  reference_.build(first_frame_bgr, params.window_px, params.pyramid_levels);
+  templates_.reserve(static_cast<size_t>(K_));
+  states_.resize(static_cast<size_t>(K_));
+  for (int k = 0; k < K_; ++k) {
+    templates_.emplace_back(reference_, anchors[static_cast<size_t>(k)].uv, params.window_px,
+                            params.min_texture, support);
+    AnchorState& s = state(k);
+    s.warp.b = anchors[static_cast<size_t>(k)].uv;
+    s.usable = templates_.back().textured() && inside_image(s.warp.b, size_);
+    s.lost = !s.usable;
+  }
+  if (diagnostics_) *diagnostics_ = LkDiagnostics{};
+  if (!frame_count) return;
+  const size_t slots = static_cast<size_t>(*frame_count) * K_;
+  all_uv_.reserve(slots);
+  all_alpha_.reserve(slots);
+  if (diagnostics_) {
+    diagnostics_->fb_error_px.reserve(slots);
+    diagnostics_->template_ncc.reserve(slots);
+    diagnostics_->reacquired.reserve(slots);
+  }
+}
+
+// ---- Per-frame step ----
+
+void LkTracker::track_frame(const cv::Mat& frame) {
+  FramePyramid& cur = pyramids_[current_];
+  cur.build(frame, params_.window_px, params_.pyramid_levels);
+  cur_ = &cur;
+  // A generated video is often brighter or darker than the real frame; the translation LK
+  // between I0 and frame 0 (not the templates, which compensate themselves) sees I0 with
+  // frame 0's global gray level mean and contrast.
+  if (t_ == 0 && match_brightness(reference_, cur, params_, reference_matched_))
+    prev_ = &reference_matched_;
+  begin_frame_rows();
+  for (int k = 0; k < K_; ++k) track_anchor(k);
+  for (int k = 0; k < K_; ++k) reacquire(k);
+  keep_lost_positions();
+  prev_ = &cur;
+  current_ = 1 - current_;
+  ++t_;
+}
+
+// Appends frame t's row (lost, no diagnostics) and notes which anchors were lost before it.
+void LkTracker::begin_frame_rows() {
+  row_ = all_uv_.size();
+  const size_t end = row_ + static_cast<size_t>(K_);
+  all_uv_.resize(end, Eigen::Vector2d::Zero());
+  all_alpha_.resize(end, 0.0);
+  if (diagnostics_) {
+    diagnostics_->fb_error_px.resize(end, std::numeric_limits<float>::infinity());
+    diagnostics_->template_ncc.resize(end, -1.0f);
+    diagnostics_->reacquired.resize(end, 0);
+  }
+  for (int k = 0; k < K_; ++k) {
+    was_lost_[static_cast<size_t>(k)] = state(k).lost;
+    good_now_[static_cast<size_t>(k)] = 0;
+  }
+}
+
+Tracks LkTracker::take_tracks() {
+  Tracks tracks(t_, K_);
+  tracks.uv = std::move(all_uv_);
+  tracks.confidence = std::move(all_alpha_);
+  return tracks;
+}
+
+// ---- Per-anchor step ----
+
+// 1. Start from the anchor's own constant-velocity prediction when it has one and the template
+// matches there fully; otherwise (and at frame 0, from I0) from the chained pyramidal LK step
+// out of the previous frame. Then, with template_update, the same two starts against the
+// anchor's look in the last frame it was tracked into (full matches only).
+void LkTracker::track_anchor(int k) {
+  AnchorState& s = state(k);
+  if (s.lost) return;
+  s.lost = true;          // until accepted below
+  s.failed_searches = 0;  // a loss in this frame is searched for from the next one on
+  s.next_search = 0;
+  const AnchorTemplate& anchor_template = templates_[static_cast<size_t>(k)];
+  const Eigen::Vector2d previous = s.warp.b;
+  const Eigen::Matrix2d A_start = s.turn * s.warp.A;  // turn = I without predict_turn
+  if (s.has_velocity &&
+      refine_and_check(k, anchor_template, {A_start, previous + s.velocity}, true, previous))
+    return;
+  window_.build(*prev_, point_of(previous), lk_options_);
+  cv::Point2f predicted;
+  const bool stepped = window_.track_into(*cur_, window_.uv(), predicted, lk_options_);
+  const Eigen::Vector2d stepped_to(predicted.x, predicted.y);
+  if (stepped && refine_and_check(k, anchor_template, {A_start, stepped_to}, false, previous))
+    return;
+  if (!s.recent || !s.recent->textured()) return;
+  if (s.has_velocity &&
+      refine_and_check(k, *s.recent, {A_start, previous + s.velocity}, true, previous))
+    return;
+  if (stepped) refine_and_check(k, *s.recent, {A_start, stepped_to}, true, previous);
+}
+
+// 2-3. Refines a start against a template, then checks forward-backward. Accepts when alpha
+// reaches min_confidence (and, when `full_match`, the template matches fully).
+bool LkTracker::refine_and_check(int k, const AnchorTemplate& against, AffineWarp warp,
+                                 bool full_match, const Eigen::Vector2d& previous) {
+  const TemplateAlignResult result = against.align(*cur_, warp, 0, align_options_, workspace_);
+  note_ncc(k, result.ncc);
+  if (!result.converged || !inside_image(warp.b, size_)) return false;
+  if (full_match && result.ncc < params_.full_template_ncc) return false;
+  const double fb_error = forward_backward_error(warp.b, previous);
+  note_fb_error(k, fb_error);
+  const double alpha_fb =
+      std::isfinite(fb_error) ? ramp(fb_error, params_.fb_max_error_px, 0.0) : 0.0;
+  const double alpha_ncc = ramp(result.ncc, params_.min_template_ncc, params_.full_template_ncc);
+  // A translation-only window cannot follow a patch turning fast, so with trust_full_matches a
+  // full affine template match stands on its own.
+  const bool trusted = params_.trust_full_matches && result.ncc >= params_.full_template_ncc;
+  const double alpha = trusted ? alpha_ncc : std::min(alpha_fb, alpha_ncc);
+  if (alpha < params_.min_confidence) return false;
+  accept_tracked(k, warp, previous, alpha);
+  return true;
+}
+
+// LK of the refined position `uv` back into the previous frame, from zero motion, through as
+// many levels as the step from `previous` needs: its distance from `previous` (inf when the
+// step fails).
+double LkTracker::forward_backward_error(const Eigen::Vector2d& uv,
+                                         const Eigen::Vector2d& previous) {
+  PyramidLkOptions back_options = lk_options_;
+  back_options.max_level =
+      levels_for((uv - previous).norm() + 2.0, params_.window_px, params_.pyramid_levels);
+  window_.build(*cur_, point_of(uv), back_options);
+  cv::Point2f back;
+  return window_.track_into(*prev_, window_.uv(), back, back_options)
+             ? (Eigen::Vector2d(back.x, back.y) - previous).norm()
+             : std::numeric_limits<double>::infinity();
+}
+
+// The anchor tracked into frame t at `warp` with confidence `alpha`: its motion state (velocity,
+// turn rate, recent look) follows.
+void LkTracker::accept_tracked(int k, const AffineWarp& warp, const Eigen::Vector2d& previous,
+                               double alpha) {
+  AnchorState& s = state(k);
+  // (The step from I0 into frame 0 is an offset between two images, not a motion.)
+  s.velocity = t_ == 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(warp.b - previous);
+  s.turn = params_.predict_turn && t_ > 0 && s.has_velocity
+               ? linear_step(s.warp.A, warp.A, align_options_)
+               : Eigen::Matrix2d::Identity();
+  s.has_velocity = true;
+  s.warp = warp;
+  s.lost = false;
+  good_now_[static_cast<size_t>(k)] = 1;
+  all_uv_[slot(k)] = s.warp.b;
+  all_alpha_[slot(k)] = alpha;
+  if (params_.template_update)
+    s.recent = templates_[static_cast<size_t>(k)].resampled(*cur_, s.warp, params_.min_texture);
+}
+
+// ---- Re-acquisition and visibility bookkeeping ----
+
+// 4. An anchor lost before this frame, searched against its I0 template when its back-off
+// allows; accepted only at a full match.
+void LkTracker::reacquire(int k) {
+  AnchorState& s = state(k);
+  if (!s.usable || !was_lost_[static_cast<size_t>(k)] || t_ < s.next_search) return;
+  // Unless found below, the next attempt waits (the first one after a loss is immediate).
+  s.failed_searches = std::min(s.failed_searches + 1, 30);
+  s.next_search = t_ + std::min(1 << std::min(s.failed_searches - 1, 30), kMaxSearchInterval);
+  AffineWarp warp = reacquisition_start(k);
+  if (!inside_image(warp.b, size_)) return;
+  const AnchorTemplate& anchor_template = templates_[static_cast<size_t>(k)];
+  const TemplateAlignResult result =
+      anchor_template.align(*cur_, warp, reacquire_level_, search_options_, workspace_);
+  if (!result.converged || !inside_image(warp.b, size_)) return;
+  note_ncc(k, result.ncc);
+  const double alpha_ncc = ramp(result.ncc, params_.min_template_ncc, params_.full_template_ncc);
+  if (alpha_ncc < 1.0 || alpha_ncc < params_.min_confidence) return;
+  s.warp = warp;
+  s.lost = false;
+  s.has_velocity = false;
+  s.velocity.setZero();
+  s.turn.setIdentity();
+  if (params_.template_update)
+    s.recent = anchor_template.resampled(*cur_, s.warp, params_.min_texture);
+  s.failed_searches = 0;
+  s.next_search = 0;
+  all_uv_[slot(k)] = s.warp.b;
+  all_alpha_[slot(k)] = alpha_ncc;
+  if (diagnostics_) diagnostics_->reacquired[slot(k)] = 1;
+}
+
+// Where the similarity motion (I0 -> t) of the anchor's nearest neighbours tracked into this
+// frame puts it; with fewer than two such neighbours, where it was last seen.
+AffineWarp LkTracker::reacquisition_start(int k) {
+  const Eigen::Vector2d& uv0 = anchors_[static_cast<size_t>(k)].uv;
+  by_distance_.clear();
+  for (int j = 0; j < K_; ++j)
+    if (good_now_[static_cast<size_t>(j)])
+      by_distance_.emplace_back((anchors_[static_cast<size_t>(j)].uv - uv0).squaredNorm(), j);
+  if (by_distance_.size() < 2) return state(k).warp;
+  const size_t m = std::min(by_distance_.size(), static_cast<size_t>(params_.reacquire_neighbours));
+  std::partial_sort(by_distance_.begin(), by_distance_.begin() + static_cast<long>(m),
+                    by_distance_.end());
+  neighbour_src_.clear();
+  neighbour_dst_.clear();
+  for (size_t i = 0; i < m; ++i) {
+    const int j = by_distance_[i].second;
+    neighbour_src_.push_back(anchors_[static_cast<size_t>(j)].uv);
+    neighbour_dst_.push_back(state(j).warp.b);
+  }
+  return similarity_prediction(neighbour_src_, neighbour_dst_, uv0);
+}
+
+// A lost anchor keeps its last known position; alpha 0 says it is not seen.
+void LkTracker::keep_lost_positions() {
+  for (int k = 0; k < K_; ++k)
+    if (state(k).lost) all_uv_[slot(k)] = state(k).warp.b;
+}
+
+// ---- Diagnostics (of the last attempt made for an anchor in the current frame) ----
+
+void LkTracker::note_ncc(int k, double ncc) {
+  if (diagnostics_) diagnostics_->template_ncc[slot(k)] = static_cast<float>(ncc);
+}
+
+void LkTracker::note_fb_error(int k, double fb_error) {
+  if (diagnostics_) diagnostics_->fb_error_px[slot(k)] = static_cast<float>(fb_error);
+}
+
 }  // namespace
 
 Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoSource& video,
@@ -113,216 +435,14 @@ Tracks track_lk(const cv::Mat& first_frame_bgr, const AnchorSet& anchors, VideoS
       (object_mask.size() != first_frame_bgr.size() || object_mask.type() != CV_8UC1))
     throw std::invalid_argument(
         "track_lk: the object mask must be CV_8U of the first frame's size");
-  const int K = static_cast<int>(anchors.size());
-  const cv::Size size = first_frame_bgr.size();
-  const PyramidLkOptions lk_options{params.window_px, params.pyramid_levels, params.max_iterations,
-                                    params.epsilon_px};
-  const TemplateAlignOptions align_options{params.max_iterations, params.epsilon_px, 0.5};
-  const int reacquire_level = std::min(1, params.pyramid_levels);
-  TemplateAlignOptions search_options = align_options;
-  search_options.max_iterations = std::min(params.max_iterations, kSearchIterations);
-
-  // Pixels at the mask's outline mix object and background (and a segmentation's outline is
-  // uncertain by a pixel or two): the templates keep the object's interior only.
-  cv::Mat support;
-  if (!object_mask.empty()) cv::erode(object_mask, support, cv::Mat(), {-1, -1}, kMaskErosionPx);
-  FramePyramid reference;
-  reference.build(first_frame_bgr, params.window_px, params.pyramid_levels);
-  std::vector<AnchorTemplate> templates;
-  templates.reserve(static_cast<size_t>(K));
-  std::vector<AnchorState> states(static_cast<size_t>(K));
-  for (int k = 0; k < K; ++k) {
-    templates.emplace_back(reference, anchors[static_cast<size_t>(k)].uv, params.window_px,
-                           params.min_texture, support);
-    AnchorState& s = states[static_cast<size_t>(k)];
-    s.warp.b = anchors[static_cast<size_t>(k)].uv;
-    s.usable = templates.back().textured() && inside_image(s.warp.b, size);
-    s.lost = !s.usable;
-  }
-
-  // Working buffers, sized once.
-  FramePyramid pyramids[2];
-  FramePyramid reference_matched;
-  const FramePyramid* prev = &reference;
-  int current = 0;
-  LkWindow window;  // scratch, rebuilt per use without allocating
-  std::vector<unsigned char> good_now(static_cast<size_t>(K)), was_lost(static_cast<size_t>(K));
-  std::vector<Eigen::Vector2d> neighbour_src, neighbour_dst;
-  std::vector<std::pair<double, int>> by_distance;
-  AnchorTemplate::Workspace workspace;
-  auto point_of = [](const Eigen::Vector2d& uv) {
-    return cv::Point2f(static_cast<float>(uv.x()), static_cast<float>(uv.y()));
-  };
-
-  std::vector<Eigen::Vector2d> all_uv;
-  std::vector<double> all_alpha;
-  if (diagnostics) *diagnostics = LkDiagnostics{};
-  if (const auto count = video.frame_count()) {
-    all_uv.reserve(static_cast<size_t>(*count) * K);
-    all_alpha.reserve(static_cast<size_t>(*count) * K);
-    if (diagnostics) {
-      diagnostics->fb_error_px.reserve(static_cast<size_t>(*count) * K);
-      diagnostics->template_ncc.reserve(static_cast<size_t>(*count) * K);
-      diagnostics->reacquired.reserve(static_cast<size_t>(*count) * K);
-    }
-  }
-
+  LkTracker tracker(first_frame_bgr, anchors, params, object_mask, video.frame_count(),
+                    diagnostics);
   cv::Mat frame;
-  int t = 0;
-  for (; video.read(frame); ++t) {
-    FramePyramid& cur = pyramids[current];
-    cur.build(frame, params.window_px, params.pyramid_levels);
-    if (t == 0) {
-      // A generated video is often brighter or darker than the real frame; the translation LK
-      // between I0 and frame 0 (not the templates, which compensate themselves) sees I0 with
-      // frame 0's global gray level mean and contrast.
-      if (match_brightness(reference, cur, params, reference_matched)) prev = &reference_matched;
-    }
-    const size_t row = all_uv.size();
-    all_uv.resize(row + static_cast<size_t>(K), Eigen::Vector2d::Zero());
-    all_alpha.resize(row + static_cast<size_t>(K), 0.0);
-    if (diagnostics) {
-      diagnostics->fb_error_px.resize(row + K, std::numeric_limits<float>::infinity());
-      diagnostics->template_ncc.resize(row + K, -1.0f);
-      diagnostics->reacquired.resize(row + K, 0);
-    }
-
-    for (int k = 0; k < K; ++k) {
-      was_lost[static_cast<size_t>(k)] = states[static_cast<size_t>(k)].lost;
-      good_now[static_cast<size_t>(k)] = 0;
-    }
-    for (int k = 0; k < K; ++k) {
-      AnchorState& s = states[static_cast<size_t>(k)];
-      if (s.lost) continue;
-      s.lost = true;          // until accepted below
-      s.failed_searches = 0;  // a loss in this frame is searched for from the next one on
-      s.next_search = 0;
-      const AnchorTemplate& anchor_template = templates[static_cast<size_t>(k)];
-      const Eigen::Vector2d previous = s.warp.b;
-      // 2-3. Refines a start against the I0 template, then checks forward-backward: LK of the
-      // refined position back into the previous frame, from zero motion, through as many
-      // levels as the step from there needs. Accepts when alpha reaches min_confidence (and,
-      // when `full_match`, the template matches fully).
-      auto refine_and_check = [&](const AnchorTemplate& against, AffineWarp warp, bool full_match) {
-        const TemplateAlignResult result = against.align(cur, warp, 0, align_options, workspace);
-        if (diagnostics) diagnostics->template_ncc[row + k] = static_cast<float>(result.ncc);
-        if (!result.converged || !inside_image(warp.b, size)) return false;
-        if (full_match && result.ncc < params.full_template_ncc) return false;
-        PyramidLkOptions back_options = lk_options;
-        back_options.max_level =
-            levels_for((warp.b - previous).norm() + 2.0, params.window_px, params.pyramid_levels);
-        window.build(cur, point_of(warp.b), back_options);
-        cv::Point2f back;
-        const double fb_error = window.track_into(*prev, window.uv(), back, back_options)
-                                    ? (Eigen::Vector2d(back.x, back.y) - previous).norm()
-                                    : std::numeric_limits<double>::infinity();
-        if (diagnostics) diagnostics->fb_error_px[row + k] = static_cast<float>(fb_error);
-        const double alpha_fb =
-            std::isfinite(fb_error) ? ramp(fb_error, params.fb_max_error_px, 0.0) : 0.0;
-        const double alpha_ncc =
-            ramp(result.ncc, params.min_template_ncc, params.full_template_ncc);
-        // A translation-only window cannot follow a patch turning fast, so with
-        // trust_full_matches a full affine template match stands on its own.
-        const bool trusted = params.trust_full_matches && result.ncc >= params.full_template_ncc;
-        const double alpha = trusted ? alpha_ncc : std::min(alpha_fb, alpha_ncc);
-        if (alpha < params.min_confidence) return false;
-        // (The step from I0 into frame 0 is an offset between two images, not a motion.)
-        s.velocity = t == 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(warp.b - previous);
-        s.turn = params.predict_turn && t > 0 && s.has_velocity
-                     ? linear_step(s.warp.A, warp.A, align_options)
-                     : Eigen::Matrix2d::Identity();
-        s.has_velocity = true;
-        s.warp = warp;
-        s.lost = false;
-        good_now[static_cast<size_t>(k)] = 1;
-        all_uv[row + k] = s.warp.b;
-        all_alpha[row + k] = alpha;
-        if (params.template_update)
-          s.recent = anchor_template.resampled(cur, s.warp, params.min_texture);
-        return true;
-      };
-      // 1. Start from the anchor's own constant-velocity prediction when it has one and the
-      // template matches there fully; otherwise (and at frame 0, from I0) from the chained
-      // pyramidal LK step out of the previous frame.
-      const Eigen::Matrix2d A_start = s.turn * s.warp.A;  // turn = I without predict_turn
-      if (s.has_velocity &&
-          refine_and_check(anchor_template, {A_start, previous + s.velocity}, true))
-        continue;
-      window.build(*prev, point_of(previous), lk_options);
-      cv::Point2f predicted;
-      const bool stepped = window.track_into(cur, window.uv(), predicted, lk_options);
-      const Eigen::Vector2d stepped_to(predicted.x, predicted.y);
-      if (stepped && refine_and_check(anchor_template, {A_start, stepped_to}, false)) continue;
-      // Then, with template_update, the same two starts against the anchor's look in the last
-      // frame it was tracked into (full matches only).
-      if (!s.recent || !s.recent->textured()) continue;
-      if (s.has_velocity && refine_and_check(*s.recent, {A_start, previous + s.velocity}, true))
-        continue;
-      if (stepped) refine_and_check(*s.recent, {A_start, stepped_to}, true);
-    }
-
-    // 4. Re-acquisition of anchors lost before this frame, against their I0 templates.
-    for (int k = 0; k < K; ++k) {
-      AnchorState& s = states[static_cast<size_t>(k)];
-      if (!s.usable || !was_lost[static_cast<size_t>(k)] || t < s.next_search) continue;
-      // Unless found below, the next attempt waits (the first one after a loss is immediate).
-      s.failed_searches = std::min(s.failed_searches + 1, 30);
-      s.next_search = t + std::min(1 << std::min(s.failed_searches - 1, 30), kMaxSearchInterval);
-      const Eigen::Vector2d& uv0 = anchors[static_cast<size_t>(k)].uv;
-      by_distance.clear();
-      for (int j = 0; j < K; ++j)
-        if (good_now[static_cast<size_t>(j)])
-          by_distance.emplace_back((anchors[static_cast<size_t>(j)].uv - uv0).squaredNorm(), j);
-      AffineWarp warp = s.warp;  // no neighbours: where it was last seen
-      if (by_distance.size() >= 2) {
-        const size_t m =
-            std::min(by_distance.size(), static_cast<size_t>(params.reacquire_neighbours));
-        std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<long>(m),
-                          by_distance.end());
-        neighbour_src.clear();
-        neighbour_dst.clear();
-        for (size_t i = 0; i < m; ++i) {
-          const int j = by_distance[i].second;
-          neighbour_src.push_back(anchors[static_cast<size_t>(j)].uv);
-          neighbour_dst.push_back(states[static_cast<size_t>(j)].warp.b);
-        }
-        warp = similarity_prediction(neighbour_src, neighbour_dst, uv0);
-      }
-      if (!inside_image(warp.b, size)) continue;
-      const TemplateAlignResult result = templates[static_cast<size_t>(k)].align(
-          cur, warp, reacquire_level, search_options, workspace);
-      if (!result.converged || !inside_image(warp.b, size)) continue;
-      if (diagnostics) diagnostics->template_ncc[row + k] = static_cast<float>(result.ncc);
-      const double alpha_ncc = ramp(result.ncc, params.min_template_ncc, params.full_template_ncc);
-      if (alpha_ncc < 1.0 || alpha_ncc < params.min_confidence) continue;
-      s.warp = warp;
-      s.lost = false;
-      s.has_velocity = false;
-      s.velocity.setZero();
-      s.turn.setIdentity();
-      if (params.template_update)
-        s.recent = templates[static_cast<size_t>(k)].resampled(cur, s.warp, params.min_texture);
-      s.failed_searches = 0;
-      s.next_search = 0;
-      all_uv[row + k] = s.warp.b;
-      all_alpha[row + k] = alpha_ncc;
-      if (diagnostics) diagnostics->reacquired[row + k] = 1;
-    }
-
-    for (int k = 0; k < K; ++k) {
-      const AnchorState& s = states[static_cast<size_t>(k)];
-      // A lost anchor keeps its last known position; alpha 0 says it is not seen.
-      if (s.lost) all_uv[row + k] = s.warp.b;
-    }
-    if (on_frame) on_frame(t, frame);
-    prev = &cur;
-    current = 1 - current;
+  while (video.read(frame)) {
+    tracker.track_frame(frame);
+    if (on_frame) on_frame(tracker.frames() - 1, frame);
   }
-
-  Tracks tracks(t, K);
-  tracks.uv = std::move(all_uv);
-  tracks.confidence = std::move(all_alpha);
-  return tracks;
+  return tracker.take_tracks();
 }
 
 }  // namespace gv2r::core
