@@ -15,6 +15,186 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// The mask's pixels with valid depth, row by row.
+std::vector<cv::Point> object_pixels(const cv::Mat& mask, const cv::Mat& depth_m) {
+  std::vector<cv::Point> pixels;
+  for (int v = 0; v < mask.rows; ++v) {
+    const uint8_t* mask_row = mask.ptr<uint8_t>(v);
+    const float* depth_row = depth_m.ptr<float>(v);
+    for (int u = 0; u < mask.cols; ++u)
+      if (mask_row[u] && depth_row[u] > 0.0f) pixels.emplace_back(u, v);
+  }
+  return pixels;
+}
+
+// Mask pixels far behind the object's median depth show the background through an imprecise
+// mask edge: they are not the object.
+void drop_background(std::vector<cv::Point>& pixels, const cv::Mat& depth_m,
+                     double object_max_depth_m) {
+  std::vector<float> depths;
+  depths.reserve(pixels.size());
+  for (const auto& px : pixels) depths.push_back(depth_m.at<float>(px.y, px.x));
+  std::nth_element(depths.begin(), depths.begin() + static_cast<long>(depths.size() / 2),
+                   depths.end());
+  const float limit = depths[depths.size() / 2] + static_cast<float>(object_max_depth_m);
+  std::erase_if(pixels, [&](const cv::Point& px) { return depth_m.at<float>(px.y, px.x) > limit; });
+}
+
+// A deterministic subsample (back in row order) when the object is large in the image.
+void subsample(std::vector<cv::Point>& pixels, int max_points, uint64_t seed) {
+  if (static_cast<int>(pixels.size()) <= max_points) return;
+  std::mt19937_64 rng(seed);
+  std::shuffle(pixels.begin(), pixels.end(), rng);
+  pixels.resize(static_cast<size_t>(max_points));
+  std::sort(pixels.begin(), pixels.end(), [](const cv::Point& a, const cv::Point& b) {
+    return a.y != b.y ? a.y < b.y : a.x < b.x;
+  });
+}
+
+// The surface point (and normal) of each object pixel: a depth normal from a local plane fit,
+// or a silhouette normal where the surface is seen edge-on (near the mask edge, or nearer than
+// a neighbour across a depth jump).
+class SurfaceNormals {
+ public:
+  // `pixels`: the object pixels the points will be asked for (they bound the silhouette field).
+  SurfaceNormals(const cv::Mat& depth_m, const cv::Mat& mask, const Intrinsics& intrinsics,
+                 const GraspSceneOptions& options, const std::vector<cv::Point>& pixels);
+  // The object's surface point at pixel px, in the base frame.
+  SurfacePoint point_at(const cv::Point& px, const Pose& T_base_camera);
+
+ private:
+  float depth_at(int u, int v) const;
+  bool fit_normal(int u, int v, float d0, Eigen::Vector3d& normal);
+  bool silhouette_normal(const Eigen::Vector2d& outward, const Eigen::Vector3d& p_camera,
+                         Eigen::Vector3d& normal) const;
+  Eigen::Vector2d occluding_direction(int u, int v, float d0) const;
+
+  const cv::Mat& depth_m_;
+  const Intrinsics& intrinsics_;
+  const GraspSceneOptions& options_;
+  // Silhouette field over a padded ROI around the pixels: distance to the mask edge and the
+  // gradient of the blurred mask (its negative points out of the mask).
+  cv::Rect roi_;
+  cv::Mat distance_, grad_u_, grad_v_;
+  std::vector<Eigen::Vector3d> patch_;  // fit_normal's working buffer
+};
+
+SurfaceNormals::SurfaceNormals(const cv::Mat& depth_m, const cv::Mat& mask,
+                               const Intrinsics& intrinsics, const GraspSceneOptions& options,
+                               const std::vector<cv::Point>& pixels)
+    : depth_m_(depth_m), intrinsics_(intrinsics), options_(options) {
+  const int pad = 8 + options.silhouette_band_px;
+  roi_ = cv::boundingRect(pixels);
+  roi_.x -= pad;
+  roi_.y -= pad;
+  roi_.width += 2 * pad;
+  roi_.height += 2 * pad;
+  roi_ &= cv::Rect(0, 0, mask.cols, mask.rows);
+  cv::Mat inside = mask(roi_) != 0;
+  cv::Mat padded;
+  // Pixels outside the image count as outside the mask.
+  cv::copyMakeBorder(inside, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::distanceTransform(padded, distance_, cv::DIST_L2, 3);
+  distance_ = distance_(cv::Rect(1, 1, roi_.width, roi_.height));
+  cv::Mat soft;
+  inside.convertTo(soft, CV_32F, 1.0 / 255.0);
+  cv::GaussianBlur(soft, soft, cv::Size(7, 7), 1.5);
+  cv::Sobel(soft, grad_u_, CV_32F, 1, 0, 3);
+  cv::Sobel(soft, grad_v_, CV_32F, 0, 1, 3);
+}
+
+SurfacePoint SurfaceNormals::point_at(const cv::Point& px, const Pose& T_base_camera) {
+  const int u = px.x, v = px.y;
+  const float d = depth_m_.at<float>(v, u);
+  const Eigen::Vector3d p_camera = intrinsics_.back_project(u, v, d);
+  SurfacePoint point;
+  point.u = u;
+  point.v = v;
+  point.p_base = T_base_camera * p_camera;
+  Eigen::Vector3d n_camera = Eigen::Vector3d::Zero();
+  const int ru = u - roi_.x, rv = v - roi_.y;
+  if (distance_.at<float>(rv, ru) <= options_.silhouette_band_px) {
+    const Eigen::Vector2d outward(-grad_u_.at<float>(rv, ru), -grad_v_.at<float>(rv, ru));
+    if (outward.norm() > 1e-6) point.silhouette = silhouette_normal(outward, p_camera, n_camera);
+  }
+  // An occluding contour inside the mask (a knob in front of its lid, a handle in front of
+  // its body) is a silhouette too: the surface nearer than a neighbour across a depth jump
+  // turns away there, and the outward direction points at the farther neighbours.
+  if (!point.silhouette) {
+    const Eigen::Vector2d outward = occluding_direction(u, v, d);
+    if (outward.norm() > 1e-6) point.silhouette = silhouette_normal(outward, p_camera, n_camera);
+  }
+  if (!point.silhouette && fit_normal(u, v, d, n_camera) && n_camera.dot(p_camera) > 0.0)
+    n_camera = -n_camera;  // face the camera
+  if (n_camera.squaredNorm() > 0.5) {
+    point.has_normal = true;
+    point.n_base = T_base_camera.linear() * n_camera;
+  } else {
+    point.n_base.setZero();
+  }
+  return point;
+}
+
+float SurfaceNormals::depth_at(int u, int v) const {
+  if (u < 0 || v < 0 || u >= depth_m_.cols || v >= depth_m_.rows) return 0.0f;
+  return depth_m_.at<float>(v, u);
+}
+
+// Normal of the local surface: a least-squares plane through the same-surface neighbours
+// within normal_radius_m (a pixel window sized from the depth), which averages out the
+// depth quantisation of real sensors.
+bool SurfaceNormals::fit_normal(int u, int v, float d0, Eigen::Vector3d& normal) {
+  const int k = std::clamp(
+      static_cast<int>(std::lround(options_.normal_radius_m * intrinsics_.fx / d0)), 2, 12);
+  const int stride = std::max(1, k / 3);
+  patch_.clear();
+  for (int dv = -k; dv <= k; dv += stride)
+    for (int du = -k; du <= k; du += stride) {
+      const float d = depth_at(u + du, v + dv);
+      if (d > 0.0f && std::abs(d - d0) < options_.max_depth_jump_m)
+        patch_.push_back(intrinsics_.back_project(u + du, v + dv, d));
+    }
+  if (patch_.size() < 6) return false;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : patch_) centroid += p;
+  centroid /= static_cast<double>(patch_.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : patch_) scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  // A degenerate patch (a line of points) has no plane.
+  if (eigen.eigenvalues()(1) < 1e-12) return false;
+  normal = eigen.eigenvectors().col(0);
+  return true;
+}
+
+// Seen edge-on: the normal is perpendicular to the viewing ray and points out of the
+// silhouette along the image direction `outward`.
+bool SurfaceNormals::silhouette_normal(const Eigen::Vector2d& outward,
+                                       const Eigen::Vector3d& p_camera,
+                                       Eigen::Vector3d& normal) const {
+  const Eigen::Vector3d ray = p_camera.normalized();
+  Eigen::Vector3d direction(outward.x() / intrinsics_.fx, outward.y() / intrinsics_.fy, 0.0);
+  direction -= direction.dot(ray) * ray;
+  if (direction.norm() < 1e-12) return false;
+  normal = direction.normalized();
+  return true;
+}
+
+// Image direction towards the neighbours (within the silhouette band) that lie more than
+// max_depth_jump_m farther away; zero when there are none.
+Eigen::Vector2d SurfaceNormals::occluding_direction(int u, int v, float d0) const {
+  const int band = options_.silhouette_band_px;
+  Eigen::Vector2d outward = Eigen::Vector2d::Zero();
+  for (int dv = -band; dv <= band; ++dv)
+    for (int du = -band; du <= band; ++du) {
+      if (du * du + dv * dv > band * band || (du == 0 && dv == 0)) continue;
+      const float d = depth_at(u + du, v + dv);
+      if (d > 0.0f && d - d0 > options_.max_depth_jump_m)
+        outward += Eigen::Vector2d(du, dv).normalized();
+    }
+  return outward;
+}
+
 }  // namespace
 
 GraspSceneOptions GraspSceneOptions::from_config(const Config& config) {
@@ -59,146 +239,13 @@ GraspScene GraspScene::from_bundle(const SceneBundle& bundle, const GraspSceneOp
 }
 
 void GraspScene::compute_object_points() {
-  std::vector<cv::Point> pixels;
-  for (int v = 0; v < mask_.rows; ++v) {
-    const uint8_t* mask_row = mask_.ptr<uint8_t>(v);
-    const float* depth_row = depth_m_.ptr<float>(v);
-    for (int u = 0; u < mask_.cols; ++u)
-      if (mask_row[u] && depth_row[u] > 0.0f) pixels.emplace_back(u, v);
-  }
+  std::vector<cv::Point> pixels = object_pixels(mask_, depth_m_);
   if (pixels.empty()) return;
-  // Mask pixels far behind the object's median depth show the background through an
-  // imprecise mask edge: they are not the object.
-  {
-    std::vector<float> depths;
-    depths.reserve(pixels.size());
-    for (const auto& px : pixels) depths.push_back(depth_m_.at<float>(px.y, px.x));
-    std::nth_element(depths.begin(), depths.begin() + static_cast<long>(depths.size() / 2),
-                     depths.end());
-    const float limit = depths[depths.size() / 2] + static_cast<float>(options_.object_max_depth_m);
-    std::erase_if(pixels,
-                  [&](const cv::Point& px) { return depth_m_.at<float>(px.y, px.x) > limit; });
-  }
-  // A deterministic subsample when the object is large in the image.
-  if (static_cast<int>(pixels.size()) > options_.max_object_points) {
-    std::mt19937_64 rng(options_.seed);
-    std::shuffle(pixels.begin(), pixels.end(), rng);
-    pixels.resize(static_cast<size_t>(options_.max_object_points));
-    std::sort(pixels.begin(), pixels.end(), [](const cv::Point& a, const cv::Point& b) {
-      return a.y != b.y ? a.y < b.y : a.x < b.x;
-    });
-  }
-
-  // Silhouette: distance to the mask edge and the outward edge direction, in a padded ROI.
-  const int pad = 8 + options_.silhouette_band_px;
-  cv::Rect roi = cv::boundingRect(pixels);
-  roi.x -= pad;
-  roi.y -= pad;
-  roi.width += 2 * pad;
-  roi.height += 2 * pad;
-  roi &= cv::Rect(0, 0, mask_.cols, mask_.rows);
-  cv::Mat inside = mask_(roi) != 0, distance;
-  cv::Mat padded;
-  // Pixels outside the image count as outside the mask.
-  cv::copyMakeBorder(inside, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  cv::distanceTransform(padded, distance, cv::DIST_L2, 3);
-  distance = distance(cv::Rect(1, 1, roi.width, roi.height));
-  cv::Mat soft, grad_u, grad_v;
-  inside.convertTo(soft, CV_32F, 1.0 / 255.0);
-  cv::GaussianBlur(soft, soft, cv::Size(7, 7), 1.5);
-  cv::Sobel(soft, grad_u, CV_32F, 1, 0, 3);
-  cv::Sobel(soft, grad_v, CV_32F, 0, 1, 3);
-
-  auto depth_at = [&](int u, int v) -> float {
-    if (u < 0 || v < 0 || u >= depth_m_.cols || v >= depth_m_.rows) return 0.0f;
-    return depth_m_.at<float>(v, u);
-  };
-  // Normal of the local surface: a least-squares plane through the same-surface neighbours
-  // within normal_radius_m (a pixel window sized from the depth), which averages out the
-  // depth quantisation of real sensors.
-  std::vector<Eigen::Vector3d> patch;
-  auto fit_normal = [&](int u, int v, float d0, Eigen::Vector3d& normal) {
-    const int k = std::clamp(
-        static_cast<int>(std::lround(options_.normal_radius_m * intrinsics_.fx / d0)), 2, 12);
-    const int stride = std::max(1, k / 3);
-    patch.clear();
-    for (int dv = -k; dv <= k; dv += stride)
-      for (int du = -k; du <= k; du += stride) {
-        const float d = depth_at(u + du, v + dv);
-        if (d > 0.0f && std::abs(d - d0) < options_.max_depth_jump_m)
-          patch.push_back(intrinsics_.back_project(u + du, v + dv, d));
-      }
-    if (patch.size() < 6) return false;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (const auto& p : patch) centroid += p;
-    centroid /= static_cast<double>(patch.size());
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    for (const auto& p : patch) scatter += (p - centroid) * (p - centroid).transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
-    // A degenerate patch (a line of points) has no plane.
-    if (eigen.eigenvalues()(1) < 1e-12) return false;
-    normal = eigen.eigenvectors().col(0);
-    return true;
-  };
-
-  // Seen edge-on: the normal is perpendicular to the viewing ray and points out of the
-  // silhouette along the image direction `outward`.
-  auto silhouette_normal = [&](const Eigen::Vector2d& outward, const Eigen::Vector3d& p_camera,
-                               Eigen::Vector3d& normal) {
-    const Eigen::Vector3d ray = p_camera.normalized();
-    Eigen::Vector3d direction(outward.x() / intrinsics_.fx, outward.y() / intrinsics_.fy, 0.0);
-    direction -= direction.dot(ray) * ray;
-    if (direction.norm() < 1e-12) return false;
-    normal = direction.normalized();
-    return true;
-  };
-  // Image direction towards the neighbours (within the silhouette band) that lie more than
-  // max_depth_jump_m farther away; zero when there are none.
-  const int band = options_.silhouette_band_px;
-  auto occluding_direction = [&](int u, int v, float d0) {
-    Eigen::Vector2d outward = Eigen::Vector2d::Zero();
-    for (int dv = -band; dv <= band; ++dv)
-      for (int du = -band; du <= band; ++du) {
-        if (du * du + dv * dv > band * band || (du == 0 && dv == 0)) continue;
-        const float d = depth_at(u + du, v + dv);
-        if (d > 0.0f && d - d0 > options_.max_depth_jump_m)
-          outward += Eigen::Vector2d(du, dv).normalized();
-      }
-    return outward;
-  };
-
+  drop_background(pixels, depth_m_, options_.object_max_depth_m);
+  subsample(pixels, options_.max_object_points, options_.seed);
+  SurfaceNormals normals(depth_m_, mask_, intrinsics_, options_, pixels);
   object_points_.reserve(pixels.size());
-  for (const cv::Point& px : pixels) {
-    const int u = px.x, v = px.y;
-    const float d = depth_m_.at<float>(v, u);
-    const Eigen::Vector3d p_camera = intrinsics_.back_project(u, v, d);
-    SurfacePoint point;
-    point.u = u;
-    point.v = v;
-    point.p_base = T_base_camera_ * p_camera;
-    Eigen::Vector3d n_camera = Eigen::Vector3d::Zero();
-    const int ru = u - roi.x, rv = v - roi.y;
-    if (distance.at<float>(rv, ru) <= options_.silhouette_band_px) {
-      const Eigen::Vector2d outward(-grad_u.at<float>(rv, ru), -grad_v.at<float>(rv, ru));
-      if (outward.norm() > 1e-6) point.silhouette = silhouette_normal(outward, p_camera, n_camera);
-    }
-    // An occluding contour inside the mask (a knob in front of its lid, a handle in front of
-    // its body) is a silhouette too: the surface nearer than a neighbour across a depth jump
-    // turns away there, and the outward direction points at the farther neighbours.
-    if (!point.silhouette) {
-      const Eigen::Vector2d outward = occluding_direction(u, v, d);
-      if (outward.norm() > 1e-6) point.silhouette = silhouette_normal(outward, p_camera, n_camera);
-    }
-    if (!point.silhouette && fit_normal(u, v, d, n_camera) && n_camera.dot(p_camera) > 0.0)
-      n_camera = -n_camera;  // face the camera
-    if (n_camera.squaredNorm() > 0.5) {
-      point.has_normal = true;
-      point.n_base = T_base_camera_.linear() * n_camera;
-    } else {
-      point.n_base.setZero();
-    }
-    object_points_.push_back(point);
-  }
+  for (const cv::Point& px : pixels) object_points_.push_back(normals.point_at(px, T_base_camera_));
 }
 
 void GraspScene::fit_table() {
