@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/common/error.hpp"
+#include "core/common/statistics.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -34,9 +35,8 @@ void drop_background(std::vector<cv::Point>& pixels, const cv::Mat& depth_m,
   std::vector<float> depths;
   depths.reserve(pixels.size());
   for (const auto& px : pixels) depths.push_back(depth_m.at<float>(px.y, px.x));
-  std::nth_element(depths.begin(), depths.begin() + static_cast<long>(depths.size() / 2),
-                   depths.end());
-  const float limit = depths[depths.size() / 2] + static_cast<float>(object_max_depth_m);
+  const float limit = static_cast<float>(median(depths, EvenMedian::upper)) +
+                      static_cast<float>(object_max_depth_m);
   std::erase_if(pixels, [&](const cv::Point& px) { return depth_m.at<float>(px.y, px.x) > limit; });
 }
 

@@ -6,15 +6,10 @@
 #include <opencv2/photo.hpp>
 
 #include "core/common/error.hpp"
+#include "core/common/statistics.hpp"
 
 namespace gv2r::core {
 namespace {
-
-float median_of(std::vector<float> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 // Grows the valid depth into the invalid pixels of `region` from their valid 8-neighbours
 // (the mean of those), one ring per pass, until nothing changes.
@@ -76,9 +71,10 @@ cv::Mat clean_object_depth(cv::Mat& depth, const cv::Mat& mask, const RerenderPa
       if (mask.at<uchar>(y, x) && depth.at<float>(y, x) > 0)
         values.push_back(depth.at<float>(y, x));
   require_input(values.size() >= 16, "rerender: the object mask holds too few depth pixels");
-  const float median = median_of(values);
-  cv::Mat valid = (depth > 0) & mask &
-                  (cv::abs(depth - median) <= static_cast<float>(params.max_depth_deviation_m));
+  const float median_depth = static_cast<float>(median(values, EvenMedian::upper));
+  cv::Mat valid =
+      (depth > 0) & mask &
+      (cv::abs(depth - median_depth) <= static_cast<float>(params.max_depth_deviation_m));
   cv::Mat inner;
   cv::erode(mask, inner, cv::Mat(), {-1, -1}, params.edge_band_px);
   cv::Mat kept = mask.clone();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/common/statistics.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -57,15 +58,7 @@ std::optional<double> median_valid_depth(const cv::Mat& depth_m, const cv::Mat& 
         values.push_back(row[u]);
   }
   if (values.empty() || static_cast<int>(values.size()) < min_valid_pixels) return std::nullopt;
-  const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(middle), values.end());
-  double median = values[middle];
-  if (values.size() % 2 == 0) {
-    const float below =
-        *std::max_element(values.begin(), values.begin() + static_cast<long>(middle));
-    median = 0.5 * (median + below);
-  }
-  return median;
+  return median(values, EvenMedian::mean);
 }
 
 DepthCompensator::DepthCompensator(const Pose& T_base_camera, const DepthCompensationParams& params)

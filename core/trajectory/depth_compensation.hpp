@@ -47,7 +47,8 @@ DepthCorrection compensate_depth(const Pose& T_base_tcp_nominal,
                                  const Pose& T_base_camera, const DepthCompensationParams& params);
 
 /// Median of the valid (finite, > 0) depths of `depth_m` (CV_32F metres) under `mask` (CV_8U,
-/// nonzero = use; empty = whole image); nullopt with fewer than `min_valid_pixels` of them.
+/// nonzero = use; empty = whole image), the mean of the two middle values for an even count
+/// (core/common/statistics.hpp); nullopt with fewer than `min_valid_pixels` of them.
 std::optional<double> median_valid_depth(const cv::Mat& depth_m, const cv::Mat& mask,
                                          int min_valid_pixels = 1);
 

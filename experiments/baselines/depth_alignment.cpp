@@ -5,17 +5,9 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/common/statistics.hpp"
 
 namespace gv2r::exp {
-namespace {
-
-double median_of(std::vector<double> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
-
-}  // namespace
 
 cv::Mat DepthMap::apply(const cv::Mat& estimated) const {
   cv::Mat metric(estimated.size(), CV_32F, cv::Scalar(0));
@@ -39,7 +31,8 @@ Eigen::Vector2i mask_median_pixel(const cv::Mat& mask) {
       }
   }
   core::require_input(!us.empty(), "depth alignment: the object mask is empty");
-  const Eigen::Vector2i median(static_cast<int>(median_of(us)), static_cast<int>(median_of(vs)));
+  const Eigen::Vector2i median(static_cast<int>(core::median(us, core::EvenMedian::upper)),
+                               static_cast<int>(core::median(vs, core::EvenMedian::upper)));
   if (mask.at<uchar>(median.y(), median.x())) return median;
   Eigen::Vector2i nearest = median;
   double best = std::numeric_limits<double>::infinity();
@@ -107,7 +100,8 @@ std::optional<DepthMap> fit_median_scale(const cv::Mat& estimated, const cv::Mat
   }
   if (est_values.empty()) return std::nullopt;
   DepthMap map;
-  map.alpha = median_of(real_values) / median_of(est_values);
+  map.alpha = core::median(real_values, core::EvenMedian::upper) /
+              core::median(est_values, core::EvenMedian::upper);
   map.beta = 0.0;
   map.pixels = static_cast<int>(est_values.size());
   return map;

@@ -22,9 +22,9 @@ struct DepthMap {
   cv::Mat apply(const cv::Mat& estimated) const;
 };
 
-/// The "mask median" pixel: (median u, median v) of the mask's pixels, or the nearest mask
-/// pixel when that point lies outside the mask (a concave mask). Throws core::InputError
-/// when the mask is empty.
+/// The "mask median" pixel: (median u, median v) of the mask's pixels (each the upper middle
+/// value for an even count, so a pixel coordinate), or the nearest mask pixel when that point
+/// lies outside the mask (a concave mask). Throws core::InputError when the mask is empty.
 Eigen::Vector2i mask_median_pixel(const cv::Mat& mask);
 
 /// RIGVid's alignment: least-squares alpha, beta over the pixels of the `window_px` x
@@ -37,7 +37,8 @@ std::optional<DepthMap> fit_affine_depth(const cv::Mat& estimated, const cv::Mat
                                          int window_px, int min_pixels);
 
 /// NovaFlow's calibration: alpha = median(real depth in mask) / median(estimated depth in
-/// mask) over pixels valid in both, beta = 0. Nullopt when no pixel is valid in both.
+/// mask) over pixels valid in both (upper middle values for an even count), beta = 0. Nullopt
+/// when no pixel is valid in both.
 std::optional<DepthMap> fit_median_scale(const cv::Mat& estimated, const cv::Mat& real_depth_m,
                                          const cv::Mat& mask);
 

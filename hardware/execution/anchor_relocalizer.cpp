@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/common/statistics.hpp"
+
 namespace gv2r::hw {
 
 AnchorRelocalizer::AnchorRelocalizer(const cv::Mat& first_rgb, const core::AnchorSet& anchors,
@@ -47,9 +49,8 @@ std::vector<std::optional<Eigen::Vector2d>> AnchorRelocalizer::locate(
     dv.push_back(warp.b.y() - predicted_uv[k].y());
   }
   if (!du.empty()) {  // the held object's offset from its plan changes slowly
-    std::nth_element(du.begin(), du.begin() + du.size() / 2, du.end());
-    std::nth_element(dv.begin(), dv.begin() + dv.size() / 2, dv.end());
-    offset_ = Eigen::Vector2d(du[du.size() / 2], dv[dv.size() / 2]);
+    offset_ = Eigen::Vector2d(core::median(du, core::EvenMedian::upper),
+                              core::median(dv, core::EvenMedian::upper));
   }
   return found;
 }

@@ -38,8 +38,9 @@ class AnchorRelocalizer {
   /// Per anchor, its position in `rgb` (same size as O0) searched near `predicted_uv` (its
   /// projection), or nothing when it is not found there. Call once per image, in time order:
   /// a search starts at the projection plus the held object's offset from it in the previous
-  /// image (the median over the anchors found there; zero at first, when the object still
-  /// rests where O0 saw it), with each anchor's last local deformation.
+  /// image (the median over the anchors found there, per axis, the upper middle value for an
+  /// even count; zero at first, when the object still rests where O0 saw it), with each
+  /// anchor's last local deformation.
   std::vector<std::optional<Eigen::Vector2d>> locate(
       const cv::Mat& rgb, const std::vector<Eigen::Vector2d>& predicted_uv);
 

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/common/error.hpp"
+#include "core/common/statistics.hpp"
 #include "core/io/json_file.hpp"
 #include "core/pipeline/accept_all_screen.hpp"
 #include "core/pipeline/directory_candidate_source.hpp"
@@ -26,9 +27,7 @@ std::optional<double> median_depth_change_m(const cv::Mat& depth_a_m, const cv::
         changes.push_back(std::fabs(a - b));
     }
   if (changes.size() < 100) return std::nullopt;
-  std::nth_element(changes.begin(), changes.begin() + static_cast<long>(changes.size() / 2),
-                   changes.end());
-  return changes[changes.size() / 2];
+  return core::median(changes, core::EvenMedian::upper);
 }
 
 FileTrialOutcome run_file_trial(Backend& backend, const FileTrialRequest& request,

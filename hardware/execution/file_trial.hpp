@@ -39,8 +39,8 @@ FileTrialOutcome run_file_trial(Backend& backend, const FileTrialRequest& reques
                                 core::MotionEstimator& estimator, const core::KinematicChain& chain,
                                 const core::GripperModel& gripper, const core::Config& config);
 
-/// Median |a - b| over the pixels of `mask` valid in both depth images (metres); nullopt when
-/// fewer than 100 such pixels exist.
+/// Median |a - b| over the pixels of `mask` valid in both depth images (metres; the upper
+/// middle value for an even count); nullopt when fewer than 100 such pixels exist.
 std::optional<double> median_depth_change_m(const cv::Mat& depth_a_m, const cv::Mat& depth_b_m,
                                             const cv::Mat& mask);
 

@@ -3,20 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/statistics.hpp"
+
 namespace gv2r::hw {
-namespace {
-
-double median_of(std::vector<double>& values) {
-  const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(middle), values.end());
-  double median = values[middle];
-  if (values.size() % 2 == 0)
-    median = 0.5 * (median +
-                    *std::max_element(values.begin(), values.begin() + static_cast<long>(middle)));
-  return median;
-}
-
-}  // namespace
 
 std::optional<HeldObjectDepth> measure_held_object_depth(
     const cv::Mat& depth_m, const core::Intrinsics& K,
@@ -41,13 +30,13 @@ std::optional<HeldObjectDepth> measure_held_object_depth(
         if (std::isfinite(d) && d > 0.0f) window.push_back(d);
       }
     if (window.empty()) continue;
-    const double difference = median_of(window) - p.z();
+    const double difference = core::median(window, core::EvenMedian::mean) - p.z();
     if (std::fabs(difference) <= options.gate_m) differences.push_back(difference);
   }
   if (static_cast<int>(differences.size()) < std::max(1, options.min_anchors)) return std::nullopt;
   HeldObjectDepth out;
   out.anchors_used = static_cast<int>(differences.size());
-  out.depth_error_m = median_of(differences);
+  out.depth_error_m = core::median(differences, core::EvenMedian::mean);
   return out;
 }
 

@@ -6,7 +6,8 @@
 // median valid depth of a small window is compared with the anchor's expected depth. Anchors whose
 // difference exceeds a gate look at another surface (the gripper, a self-occluding face, the
 // background) and are skipped; e_d is the median of the remaining differences (d_rs - d_exp of the
-// paper, read on the grasp neighbourhood).
+// paper, read on the grasp neighbourhood). Both medians take the mean of the two middle values
+// for an even count.
 
 #include <opencv2/core.hpp>
 #include <optional>

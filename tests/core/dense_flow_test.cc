@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/common/error.hpp"
+#include "core/common/statistics.hpp"
 #include "tests/fixtures/synthetic_video.hpp"
 
 namespace gv2r::core {
@@ -23,8 +24,7 @@ TEST(DenseFlow, RecoversAGlobalShift) {
   for (int y = 30; y < 210; y += 10)
     for (int x = 30; x < 290; x += 10)
       error.push_back((sample_flow(flow, {x + 0.5, y + 0.5}) - Eigen::Vector2d(3, -2)).norm());
-  std::nth_element(error.begin(), error.begin() + error.size() / 2, error.end());
-  EXPECT_LT(error[error.size() / 2], 0.2);
+  EXPECT_LT(median(error, EvenMedian::upper), 0.2);
 }
 
 TEST(DenseFlow, SamplesBilinearlyAndClampsAtTheBorder) {
