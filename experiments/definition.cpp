@@ -3,13 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "core/common/error.hpp"
 #include "core/config/yaml_keys.hpp"
+#include "core/io/text_file.hpp"
 #include "experiments/metrics.hpp"
 #include "experiments/trial_identity.hpp"
 
@@ -464,11 +463,8 @@ ExperimentDefinition parse_definition(const std::string& yaml_text, const std::s
 
 ExperimentDefinition read_definition_file(const std::filesystem::path& path,
                                           const DefinitionChecks& checks) {
-  std::ifstream in(path);
-  core::require_input(in.good(), path.string() + ": cannot open experiment definition");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_definition(text.str(), path.string(), checks);
+  return parse_definition(core::require_file_text(path, "cannot open experiment definition"),
+                          path.string(), checks);
 }
 
 namespace {

@@ -1,19 +1,15 @@
 #include "experiments/text_file.hpp"
 
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 
 namespace gv2r::exp {
 
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  core::require_input(in.good(), path.string() + ": missing or unreadable");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return core::require_file_text(path, "missing or unreadable");
 }
 
 void write_text_atomic(const std::filesystem::path& path, const std::string& text) {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 
 namespace gv2r::exp {
 namespace {
@@ -234,12 +235,8 @@ std::vector<std::string> deterministic_fields(const TrialRecord& record) {
 
 TrialsCsv read_trials_csv(const std::filesystem::path& path) {
   TrialsCsv csv;
-  std::ifstream in(path, std::ios::binary);
-  if (!in.good()) return csv;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  if (text.empty()) return csv;
+  const std::string text = core::read_file_text(path).value_or(std::string());
+  if (text.empty()) return csv;  // missing, unreadable or empty: no trials yet
   std::size_t start = 0;
   int line_number = 0;
   const std::size_t columns = trials_csv_columns().size();

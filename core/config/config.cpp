@@ -8,6 +8,7 @@
 #include "core/config/config_schema.hpp"
 #include "core/config/default_config.hpp"
 #include "core/config/yaml_keys.hpp"
+#include "core/io/text_file.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -97,14 +98,12 @@ void Config::merge_file(const std::filesystem::path& path) {
 }
 
 void Config::merge_file(const std::filesystem::path& path, std::vector<std::string>& problems) {
-  std::ifstream in(path);
-  if (!in.good()) {
+  const std::optional<std::string> text = read_file_text(path);
+  if (!text) {
     problems.push_back(path.string() + ": cannot open config file");
     return;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  merge_yaml(text.str(), path.string(), problems);
+  merge_yaml(*text, path.string(), problems);
 }
 
 void Config::merge_yaml(const std::string& yaml_text, const std::string& origin) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 #include "core/kinematics/urdf_loader.hpp"
 
 namespace gv2r::core {
@@ -90,7 +91,7 @@ const urdf::Joint& prismatic_joint(const urdf::ModelInterface& model, const std:
 
 GripperModel GripperModel::from_urdf_file(const std::filesystem::path& urdf_path,
                                           const GripperSpec& spec) {
-  return from_urdf_string(urdf_loader::read_text_file(urdf_path.string()), urdf_path.string(),
+  return from_urdf_string(require_file_text(urdf_path, "cannot open URDF file"), urdf_path.string(),
                           spec);
 }
 

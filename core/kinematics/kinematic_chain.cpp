@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 #include "core/kinematics/urdf_loader.hpp"
 
 namespace gv2r::core {
@@ -74,8 +75,8 @@ std::filesystem::path KinematicChain::default_urdf_path() {
 
 KinematicChain KinematicChain::from_urdf_file(const std::filesystem::path& urdf_path,
                                               const ToolFrame& tool, const std::string& base_link) {
-  return from_urdf_string(urdf_loader::read_text_file(urdf_path.string()), urdf_path.string(), tool,
-                          base_link);
+  return from_urdf_string(require_file_text(urdf_path, "cannot open URDF file"), urdf_path.string(),
+                          tool, base_link);
 }
 
 KinematicChain KinematicChain::from_urdf_string(const std::string& urdf_xml,

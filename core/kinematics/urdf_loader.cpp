@@ -4,12 +4,12 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <mutex>
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 
 namespace gv2r::core::urdf_loader {
 namespace {
@@ -130,16 +130,8 @@ std::vector<std::string> mesh_files(const urdf::ModelInterface& model) {
   return files;
 }
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path);
-  require_input(in.good(), path + ": cannot open URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 urdf::ModelInterfaceSharedPtr parse_file(const std::string& path) {
-  return parse(read_text_file(path), path);
+  return parse(require_file_text(path, "cannot open URDF file"), path);
 }
 
 }  // namespace gv2r::core::urdf_loader

@@ -19,8 +19,6 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& urdf_xml, const std::stri
 
 /// Reads and parses a file; throws InputError naming the file when it cannot be read.
 urdf::ModelInterfaceSharedPtr parse_file(const std::string& path);
-/// The whole text of a file; throws InputError naming the file when it cannot be read.
-std::string read_text_file(const std::string& path);
 
 /// The child link of the deepest revolute joint below `base_link` (the flange of a serial arm).
 /// Throws InputError when there is none or when two branches are equally deep.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/io/text_file.hpp"
 #include "core/kinematics/kinematic_chain.hpp"
 #include "tests/fixtures/cli.hpp"
 #include "tests/fixtures/vendor_urdf.hpp"
@@ -107,10 +108,8 @@ TEST(RobotFkCli, BadInputIsExitTwoWithOneLine) {
   // A broken URDF names the file and the joint.
   const fs::path bad = fs::path(GV2R_TEST_OUTPUT_DIR) / "swapped_limits.urdf";
   {
-    std::ifstream in(gv2r::core::KinematicChain::default_urdf_path());
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string urdf = text.str();
+    std::string urdf =
+        gv2r::core::read_file_text(gv2r::core::KinematicChain::default_urdf_path()).value_or("");
     const std::string from = "lower=\"-2.2689\" upper=\"2.2689\"";
     urdf.replace(urdf.find(from), from.size(), "lower=\"2.2689\" upper=\"-2.2689\"");
     std::ofstream(bad) << urdf;

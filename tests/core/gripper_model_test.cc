@@ -6,16 +6,14 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 #include "core/kinematics/kinematic_chain.hpp"
 
 namespace gv2r::core {
 namespace {
 
 std::string rm75_urdf_text() {
-  std::ifstream in(KinematicChain::default_urdf_path());
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return require_file_text(KinematicChain::default_urdf_path(), "cannot open URDF file");
 }
 
 std::string replaced_all(std::string text, const std::string& from, const std::string& to) {

@@ -1,4 +1,5 @@
 #include "core/io/image_file.hpp"
+#include "core/io/text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,10 +19,7 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-std::string bytes_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string bytes_of(const fs::path& path) { return read_file_text(path).value_or(std::string()); }
 
 void write_bytes(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc)

@@ -8,15 +8,13 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 
 namespace gv2r::core {
 namespace {
 
 std::string rm75_urdf_text() {
-  std::ifstream in(KinematicChain::default_urdf_path());
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return require_file_text(KinematicChain::default_urdf_path(), "cannot open URDF file");
 }
 
 // Replaces the first occurrence of `from` (which must exist) in `text`.

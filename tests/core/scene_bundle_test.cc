@@ -14,6 +14,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
+#include "core/io/text_file.hpp"
 #include "tests/common/shared_data.hpp"
 
 namespace gv2r::core {
@@ -97,9 +98,7 @@ TEST(SceneBundle, EightBitDepthIsRejected) {
 // bundle names the file instead of failing on the empty image it got back.
 TEST(SceneBundle, DepthThatFailsPartWayThroughDecodingIsNamed) {
   const fs::path dir = copy_real_scene("depthcut");
-  std::ifstream in(dir / "depth.png", std::ios::binary);
-  std::string bytes(std::istreambuf_iterator<char>(in), {});
-  in.close();
+  std::string bytes = read_file_text(dir / "depth.png").value_or(std::string());
   bytes.erase(bytes.size() / 2, 4);
   std::ofstream(dir / "depth.png", std::ios::binary | std::ios::trunc)
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/common/error.hpp"
+#include "core/io/text_file.hpp"
 #include "tests/fixtures/input_error.hpp"
 #include "tests/fixtures/synthetic_video.hpp"
 #include "tests/fixtures/video_files.hpp"
@@ -105,8 +106,7 @@ std::string write_mjpg_avi(const fs::path& path, const std::vector<cv::Mat>& fra
     EXPECT_TRUE(writer.isOpened()) << path;
     for (const auto& frame : frames) writer.write(frame);
   }
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return read_file_text(path).value_or(std::string());
 }
 
 void overwrite(const fs::path& path, const std::string& bytes) {

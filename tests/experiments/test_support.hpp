@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/io/text_file.hpp"
 #include "experiments/definition.hpp"
 #include "experiments/method_registry.hpp"
 #include "experiments/trial.hpp"
@@ -24,10 +25,7 @@ inline fs::path fresh_dir(const std::string& name) {
 }
 
 inline std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return core::read_file_text(path).value_or(std::string());
 }
 
 inline void write_text(const fs::path& path, const std::string& text) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 
+#include "core/io/text_file.hpp"
 #include "sim/common/random.hpp"
 #include "sim/model/mujoco_handles.hpp"
 #include "sim/model/mujoco_state.hpp"
@@ -144,8 +145,7 @@ TEST(RobotMjcf, RejectsAMissingOrMeshUrdf) {
   const std::filesystem::path dir = std::filesystem::path(GV2R_TEST_OUTPUT_DIR);
   std::filesystem::create_directories(dir);
   const auto path = dir / "mesh.urdf";
-  std::ifstream in(default_robot_urdf());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = core::read_file_text(default_robot_urdf()).value_or(std::string());
   const std::string box = "<geometry><cylinder radius=\"0.06\" length=\"0.12\"/></geometry>";
   for (size_t at = text.find(box); at != std::string::npos; at = text.find(box))
     text.replace(at, box.size(), "<geometry><mesh filename=\"base.stl\"/></geometry>");

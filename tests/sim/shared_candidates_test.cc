@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/io/text_file.hpp"
 #include "core/pipeline/motion_estimator.hpp"
 #include "sim/trial/sim_trial.hpp"
 
@@ -129,8 +130,7 @@ SimTrialOutcome run_variant(const core::Config& config, const fs::path& out,
 }
 
 std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return core::read_file_text(path).value_or(std::string());
 }
 
 // Verification statistics of two runs over the same candidates, equal bit for bit.

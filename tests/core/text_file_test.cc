@@ -1,0 +1,48 @@
+#include "core/io/text_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/common/error.hpp"
+
+namespace gv2r::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR) / "text_file" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(TextFile, ReadsEveryByteUnchanged) {
+  const fs::path path = scratch("bytes") / "data.bin";
+  const std::string bytes("a\r\nb\0c\n\xff", 8);
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_EQ(read_file_text(path), bytes);
+  EXPECT_EQ(require_file_text(path, "cannot open"), bytes);
+}
+
+TEST(TextFile, AnEmptyFileIsEmptyText) {
+  const fs::path path = scratch("empty") / "empty.txt";
+  std::ofstream(path, std::ios::binary).flush();
+  EXPECT_EQ(read_file_text(path), std::string());
+}
+
+TEST(TextFile, AMissingFileIsNoTextOrAnInputErrorNamingIt) {
+  const fs::path path = scratch("missing") / "absent.yaml";
+  EXPECT_EQ(read_file_text(path), std::nullopt);
+  try {
+    require_file_text(path, "cannot open config file");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": cannot open config file");
+  }
+}
+
+}  // namespace
+}  // namespace gv2r::core
