@@ -48,11 +48,21 @@ core::CandidateResult rejected_candidate(const std::string& name, const std::str
   return result;
 }
 
+cv::Size camera_size(const core::SceneBundle& observation) {
+  return cv::Size(observation.rgb.cols, observation.rgb.rows);
+}
+
+Eigen::Vector3d mean_p_camera(const core::AnchorSet& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& point : points) mean += point.p_camera;
+  return mean / static_cast<double>(points.size());
+}
+
 core::VideoSource open_candidate_video(const core::CandidateVideo& candidate,
                                        const core::SceneBundle& observation,
                                        const core::TrackingParams& tracking) {
-  return core::VideoSource(candidate.video, cv::Size(observation.rgb.cols, observation.rgb.rows),
-                           tracking.fit_mode, tracking.aspect_tolerance);
+  return core::VideoSource(candidate.video, camera_size(observation), tracking.fit_mode,
+                           tracking.aspect_tolerance);
 }
 
 core::TrackingParams baseline_tracking_params(const core::Config& config,

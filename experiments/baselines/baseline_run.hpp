@@ -1,14 +1,16 @@
 #pragma once
-// What the three reproduced-style baselines share around their own motion estimate: opening a
-// candidate, summarising it as a CandidateResult, the selection rule (the first candidate the
-// method can process, in batch order: they have no geometric gate, only the semantic
-// screening that ran before) and the diagnostics folder.
+// What the three reproduced-style baselines share around their own motion estimate (the
+// skeleton of their estimate() is baseline_estimator.hpp): the camera size, the object origin,
+// opening a candidate, summarising it as a CandidateResult, the selection rule (the first candidate
+// the method can process, in batch order: they have no geometric gate, only the semantic screening
+// that ran before) and the diagnostics folder.
 
 #include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "core/anchors/anchor_set.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/config/config.hpp"
 #include "core/io/scene_bundle.hpp"
@@ -47,6 +49,13 @@ core::CandidateResult summarise_candidate(const std::string& name,
 
 /// A candidate the method cannot use, with the reason.
 core::CandidateResult rejected_candidate(const std::string& name, const std::string& reason);
+
+/// The observation's image size (the camera size every candidate video is mapped to).
+cv::Size camera_size(const core::SceneBundle& observation);
+
+/// The mean of the points' first-frame 3D positions (camera frame): the object origin the
+/// motion is fitted about. `points` must not be empty.
+Eigen::Vector3d mean_p_camera(const core::AnchorSet& points);
 
 /// Opens the candidate's video at the observation's camera size with the `tracking` section's
 /// fit mode. Throws InputError naming the file.

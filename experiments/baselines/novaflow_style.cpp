@@ -7,7 +7,6 @@
 #include "core/common/error.hpp"
 #include "core/tracking/dis_tracker.hpp"
 #include "experiments/baselines/baseline_params.hpp"
-#include "experiments/baselines/baseline_run.hpp"
 #include "experiments/baselines/depth_alignment.hpp"
 #include "experiments/baselines/depth_video.hpp"
 #include "experiments/baselines/frame_to_first_motion.hpp"
@@ -40,70 +39,90 @@ core::AnchorSet dense_mask_points(const core::SceneBundle& observation, int stri
   return points;
 }
 
-core::VerifyRun NovaflowStyleEstimator::estimate(const core::SceneBundle& observation,
-                                                 const std::vector<core::CandidateVideo>& batch,
-                                                 const core::Config& config,
-                                                 const core::VerifyRunOptions& options) {
-  const auto start = Clock::now();
-  const NovaflowParams params = NovaflowParams::from_config(config);
-  // Dense flow always comes from DIS here (NovaFlow tracks the whole mask densely) with the
-  // baseline's own preset; the tracking section supplies the confidence rule and fit mode.
-  core::TrackingParams tracking = core::tracking_params_from_config(config);
-  tracking.dis_preset = params.dis_preset;
-  require_mono_depth(batch, "novaflow_style");
-  core::VerifyRun run;
-  auto t0 = Clock::now();
-  run.result.anchors =
-      dense_mask_points(observation, params.grid_stride_px, params.boundary_margin_px);
-  run.timings.anchors_s = seconds_since(t0);
-  core::require_input(static_cast<int>(run.result.anchors.size()) >= params.min_points,
-                      "novaflow_style: the object mask yields " +
-                          std::to_string(run.result.anchors.size()) +
+namespace {
+
+// NovaFlow's steps of one call (novaflow_style.hpp): the dense mask points; per candidate the
+// median depth scale, DIS flow and the frame-to-first fit.
+class NovaflowSteps final : public BaselineSteps {
+ public:
+  NovaflowSteps(const core::SceneBundle& observation,
+                const std::vector<core::CandidateVideo>& batch, const core::Config& config)
+      : observation_(observation),
+        params_(NovaflowParams::from_config(config)),
+        tracking_(core::tracking_params_from_config(config)) {
+    // Dense flow always comes from DIS here (NovaFlow tracks the whole mask densely) with the
+    // baseline's own preset; the tracking section supplies the confidence rule and fit mode.
+    tracking_.dis_preset = params_.dis_preset;
+    require_mono_depth(batch, "novaflow_style");
+  }
+
+  core::AnchorSet sample_points() override {
+    return dense_mask_points(observation_, params_.grid_stride_px, params_.boundary_margin_px);
+  }
+
+  void prepare(const core::AnchorSet& points) override;
+  CandidateOutcome process(const core::CandidateVideo& candidate, const core::AnchorSet& points,
+                           core::VerifyTimings& timings) override;
+
+ private:
+  const core::SceneBundle& observation_;
+  const NovaflowParams params_;
+  core::TrackingParams tracking_;
+  cv::Mat mask_;
+  Eigen::Vector3d object_origin_ = Eigen::Vector3d::Zero();
+};
+
+// Enough flow points; the object origin is the mean of those with depth.
+void NovaflowSteps::prepare(const core::AnchorSet& points) {
+  core::require_input(static_cast<int>(points.size()) >= params_.min_points,
+                      "novaflow_style: the object mask yields " + std::to_string(points.size()) +
                           " flow points, fewer than baselines.novaflow.min_points = " +
-                          std::to_string(params.min_points));
-  const cv::Mat mask = observation.object_mask();
-  Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
+                          std::to_string(params_.min_points));
+  mask_ = observation_.object_mask();
   int with_depth = 0;
-  for (const auto& point : run.result.anchors)
+  for (const auto& point : points)
     if (point.p_camera.z() > 0.0) {
-      object_origin += point.p_camera;
+      object_origin_ += point.p_camera;
       ++with_depth;
     }
-  if (with_depth > 0) object_origin /= with_depth;
-  const core::Intrinsics& K = observation.intrinsics;
-  const cv::Size camera_size(observation.rgb.cols, observation.rgb.rows);
+  if (with_depth > 0) object_origin_ /= with_depth;
+}
 
-  auto process = [&](const core::CandidateVideo& candidate,
-                     core::VerifyTimings& timings) -> CandidateOutcome {
-    CandidateOutcome outcome;
-    auto t_pose = Clock::now();
-    const DepthVideo depth(candidate.mono_depth, camera_size, params.png_scale);
-    const auto scale = fit_median_scale(depth.frame(0), observation.depth_m, mask);
-    timings.pnp_s += seconds_since(t_pose);
-    if (!scale) {
-      outcome.result = rejected_candidate(
-          candidate.name, "median depth scale failed: no mask pixel valid in both depths");
-      return outcome;
-    }
-    const auto t_track = Clock::now();
-    core::VideoSource video = open_candidate_video(candidate, observation, tracking);
-    const core::Tracks flow = core::track_dis(observation.rgb, run.result.anchors, video, tracking);
-    timings.tracking_s += seconds_since(t_track);
-    t_pose = Clock::now();
-    outcome =
-        frame_to_first_motion(candidate.name, flow, depth,
-                              [&](const cv::Mat& estimated) { return scale->apply(estimated); }, K,
-                              object_origin, observation.T_base_camera,
-                              {params.min_points, tracking.min_confidence,
-                               params.min_valid_fraction, params.smooth_window, params.smooth_order,
-                               "baselines.novaflow.min_valid_fraction", "flow points"});
-    timings.pnp_s += seconds_since(t_pose);
+CandidateOutcome NovaflowSteps::process(const core::CandidateVideo& candidate,
+                                        const core::AnchorSet& points,
+                                        core::VerifyTimings& timings) {
+  CandidateOutcome outcome;
+  auto t_pose = Clock::now();
+  const DepthVideo depth(candidate.mono_depth, camera_size(observation_), params_.png_scale);
+  const auto scale = fit_median_scale(depth.frame(0), observation_.depth_m, mask_);
+  timings.pnp_s += seconds_since(t_pose);
+  if (!scale) {
+    outcome.result = rejected_candidate(
+        candidate.name, "median depth scale failed: no mask pixel valid in both depths");
     return outcome;
-  };
-  select_first_processable(batch, process, run);
-  run.timings.total_s = seconds_since(start);
-  write_baseline_diagnostics(options, run, config);
-  return run;
+  }
+  const auto t_track = Clock::now();
+  core::VideoSource video = open_candidate_video(candidate, observation_, tracking_);
+  const core::Tracks flow = core::track_dis(observation_.rgb, points, video, tracking_);
+  timings.tracking_s += seconds_since(t_track);
+  t_pose = Clock::now();
+  outcome = frame_to_first_motion(
+      candidate.name, flow, depth,
+      [&](const cv::Mat& estimated) { return scale->apply(estimated); }, observation_.intrinsics,
+      object_origin_, observation_.T_base_camera,
+      {params_.min_points, tracking_.min_confidence, params_.min_valid_fraction,
+       params_.smooth_window, params_.smooth_order, "baselines.novaflow.min_valid_fraction",
+       "flow points"});
+  timings.pnp_s += seconds_since(t_pose);
+  return outcome;
+}
+
+}  // namespace
+
+std::unique_ptr<BaselineSteps> NovaflowStyleEstimator::begin(
+    const core::SceneBundle& observation, const std::vector<core::CandidateVideo>& batch,
+    const core::Config& config, const core::VerifyRunOptions&) const {
+  return std::make_unique<NovaflowSteps>(observation, batch, config);
 }
 
 std::unique_ptr<core::MotionEstimator> make_novaflow_style_estimator() {

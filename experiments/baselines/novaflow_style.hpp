@@ -16,7 +16,7 @@
 
 #include "core/anchors/anchor_set.hpp"
 #include "core/io/scene_bundle.hpp"
-#include "core/pipeline/motion_estimator.hpp"
+#include "experiments/baselines/baseline_estimator.hpp"
 
 namespace gv2r::exp {
 
@@ -26,15 +26,17 @@ namespace gv2r::exp {
 core::AnchorSet dense_mask_points(const core::SceneBundle& observation, int stride_px,
                                   double boundary_margin_px);
 
-class NovaflowStyleEstimator final : public core::MotionEstimator {
+/// Throws InputError on bad files (a candidate without mono_depth, unreadable frames) or config
+/// values, or when the mask yields too few points.
+class NovaflowStyleEstimator final : public BaselineEstimator {
  public:
   std::string method() const override { return "novaflow_style"; }
-  /// Throws InputError on bad files (a candidate without mono_depth, unreadable frames) or
-  /// config values, or when the mask yields too few points.
-  core::VerifyRun estimate(const core::SceneBundle& observation,
-                           const std::vector<core::CandidateVideo>& batch,
-                           const core::Config& config,
-                           const core::VerifyRunOptions& options) override;
+
+ protected:
+  std::unique_ptr<BaselineSteps> begin(const core::SceneBundle& observation,
+                                       const std::vector<core::CandidateVideo>& batch,
+                                       const core::Config& config,
+                                       const core::VerifyRunOptions& options) const override;
 };
 
 std::unique_ptr<core::MotionEstimator> make_novaflow_style_estimator();

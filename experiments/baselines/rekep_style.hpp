@@ -17,7 +17,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/pipeline/motion_estimator.hpp"
+#include "experiments/baselines/baseline_estimator.hpp"
 
 namespace gv2r::exp {
 
@@ -25,14 +25,16 @@ namespace gv2r::exp {
 /// i = 1..n+1 (the last one is the final frame T-1), duplicates and frame 0 removed.
 std::vector<int> subgoal_frames(int frame_count, int intermediate_subgoals);
 
-class RekepStyleEstimator final : public core::MotionEstimator {
+/// Throws InputError on bad files or config values.
+class RekepStyleEstimator final : public BaselineEstimator {
  public:
   std::string method() const override { return "rekep_style"; }
-  /// Throws InputError on bad files or config values.
-  core::VerifyRun estimate(const core::SceneBundle& observation,
-                           const std::vector<core::CandidateVideo>& batch,
-                           const core::Config& config,
-                           const core::VerifyRunOptions& options) override;
+
+ protected:
+  std::unique_ptr<BaselineSteps> begin(const core::SceneBundle& observation,
+                                       const std::vector<core::CandidateVideo>& batch,
+                                       const core::Config& config,
+                                       const core::VerifyRunOptions& options) const override;
 };
 
 std::unique_ptr<core::MotionEstimator> make_rekep_style_estimator();

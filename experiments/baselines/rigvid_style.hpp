@@ -18,19 +18,21 @@
 
 #include <memory>
 
-#include "core/pipeline/motion_estimator.hpp"
+#include "experiments/baselines/baseline_estimator.hpp"
 
 namespace gv2r::exp {
 
-class RigvidStyleEstimator final : public core::MotionEstimator {
+/// Throws InputError on bad files (a candidate without mono_depth, unreadable video or depth
+/// frames, a depth video with fewer frames than its video) or config values.
+class RigvidStyleEstimator final : public BaselineEstimator {
  public:
   std::string method() const override { return "rigvid_style"; }
-  /// Throws InputError on bad files (a candidate without mono_depth, unreadable video or
-  /// depth frames, a depth video with fewer frames than its video) or config values.
-  core::VerifyRun estimate(const core::SceneBundle& observation,
-                           const std::vector<core::CandidateVideo>& batch,
-                           const core::Config& config,
-                           const core::VerifyRunOptions& options) override;
+
+ protected:
+  std::unique_ptr<BaselineSteps> begin(const core::SceneBundle& observation,
+                                       const std::vector<core::CandidateVideo>& batch,
+                                       const core::Config& config,
+                                       const core::VerifyRunOptions& options) const override;
 };
 
 std::unique_ptr<core::MotionEstimator> make_rigvid_style_estimator();
