@@ -42,4 +42,21 @@ CandidateOutcome frame_to_first_motion(const std::string& name, const core::Trac
   return outcome;
 }
 
+CandidateOutcome track_and_fit_frame_to_first(
+    const core::CandidateVideo& candidate, const core::SceneBundle& observation,
+    const core::TrackingParams& tracking, const TrackPoints& track, const DepthVideo& depth,
+    const DepthCalibration& calibrate, const Eigen::Vector3d& object_origin_camera,
+    const FrameToFirstMotionParams& params, core::VerifyTimings& timings) {
+  const auto t_track = Clock::now();
+  core::VideoSource video = open_candidate_video(candidate, observation, tracking);
+  const core::Tracks tracks = track(video);
+  timings.tracking_s += seconds_since(t_track);
+  const auto t_pose = Clock::now();
+  CandidateOutcome outcome =
+      frame_to_first_motion(candidate.name, tracks, depth, calibrate, observation.intrinsics,
+                            object_origin_camera, observation.T_base_camera, params);
+  timings.pnp_s += seconds_since(t_pose);
+  return outcome;
+}
+
 }  // namespace gv2r::exp

@@ -34,4 +34,16 @@ CandidateOutcome frame_to_first_motion(const std::string& name, const core::Trac
                                        const core::Pose& T_base_camera,
                                        const FrameToFirstMotionParams& params);
 
+/// Follows the points through the candidate's video.
+using TrackPoints = std::function<core::Tracks(core::VideoSource& video)>;
+
+/// A depth-lifting baseline's candidate step after its depth calibration: the candidate's video
+/// opened (open_candidate_video) and tracked by `track` (time added to timings.tracking_s), then
+/// frame_to_first_motion about `object_origin_camera` (time added to timings.pnp_s).
+CandidateOutcome track_and_fit_frame_to_first(
+    const core::CandidateVideo& candidate, const core::SceneBundle& observation,
+    const core::TrackingParams& tracking, const TrackPoints& track, const DepthVideo& depth,
+    const DepthCalibration& calibrate, const Eigen::Vector3d& object_origin_camera,
+    const FrameToFirstMotionParams& params, core::VerifyTimings& timings);
+
 }  // namespace gv2r::exp

@@ -101,20 +101,16 @@ CandidateOutcome NovaflowSteps::process(const core::CandidateVideo& candidate,
         candidate.name, "median depth scale failed: no mask pixel valid in both depths");
     return outcome;
   }
-  const auto t_track = Clock::now();
-  core::VideoSource video = open_candidate_video(candidate, observation_, tracking_);
-  const core::Tracks flow = core::track_dis(observation_.rgb, points, video, tracking_);
-  timings.tracking_s += seconds_since(t_track);
-  t_pose = Clock::now();
-  outcome = frame_to_first_motion(
-      candidate.name, flow, depth,
-      [&](const cv::Mat& estimated) { return scale->apply(estimated); }, observation_.intrinsics,
-      object_origin_, observation_.T_base_camera,
+  return track_and_fit_frame_to_first(
+      candidate, observation_, tracking_,
+      [&](core::VideoSource& video) {
+        return core::track_dis(observation_.rgb, points, video, tracking_);
+      },
+      depth, [&](const cv::Mat& estimated) { return scale->apply(estimated); }, object_origin_,
       {params_.min_points, tracking_.min_confidence, params_.min_valid_fraction,
        params_.smooth_window, params_.smooth_order, "baselines.novaflow.min_valid_fraction",
-       "flow points"});
-  timings.pnp_s += seconds_since(t_pose);
-  return outcome;
+       "flow points"},
+      timings);
 }
 
 }  // namespace

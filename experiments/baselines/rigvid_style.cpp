@@ -64,21 +64,16 @@ CandidateOutcome RigvidSteps::process(const core::CandidateVideo& candidate,
                             " valid depth pairs, constant or inverted depth at the mask median");
     return outcome;
   }
-  const auto t_track = Clock::now();
-  core::VideoSource video = open_candidate_video(candidate, observation_, tracking_);
-  const core::Tracks tracks =
-      core::track_candidate(observation_.rgb, anchors, video, tracking_, {}, mask_);
-  timings.tracking_s += seconds_since(t_track);
-  t_pose = Clock::now();
-  outcome = frame_to_first_motion(
-      candidate.name, tracks, depth,
-      [&](const cv::Mat& estimated) { return map->apply(estimated); }, observation_.intrinsics,
-      object_origin_, observation_.T_base_camera,
+  return track_and_fit_frame_to_first(
+      candidate, observation_, tracking_,
+      [&](core::VideoSource& video) {
+        return core::track_candidate(observation_.rgb, anchors, video, tracking_, {}, mask_);
+      },
+      depth, [&](const cv::Mat& estimated) { return map->apply(estimated); }, object_origin_,
       {params_.min_points, tracking_.min_confidence, params_.min_valid_fraction,
        params_.smooth_window, params_.smooth_order, "baselines.rigvid.min_valid_fraction",
-       "anchors"});
-  timings.pnp_s += seconds_since(t_pose);
-  return outcome;
+       "anchors"},
+      timings);
 }
 
 }  // namespace

@@ -6,18 +6,14 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "tests/fixtures/video_files.hpp"
 
 namespace gv2r::core {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(GV2R_TEST_OUTPUT_DIR) / "text_file" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return fixtures::fresh_output_dir("text_file", name); }
 
 TEST(TextFile, ReadsEveryByteUnchanged) {
   const fs::path path = scratch("bytes") / "data.bin";
