@@ -8,8 +8,9 @@ namespace gv2r::app {
 
 void LogOptions::add_to(CLI::App& command) {
   auto* quiet_flag = command.add_flag("-q,--quiet", quiet,
-                                      "Print only errors and the final line (log.txt "
-                                      "in the output folder still holds the full log)");
+                                      "Print only errors and the final line (run: the "
+                                      "outcome and the report's path; log.txt in the output "
+                                      "folder still holds the full log)");
   auto* verbose_flag = command.add_flag("-v,--verbose", verbose,
                                         "Also print per-frame detail (tracking, PnP per frame)");
   quiet_flag->excludes(verbose_flag);

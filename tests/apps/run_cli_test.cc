@@ -30,14 +30,17 @@ fs::path fresh(const std::string& name) {
   return dir;
 }
 
-TEST(RunCli, QuietPrintsTheOutcomeOnlyAndLogTxtHoldsEveryStageAndFrame) {
+TEST(RunCli, QuietPrintsTheOutcomeAndReportOnlyAndLogTxtHoldsEveryStageAndFrame) {
   const fs::path out = fresh("quiet");
   const auto r =
       run_cli("run --task lifting --backend sim --seed 1 -q --out '" + out.string() + "'" + kSmall);
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output();
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(std::ranges::count(r.out, '\n'), 1) << r.out;
+  // The outcome, then the report's path as the last line.
+  EXPECT_EQ(std::ranges::count(r.out, '\n'), 2) << r.out;
   EXPECT_EQ(r.out.rfind("outcome: ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\nreport: " + (out / "report.html").string() + "\n"), std::string::npos)
+      << r.out;
 
   const std::string log = read_whole_file(out / "log.txt");
   std::size_t at = 0;
