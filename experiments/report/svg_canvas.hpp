@@ -7,10 +7,11 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/xml_escape.hpp"
+
 namespace gv2r::exp {
 
-/// `text` with &, <, >, " and ' replaced by their entities (for SVG and HTML alike).
-std::string escape_xml(const std::string& text);
+using core::escape_xml;  ///< for SVG and HTML alike (core/common/xml_escape.hpp)
 
 struct Stroke {
   Stroke(std::string colour_ = "#000", double width_ = 1.0, std::string dash_ = "",

@@ -5,33 +5,9 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "core/common/xml_escape.hpp"
+
 namespace gv2r::sim {
-namespace {
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string format_number(double value) {
   if (value == 0.0) return "0";  // also turns -0 into 0
@@ -91,7 +67,7 @@ std::string XmlNode::to_string(int indent) const {
   std::ostringstream out;
   const std::string pad(indent * 2, ' ');
   out << pad << "<" << tag_;
-  for (const auto& [k, v] : attributes_) out << " " << k << "=\"" << escape(v) << "\"";
+  for (const auto& [k, v] : attributes_) out << " " << k << "=\"" << core::escape_xml(v) << "\"";
   if (children_.empty()) {
     out << "/>\n";
     return out.str();
