@@ -63,6 +63,187 @@ TrialSetup TrialSetup::from_config(const core::Config& config) {
   return s;
 }
 
+namespace {
+
+// One trial's stages in order; each step fills `trial` and says whether the trial goes on.
+class TrialRun {
+ public:
+  TrialRun(const TrialInterfaces& in, const core::KinematicChain& chain,
+           const core::GripperModel& gripper, const core::Config& config, const TrialSetup& setup)
+      : in_(in),
+        chain_(chain),
+        gripper_(gripper),
+        config_(config),
+        setup_(setup),
+        // Validate everything configurable before anything moves.
+        execution_options_(ExecutionOptions::from_config(config, setup.task)),
+        write_(!setup.out_dir.empty()) {}
+
+  TrialResult run() {
+    if (write_) fs::create_directories(setup_.out_dir);
+    take_snapshot();
+    if (estimate_until_selected() && plan() && execute()) check_task();
+    trial_.stage = core::current_stage();
+    trial_.timings.total_s = seconds_since(start_);
+    return std::move(trial_);
+  }
+
+ private:
+  void take_snapshot() {
+    const auto t0 = Clock::now();
+    core::StageLog stage("snapshot");
+    trial_.observation = in_.snapshot();
+    trial_.timings.snapshot_s = seconds_since(t0);
+    if (write_) core::write_scene_bundle(setup_.out_dir / "observation", trial_.observation);
+    stage.done(snapshot_summary(trial_.observation));
+  }
+
+  // Stages videogen, screen and estimate, batch after batch, until a candidate is selected
+  // or the budget is spent. False (with the failure class set) when none was selected.
+  bool estimate_until_selected() {
+    bool selected = false;
+    for (int batch_index = 0; !selected && trial_.candidates_drawn < setup_.candidate_budget;) {
+      const std::vector<core::CandidateVideo> drawn = draw_batch();
+      if (drawn.empty()) break;  // the source is exhausted
+      const std::vector<core::CandidateVideo> batch = screen(drawn);
+      if (batch.empty()) continue;
+      selected = estimate(batch, batch_index++);
+    }
+    if (!selected) classify_no_selection();
+    return selected;
+  }
+
+  std::vector<core::CandidateVideo> draw_batch() {
+    const int count =
+        std::min(setup_.candidates_per_batch, setup_.candidate_budget - trial_.candidates_drawn);
+    const auto t0 = Clock::now();
+    core::StageLog stage("videogen",
+                         draw_label(count, trial_.candidates_drawn, setup_.candidate_budget));
+    std::vector<core::CandidateVideo> drawn = in_.candidates->draw(static_cast<size_t>(count));
+    trial_.timings.video_s += seconds_since(t0);
+    stage.done(std::to_string(drawn.size()) + " drawn");
+    trial_.candidates_drawn += static_cast<int>(drawn.size());
+    return drawn;
+  }
+
+  std::vector<core::CandidateVideo> screen(const std::vector<core::CandidateVideo>& drawn) {
+    std::vector<core::CandidateVideo> batch;
+    core::set_current_stage("screen");
+    for (const core::CandidateVideo& c : drawn) {
+      const core::ScreenVerdict verdict = in_.screen->screen(c, trial_.observation.instruction);
+      trial_.screened.push_back({c.name, verdict.pass, verdict.reason});
+      log_screen_verdict(c.name, verdict);
+      if (verdict.pass) batch.push_back(c);
+    }
+    return batch;
+  }
+
+  bool estimate(const std::vector<core::CandidateVideo>& batch, int batch_index) {
+    core::VerifyRunOptions options;
+    if (write_)
+      options.out_dir = setup_.out_dir / "verify" / ("batch" + std::to_string(batch_index));
+    options.write_overlays = setup_.write_overlays;
+    core::StageLog stage("estimate", "batch " + std::to_string(batch_index) + ": " +
+                                         std::to_string(batch.size()) + " candidates");
+    core::VerifyRun run = in_.estimator->estimate(trial_.observation, batch, config_, options);
+    stage.done(run.result.selected ? "selected " + *run.result.selected : "none accepted");
+    trial_.timings.anchors_s += run.timings.anchors_s;
+    trial_.timings.tracking_s += run.timings.tracking_s;
+    trial_.timings.pnp_s += run.timings.pnp_s;
+    for (const core::CandidateResult& c : run.result.candidates) trial_.estimated.push_back(c);
+    const bool selected = run.result.selected.has_value();
+    trial_.verification = std::move(run.result);
+    return selected;
+  }
+
+  void classify_no_selection() {
+    bool all_lost = !trial_.estimated.empty();
+    for (const auto& c : trial_.estimated) all_lost = all_lost && lost_keypoints(c);
+    trial_.failure = all_lost ? "keypoint_loss" : "no_accepted_candidate";
+    trial_.failure_detail = trial_.estimated.empty()
+                                ? "the semantic screen rejected every one of the " +
+                                      std::to_string(trial_.candidates_drawn) + " candidates drawn"
+                                : "none of the " + std::to_string(trial_.candidates_drawn) +
+                                      " candidates drawn passed verification";
+  }
+
+  // Stage plan: grasp, induction, IK feasibility, smoothing. False when infeasible.
+  bool plan() {
+    {
+      core::StageLog stage("plan", "(grasp, TCP induction, IK, smoothing)");
+      trial_.plan =
+          core::make_plan(trial_.observation, trial_.verification, config_, chain_, gripper_);
+      trial_.timings.grasp_s = trial_.plan->timings.grasp_s;
+      trial_.timings.ik_s = trial_.plan->timings.ik_s;
+      if (write_) core::write_plan(setup_.out_dir, *trial_.plan, config_);
+      stage.done(plan_summary(*trial_.plan));
+    }
+    if (trial_.plan->feasible) return true;
+    const std::string why = trial_.plan->failure.value_or("workspace_limit");
+    trial_.failure = why == "no_grasp" ? "grasp_failure" : "workspace_limit";
+    trial_.failure_detail = why == "no_grasp" ? "no mask-valid grasp candidate"
+                                              : "the induced trajectory is not IK-feasible";
+    return false;
+  }
+
+  // Stage execution over the interface. In a dry run (setup.execute false) the backend checks
+  // and logs every motion command without sending it: the execution is rehearsed, and the
+  // trial ends there.
+  bool execute() {
+    const auto t0 = Clock::now();
+    FanOut fan_out(in_.observers);
+    {
+      core::StageLog stage("execution", setup_.execute ? "" : "(dry run)");
+      trial_.execution =
+          execute_plan(*in_.backend, chain_, *trial_.plan, trial_.verification.anchors,
+                       trial_.observation.rgb, execution_options_, &fan_out);
+      stage.done(execution_summary(*trial_.execution));
+    }
+    trial_.timings.execution_s = seconds_since(t0);
+    if (trial_.execution->failure) {
+      const bool fault = *trial_.execution->failure == "backend_fault";
+      trial_.failure = fault ? "error" : *trial_.execution->failure;
+      trial_.failure_detail = trial_.execution->failure_detail;
+    }
+    if (setup_.execute) return true;
+    if (!trial_.failure) {
+      trial_.failure = "not_run";
+      trial_.failure_detail =
+          "dry run: every motion command was checked and logged, none was sent; nothing moved";
+    }
+    return false;
+  }
+
+  // Stage task_check (simulation: the physics state; none on real hardware).
+  void check_task() {
+    if (in_.task_check) {
+      core::StageLog stage("task_check");
+      trial_.task_check = in_.task_check();
+      stage.done(trial_.task_check
+                     ? (trial_.task_check->success ? "achieved: " : "not achieved: ") +
+                           trial_.task_check->summary
+                     : "none available");
+    }
+    if (!trial_.failure && trial_.task_check && !trial_.task_check->success) {
+      trial_.failure = "task_not_achieved";
+      trial_.failure_detail = trial_.task_check->summary;
+    }
+    trial_.success = !trial_.failure.has_value();
+  }
+
+  const TrialInterfaces& in_;
+  const core::KinematicChain& chain_;
+  const core::GripperModel& gripper_;
+  const core::Config& config_;
+  const TrialSetup& setup_;
+  const ExecutionOptions execution_options_;
+  const bool write_;
+  const Clock::time_point start_ = Clock::now();
+  TrialResult trial_;
+};
+
+}  // namespace
+
 TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& chain,
                       const core::GripperModel& gripper, const core::Config& config,
                       const TrialSetup& setup) {
@@ -71,142 +252,7 @@ TrialResult run_trial(const TrialInterfaces& in, const core::KinematicChain& cha
                       "motion estimator are all required");
   core::require_input(setup.candidates_per_batch >= 1 && setup.candidate_budget >= 1,
                       "run: candidates per batch and the candidate budget must be >= 1");
-  // Validate everything configurable before anything moves.
-  const ExecutionOptions execution_options = ExecutionOptions::from_config(config, setup.task);
-
-  const auto start = Clock::now();
-  TrialResult trial;
-  const bool write = !setup.out_dir.empty();
-  if (write) fs::create_directories(setup.out_dir);
-
-  auto t0 = Clock::now();
-  {
-    core::StageLog stage("snapshot");
-    trial.observation = in.snapshot();
-    trial.timings.snapshot_s = seconds_since(t0);
-    if (write) core::write_scene_bundle(setup.out_dir / "observation", trial.observation);
-    stage.done(snapshot_summary(trial.observation));
-  }
-  const std::string instruction = trial.observation.instruction;
-
-  // Stage 1-2: draw, screen and estimate until a candidate is selected or the budget is spent.
-  bool selected = false;
-  int batch_index = 0;
-  while (!selected && trial.candidates_drawn < setup.candidate_budget) {
-    const int count =
-        std::min(setup.candidates_per_batch, setup.candidate_budget - trial.candidates_drawn);
-    t0 = Clock::now();
-    core::StageLog video_stage("videogen",
-                               draw_label(count, trial.candidates_drawn, setup.candidate_budget));
-    const std::vector<core::CandidateVideo> drawn = in.candidates->draw(static_cast<size_t>(count));
-    trial.timings.video_s += seconds_since(t0);
-    video_stage.done(std::to_string(drawn.size()) + " drawn");
-    if (drawn.empty()) break;  // the source is exhausted
-    trial.candidates_drawn += static_cast<int>(drawn.size());
-    std::vector<core::CandidateVideo> batch;
-    core::set_current_stage("screen");
-    for (const core::CandidateVideo& c : drawn) {
-      const core::ScreenVerdict verdict = in.screen->screen(c, instruction);
-      trial.screened.push_back({c.name, verdict.pass, verdict.reason});
-      log_screen_verdict(c.name, verdict);
-      if (verdict.pass) batch.push_back(c);
-    }
-    if (batch.empty()) continue;
-    core::VerifyRunOptions options;
-    if (write) options.out_dir = setup.out_dir / "verify" / ("batch" + std::to_string(batch_index));
-    options.write_overlays = setup.write_overlays;
-    core::StageLog estimate_stage("estimate", "batch " + std::to_string(batch_index) + ": " +
-                                                  std::to_string(batch.size()) + " candidates");
-    ++batch_index;
-    core::VerifyRun run = in.estimator->estimate(trial.observation, batch, config, options);
-    estimate_stage.done(run.result.selected ? "selected " + *run.result.selected : "none accepted");
-    trial.timings.anchors_s += run.timings.anchors_s;
-    trial.timings.tracking_s += run.timings.tracking_s;
-    trial.timings.pnp_s += run.timings.pnp_s;
-    for (const core::CandidateResult& c : run.result.candidates) trial.estimated.push_back(c);
-    selected = run.result.selected.has_value();
-    trial.verification = std::move(run.result);
-  }
-
-  if (!selected) {
-    bool all_lost = !trial.estimated.empty();
-    for (const auto& c : trial.estimated) all_lost = all_lost && lost_keypoints(c);
-    trial.failure = all_lost ? "keypoint_loss" : "no_accepted_candidate";
-    trial.failure_detail = trial.estimated.empty()
-                               ? "the semantic screen rejected every one of the " +
-                                     std::to_string(trial.candidates_drawn) + " candidates drawn"
-                               : "none of the " + std::to_string(trial.candidates_drawn) +
-                                     " candidates drawn passed verification";
-    trial.stage = core::current_stage();
-    trial.timings.total_s = seconds_since(start);
-    return trial;
-  }
-
-  // Stage 3: grasp, induction, IK feasibility, smoothing.
-  {
-    core::StageLog stage("plan", "(grasp, TCP induction, IK, smoothing)");
-    trial.plan = core::make_plan(trial.observation, trial.verification, config, chain, gripper);
-    trial.timings.grasp_s = trial.plan->timings.grasp_s;
-    trial.timings.ik_s = trial.plan->timings.ik_s;
-    if (write) core::write_plan(setup.out_dir, *trial.plan, config);
-    stage.done(plan_summary(*trial.plan));
-  }
-  if (!trial.plan->feasible) {
-    const std::string why = trial.plan->failure.value_or("workspace_limit");
-    trial.failure = why == "no_grasp" ? "grasp_failure" : "workspace_limit";
-    trial.failure_detail = why == "no_grasp" ? "no mask-valid grasp candidate"
-                                             : "the induced trajectory is not IK-feasible";
-    trial.stage = core::current_stage();
-    trial.timings.total_s = seconds_since(start);
-    return trial;
-  }
-
-  // Phase 5: execution over the interface. In a dry run (setup.execute false) the backend
-  // checks and logs every motion command without sending it: the execution is rehearsed.
-  t0 = Clock::now();
-  FanOut fan_out(in.observers);
-  {
-    core::StageLog stage("execution", setup.execute ? "" : "(dry run)");
-    trial.execution = execute_plan(*in.backend, chain, *trial.plan, trial.verification.anchors,
-                                   trial.observation.rgb, execution_options, &fan_out);
-    stage.done(execution_summary(*trial.execution));
-  }
-  trial.timings.execution_s = seconds_since(t0);
-  if (trial.execution->failure) {
-    const bool fault = *trial.execution->failure == "backend_fault";
-    trial.failure = fault ? "error" : *trial.execution->failure;
-    trial.failure_detail = trial.execution->failure_detail;
-  }
-
-  if (!setup.execute) {
-    if (!trial.failure) {
-      trial.failure = "not_run";
-      trial.failure_detail =
-          "dry run: every motion command was checked and logged, none was sent; nothing moved";
-    }
-    trial.stage = core::current_stage();
-    trial.timings.total_s = seconds_since(start);
-    return trial;
-  }
-
-  // Task check (simulation: physics state; none on real hardware).
-  if (in.task_check) {
-    core::StageLog stage("task_check");
-    trial.task_check = in.task_check();
-    stage.done(trial.task_check ? (trial.task_check->success ? "achieved: " : "not achieved: ") +
-                                      trial.task_check->summary
-                                : "none available");
-  }
-  if (!trial.failure) {
-    if (trial.task_check && !trial.task_check->success) {
-      trial.failure = "task_not_achieved";
-      trial.failure_detail = trial.task_check->summary;
-    }
-  }
-  trial.success = !trial.failure.has_value();
-  trial.stage = core::current_stage();
-  trial.timings.total_s = seconds_since(start);
-  return trial;
+  return TrialRun(in, chain, gripper, config, setup).run();
 }
 
 nlohmann::json trial_to_json(const TrialResult& trial, const TrialSetup& setup,
