@@ -44,6 +44,25 @@ std::vector<double> range_of(const core::Config& config, const std::string& key)
   return {config.get<double>(key + "_min"), config.get<double>(key + "_max")};
 }
 
+/// The candidate's artifacts: the forced ones when given, else drawn from the configured rates.
+std::vector<Artifact> candidate_artifacts(const VideoGenOptions& options, int frames,
+                                          Random& random) {
+  if (!options.forced_artifacts) return sample_artifacts(options.artifacts, frames, random);
+  std::vector<Artifact> artifacts;
+  for (const Artifact& request : *options.forced_artifacts)
+    artifacts.push_back(make_artifact(request, frames, random));
+  return artifacts;
+}
+
+/// The image artifacts of frame t on `rgb`; shake last, since it moves the whole image.
+void apply_image_artifacts(const std::vector<Artifact>& artifacts, int t, int frames,
+                           const ObjectRegion& region, const cv::Mat& background, cv::Mat& rgb) {
+  for (const Artifact& a : artifacts)
+    if (a.kind != ArtifactKind::kShake) apply_image_artifact(a, t, frames, region, background, rgb);
+  for (const Artifact& a : artifacts)
+    if (a.kind == ArtifactKind::kShake) apply_image_artifact(a, t, frames, region, background, rgb);
+}
+
 }  // namespace
 
 VideoGenOptions VideoGenOptions::from_config(const core::Config& config) {
@@ -136,19 +155,9 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
   const int frames = options_.script.frames;
 
   const MotionScript script = make_motion_script(twin, options_.script, candidate_seed);
-  std::vector<Artifact> artifacts;
-  if (options_.forced_artifacts) {
-    for (const Artifact& request : *options_.forced_artifacts)
-      artifacts.push_back(make_artifact(request, frames, random));
-  } else {
-    artifacts = sample_artifacts(options_.artifacts, frames, random);
-  }
+  const std::vector<Artifact> artifacts = candidate_artifacts(options_, frames, random);
   std::vector<core::Pose> T_base_object = script.T_base_object;
-  bool wrong_semantics = false;
-  for (const Artifact& a : artifacts) {
-    T_base_object = apply_script_artifact(a, T_base_object);
-    wrong_semantics |= a.kind == ArtifactKind::kWrongSemantics;
-  }
+  for (const Artifact& a : artifacts) T_base_object = apply_script_artifact(a, T_base_object);
   const double a_depth =
       random.uniform(options_.mono_depth.scale_min, options_.mono_depth.scale_max);
   const double b_depth =
@@ -197,13 +206,7 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
           background = twin.render(rgb_only).rgb;
           place(dT_base, false);
         }
-      // Shake last: it moves the whole image, artifacts of the object first.
-      for (const Artifact& a : artifacts)
-        if (a.kind != ArtifactKind::kShake)
-          apply_image_artifact(a, t, frames, region, background, frame.rgb);
-      for (const Artifact& a : artifacts)
-        if (a.kind == ArtifactKind::kShake)
-          apply_image_artifact(a, t, frames, region, background, frame.rgb);
+      apply_image_artifacts(artifacts, t, frames, region, background, frame.rgb);
       writer.write(frame.rgb);
       char file[32];
       std::snprintf(file, sizeof(file), "%04d.png", t);
@@ -222,34 +225,47 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
   twin.restore_state(saved);
   writer.release();
 
+  core::write_json_file(ground_truth_dir() / (name + ".json"),
+                        ground_truth(name, script, candidate_seed, artifacts, T_base_camera,
+                                     a_depth, b_depth, std::move(motion)));
+  return video;
+}
+
+nlohmann::json SimVideoGenerator::ground_truth(const std::string& name, const MotionScript& script,
+                                               std::uint64_t candidate_seed,
+                                               const std::vector<Artifact>& artifacts,
+                                               const core::Pose& T_base_camera, double a_depth,
+                                               double b_depth, nlohmann::json motion) const {
+  const Twin& twin = *twin_;
+  const core::Intrinsics K = twin.intrinsics();
+  const int frames = options_.script.frames;
+  bool wrong_semantics = false;
+  for (const Artifact& a : artifacts) wrong_semantics |= a.kind == ArtifactKind::kWrongSemantics;
   nlohmann::json artifacts_json = nlohmann::json::array();
   for (const Artifact& a : artifacts) artifacts_json.push_back(to_json(a));
-  const nlohmann::json gt = {
-      {"name", name},
-      {"task", script.task},
-      {"object", script.object},
-      {"instruction", twin.task().scene().instruction},
-      {"seed", candidate_seed},
-      {"generator_seed", options_.seed},
-      {"scene_seed", twin.options().task_params.seed},
-      {"frames", frames},
-      {"fps", options_.fps},
-      {"width", K.width},
-      {"height", K.height},
-      {"T_base_camera", pose_json(T_base_camera)},
-      {"script", script.parameters},
-      {"clean", artifacts.empty()},
-      {"wrong_semantics", wrong_semantics},
-      {"artifacts", artifacts_json},
-      {"mono_depth",
-       {{"a", a_depth},
-        {"b_m", b_depth},
-        {"noise_rel", options_.mono_depth.noise_rel},
-        {"png_scale", options_.mono_depth.png_scale},
-        {"model", "png * png_scale = a * depth_m + b_m + noise_rel * depth_m * N(0,1)"}}},
-      {"motion", motion}};
-  core::write_json_file(ground_truth_dir() / (name + ".json"), gt);
-  return video;
+  return {{"name", name},
+          {"task", script.task},
+          {"object", script.object},
+          {"instruction", twin.task().scene().instruction},
+          {"seed", candidate_seed},
+          {"generator_seed", options_.seed},
+          {"scene_seed", twin.options().task_params.seed},
+          {"frames", frames},
+          {"fps", options_.fps},
+          {"width", K.width},
+          {"height", K.height},
+          {"T_base_camera", pose_json(T_base_camera)},
+          {"script", script.parameters},
+          {"clean", artifacts.empty()},
+          {"wrong_semantics", wrong_semantics},
+          {"artifacts", artifacts_json},
+          {"mono_depth",
+           {{"a", a_depth},
+            {"b_m", b_depth},
+            {"noise_rel", options_.mono_depth.noise_rel},
+            {"png_scale", options_.mono_depth.png_scale},
+            {"model", "png * png_scale = a * depth_m + b_m + noise_rel * depth_m * N(0,1)"}}},
+          {"motion", motion}};
 }
 
 nlohmann::json read_ground_truth(const std::filesystem::path& ground_truth_dir,

@@ -75,6 +75,13 @@ class SimVideoGenerator : public core::CandidateSource {
   const VideoGenOptions& options() const { return options_; }
 
  private:
+  /// The ground-truth record of a rendered candidate (<ground_truth_dir>/<name>.json).
+  /// `T_base_camera` is passed in: reading it from the twin runs its kinematics.
+  nlohmann::json ground_truth(const std::string& name, const MotionScript& script,
+                              std::uint64_t candidate_seed, const std::vector<Artifact>& artifacts,
+                              const core::Pose& T_base_camera, double a_depth, double b_depth,
+                              nlohmann::json motion) const;
+
   std::shared_ptr<Twin> twin_;
   VideoGenOptions options_;
   std::filesystem::path out_;
