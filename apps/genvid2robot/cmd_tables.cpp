@@ -20,7 +20,8 @@ const bool kRegistered = register_command(
        auto options = std::make_shared<TablesOptions>();
        auto* cmd = app.add_subcommand(
            "tables",
-           "Regenerate an experiment's tables (Markdown, CSV, LaTeX) and charts (success rates; failure classes when a table has them) from "
+           "Regenerate an experiment's tables (Markdown, CSV, LaTeX) and charts (success rates; "
+           "failure classes when a table has them) from "
            "DIR/trials.csv (a trial's repeated row counts once; rows that disagree: exit 2)");
        cmd->add_option("dir", options->dir, "Experiment output folder")->required();
        cmd->add_option("--definition", options->definition,

@@ -16,8 +16,8 @@
 #include "core/tracking/track_candidate.hpp"
 #include "core/verify/motion_smoothing.hpp"
 #include "core/verify/rigid_verifier.hpp"
-#include "core/verify/support_check.hpp"
 #include "core/verify/selection_explanation.hpp"
+#include "core/verify/support_check.hpp"
 
 namespace gv2r::core {
 namespace fs = std::filesystem;

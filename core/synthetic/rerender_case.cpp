@@ -5,10 +5,10 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/common/error.hpp"
+#include "core/geometry/support_plane.hpp"
 #include "core/io/json_file.hpp"
 #include "core/io/scene_bundle.hpp"
 #include "core/synthetic/rerender_motions.hpp"
-#include "core/geometry/support_plane.hpp"
 #include "core/synthetic/wateringcan_scene_objects.hpp"
 
 namespace gv2r::core {

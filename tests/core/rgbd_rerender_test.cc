@@ -9,10 +9,10 @@
 #include <opencv2/videoio.hpp>
 #include <optional>
 
+#include "core/geometry/support_plane.hpp"
 #include "core/io/json_file.hpp"
 #include "core/synthetic/rerender_case.hpp"
 #include "core/synthetic/rerender_motions.hpp"
-#include "core/geometry/support_plane.hpp"
 #include "core/synthetic/wateringcan_scene_objects.hpp"
 
 namespace gv2r::core {

@@ -55,7 +55,6 @@ const Target kTargets[] = {
     {"experiment.yaml", Damage::text, Runner::experiment, 30},
 };
 
-
 constexpr int kTimeoutS = 20;
 constexpr long kMemoryCapBytes = 1L << 30;  // beyond the process's own size: 1 GiB
 
