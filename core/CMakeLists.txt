@@ -18,5 +18,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 target_link_libraries(gv2r_core PUBLIC PkgConfig::URDFDOM)
 # FFmpeg's own libraries (the ones OpenCV's video backend uses) find damage its decoder conceals.
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 target_link_libraries(gv2r_core PRIVATE PkgConfig::LIBAV)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config clang-format
-  libeigen3-dev libopencv-dev libavcodec-dev libavformat-dev libavutil-dev
+  libeigen3-dev libopencv-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   liburdfdom-dev liburdfdom-headers-dev
   libmujoco-dev libosmesa6-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev

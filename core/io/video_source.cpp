@@ -6,13 +6,12 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string_view>
 
 #include "core/common/error.hpp"
 #include "core/io/image_file.hpp"
-#include "core/io/video_damage.hpp"
+#include "core/io/strict_video_decoder.hpp"
 
 namespace gv2r::core {
 namespace fs = std::filesystem;
@@ -205,24 +204,9 @@ void VideoSource::open_and_validate(FitMode fit, double aspect_tolerance) {
   if (camera_size_.width <= 0 || camera_size_.height <= 0)
     throw std::invalid_argument("VideoSource: camera size must be positive");
   if (kind_ == Kind::video_file) {
-    capture_ = std::make_unique<cv::VideoCapture>();
-    bool opened = false;
-    try {
-      opened = capture_->open(path_.string(), cv::CAP_FFMPEG);
-    } catch (const cv::Exception&) {
-      opened = false;
-    }
-    require_input(opened && capture_->isOpened(), what + ": cannot be opened as a video");
-    const double count = capture_->get(cv::CAP_PROP_FRAME_COUNT);
-    if (std::isfinite(count) && count > 0) container_frame_count_ = static_cast<int>(count);
-    const double fps = capture_->get(cv::CAP_PROP_FPS);
-    if (std::isfinite(fps) && fps > 0) fps_ = fps;
-    if (const auto damage = find_video_damage(path_))
-      throw InputError(what + ": frame " + std::to_string(damage->frame) +
-                       (container_frame_count_ ? " of " + std::to_string(*container_frame_count_)
-                                               : std::string()) +
-                       " is damaged: " + damage->reason +
-                       " (a corrupted file; its pixels would be the decoder's guess)");
+    decoder_ = std::make_unique<StrictVideoDecoder>(path_);
+    container_frame_count_ = decoder_->frame_count();
+    fps_ = decoder_->fps();
   } else if (kind_ == Kind::frame_folder) {
     container_frame_count_ = static_cast<int>(frame_files_.size());
   } else {
@@ -274,8 +258,7 @@ void VideoSource::open_and_validate(FitMode fit, double aspect_tolerance) {
                                    0, sy, (0.5 - crop_.y) * sy - 0.5);
 }
 
-void VideoSource::check_timestamp() {
-  const double t_ms = capture_->get(cv::CAP_PROP_POS_MSEC);
+void VideoSource::check_timestamp(double t_ms) {
   if (!std::isfinite(t_ms)) return;
   if (last_timestamp_ms_ && t_ms < *last_timestamp_ms_) {
     std::ostringstream message;
@@ -287,30 +270,38 @@ void VideoSource::check_timestamp() {
   last_timestamp_ms_ = t_ms;
 }
 
+bool VideoSource::decode_next(cv::Mat& decoded) {
+  double t_ms = 0;
+  const auto status = decoder_->next(&decoded, t_ms);
+  const std::string count =
+      container_frame_count_ ? " of " + std::to_string(*container_frame_count_) : std::string();
+  if (status == StrictVideoDecoder::Status::damaged)
+    throw InputError(path_.string() + ": frame " + std::to_string(decoder_->damage().frame) +
+                     count + " is damaged: " + decoder_->damage().reason +
+                     " (a corrupted file; its pixels would be the decoder's guess)");
+  if (status == StrictVideoDecoder::Status::end) {
+    // Fewer frames than the container states: a truncated or corrupted file.
+    if (container_frame_count_ && static_cast<int>(next_raw_) < *container_frame_count_)
+      throw InputError(path_.string() +
+                       ": stream shorter than its container says: " + std::to_string(next_raw_) +
+                       count + " frames decode (truncated or corrupted file)");
+    return false;
+  }
+  check_timestamp(t_ms);
+  if (video_size_.width > 0)
+    require_input(decoded.size() == video_size_,
+                  path_.string() + ": frame " + std::to_string(next_raw_) + " is " +
+                      size_text(decoded.size()) + " but frame 0 is " + size_text(video_size_));
+  ++next_raw_;
+  return true;
+}
+
 bool VideoSource::read_raw(cv::Mat& raw) {
   cv::Mat decoded;
   switch (kind_) {
-    case Kind::video_file: {
-      bool ok = false;
-      try {
-        ok = capture_->read(decoded);
-      } catch (const cv::Exception&) {
-        ok = false;
-      }
-      if (!ok || decoded.empty()) {
-        // A frame that fails to decode ends OpenCV's stream early or is skipped: either way
-        // fewer frames arrive than the container states (a truncated or corrupted file).
-        if (container_frame_count_ && static_cast<int>(next_raw_) < *container_frame_count_)
-          throw InputError(path_.string() + ": stream shorter than its container says: " +
-                           std::to_string(next_raw_) + " of " +
-                           std::to_string(*container_frame_count_) +
-                           " frames decode (truncated or corrupted file)");
-        return false;
-      }
-      check_timestamp();
-      ++next_raw_;
+    case Kind::video_file:
+      if (!decode_next(decoded)) return false;
       break;
-    }
     case Kind::frame_folder: {
       if (next_raw_ >= frame_files_.size()) return false;
       const fs::path& file = frame_files_[next_raw_++];

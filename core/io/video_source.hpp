@@ -2,7 +2,7 @@
 // Candidate videos (docs/architecture.md "Candidates"): listing a candidates directory and reading
 // one candidate frame by frame, mapped to the camera image size of the observation O0.
 //
-// A candidate is `<name>.<ext>` in a container OpenCV decodes through FFmpeg (.mp4 .avi .mov .mkv
+// A candidate is `<name>.<ext>` in a container FFmpeg decodes (.mp4 .avi .mov .mkv
 // .webm .m4v) or a folder `<name>/` of frame images (.png .jpg .jpeg .bmp .tif .tiff .webp) in
 // natural order (digit runs compare as numbers: 0.png, 1.png, 2.png, ..., 10.png). Frame 0 is the
 // generated video's first frame and corresponds to O0.
@@ -22,11 +22,9 @@
 #include <string>
 #include <vector>
 
-namespace cv {
-class VideoCapture;
-}
-
 namespace gv2r::core {
+
+class StrictVideoDecoder;
 
 /// What to do with a candidate whose aspect ratio differs from the camera's.
 enum class FitMode { none, resize, crop };
@@ -63,9 +61,7 @@ class VideoSource {
   /// `camera_size` is the size of the observation's images. Throws InputError naming the
   /// file when it cannot be opened, holds no frame, holds only one frame, has unreadable or
   /// differently sized frame images, has another aspect ratio and `fit` is `none`, or (video
-  /// files) its first frames fail to decode although the container states more, or any frame
-  /// is damaged in a way the decoder detects, even where it conceals it (video_damage.hpp;
-  /// the whole stream is decoded once for this check).
+  /// files) one of its first two frames is damaged or missing (read()'s rules).
   VideoSource(const std::filesystem::path& path, cv::Size camera_size, FitMode fit,
               double aspect_tolerance = kDefaultAspectTolerance);
   /// Opens a listed candidate (same rules).
@@ -85,10 +81,13 @@ class VideoSource {
   /// Decodes the next frame into `frame_bgr` (CV_8UC3, BGR, camera size). Each frame gets its
   /// own buffer, so frames the caller keeps stay valid. Returns false at the end of the
   /// video. Throws InputError naming the file when a frame image of a folder cannot be read
-  /// or has another size, and when a video file ends before the frame count its container
-  /// states ("stream shorter than its container says": truncated, or frames in the middle
-  /// that fail to decode) or when a frame's timestamp precedes the previous frame's
-  /// (non-monotone timestamps: the frame order is not the time order).
+  /// or has another size, and, for video files, at the first frame that is damaged in a way
+  /// the decoder detects, even where it would conceal it ("frame N of M is damaged: ...",
+  /// strict_video_decoder.hpp: no damaged frame is ever returned, the frames before it are
+  /// clean), when the file ends before the frame count its container states ("stream shorter
+  /// than its container says"), when a frame's size changes, or when a frame's timestamp
+  /// precedes the previous frame's (non-monotone timestamps: the frame order is not the time
+  /// order). Each frame is decoded once: the damage check costs no second decode.
   bool read(cv::Mat& frame_bgr);
 
   /// Number of frames when known before reading to the end: exact for frame folders and
@@ -112,14 +111,17 @@ class VideoSource {
   enum class Kind { video_file, frame_folder, memory };
   void open_and_validate(FitMode fit, double aspect_tolerance);
   bool read_raw(cv::Mat& raw);
+  /// Video files: the next frame from the decoder; false at the end. Throws InputError at a
+  /// damaged frame, a stream shorter than its container says, or a non-monotone timestamp.
+  bool decode_next(cv::Mat& decoded);
   /// Video files: throws InputError when the frame just decoded is stamped before the last.
-  void check_timestamp();
+  void check_timestamp(double t_ms);
   void map_to_camera(const cv::Mat& raw, cv::Mat& frame_bgr) const;
 
   Kind kind_ = Kind::video_file;
   std::string name_;
   std::filesystem::path path_;
-  std::unique_ptr<cv::VideoCapture> capture_;
+  std::unique_ptr<StrictVideoDecoder> decoder_;
   std::vector<std::filesystem::path> frame_files_;  // frame folder, natural order
   std::vector<cv::Mat> memory_frames_;
   size_t next_raw_ = 0;         // index of the next raw frame (video file: frames decoded)

@@ -1,4 +1,4 @@
-#include "core/io/video_damage.hpp"
+#include "core/io/strict_video_decoder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -56,7 +56,7 @@ void overwrite(const fs::path& path, const std::string& bytes) {
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-TEST(VideoDamage, CleanVideosHaveNone) {
+TEST(StrictVideoDecoder, CleanVideosHaveNone) {
   const fs::path dir = fixtures::fresh_output_dir("video_damage", "clean");
   fixtures::write_mp4(dir / "c0.mp4", sliding_texture());
   EXPECT_FALSE(find_video_damage(dir / "c0.mp4").has_value());
@@ -73,7 +73,7 @@ TEST(VideoDamage, CleanVideosHaveNone) {
 // Zeroed bytes inside a P-frame: OpenCV decodes every frame, the decoder conceals the broken
 // macroblocks, and the invented pixels differ from the clean video's. The damage is found at the
 // first frame that differs, and VideoSource refuses the file.
-TEST(VideoDamage, ConcealedDamageIsFoundAtTheFirstFrameItChangesAndRefused) {
+TEST(StrictVideoDecoder, ConcealedDamageIsFoundAtTheFirstFrameItChangesAndRefused) {
   const fs::path dir = fixtures::fresh_output_dir("video_damage", "concealed");
   const fs::path path = dir / "c0.mp4";
   fixtures::write_mp4(path, sliding_texture());
@@ -98,16 +98,23 @@ TEST(VideoDamage, ConcealedDamageIsFoundAtTheFirstFrameItChangesAndRefused) {
   EXPECT_EQ(damage->frame, first_changed) << damage->reason;
   EXPECT_FALSE(damage->reason.empty());
 
-  const std::string message =
-      fixtures::input_error_of([&] { VideoSource source(path, kSize, FitMode::none); });
+  // VideoSource returns the clean frames before the damage, exactly as decoded, then refuses.
+  std::vector<cv::Mat> returned;
+  const std::string message = fixtures::input_error_of([&] {
+    VideoSource source(path, kSize, FitMode::none);
+    for (cv::Mat frame; source.read(frame);) returned.push_back(frame);
+  });
   EXPECT_NE(message.find("c0.mp4: frame " + std::to_string(first_changed) + " of 12 is damaged: "),
             std::string::npos)
       << message;
+  ASSERT_EQ(returned.size(), static_cast<size_t>(first_changed)) << "no damaged frame returned";
+  for (int t = 0; t < first_changed; ++t)
+    EXPECT_LE(max_difference(returned[t], clean[t]), 2.0) << "frame " << t << " is the clean one";
 }
 
 // The same for an MJPEG stream whose JPEG data is cut short inside one frame's entropy-coded
-// segment: the JPEG decoder fills the rest, OpenCV shows the frame, the scan refuses it.
-TEST(VideoDamage, AnMjpegFrameWithMissingDataIsFound) {
+// segment: the JPEG decoder fills the rest, OpenCV shows the frame, the strict decoder refuses it.
+TEST(StrictVideoDecoder, AnMjpegFrameWithMissingDataIsFound) {
   const fs::path dir = fixtures::fresh_output_dir("video_damage", "mjpeg");
   const fs::path path = dir / "c0.avi";
   {
