@@ -126,6 +126,7 @@ void AnchorTemplate::finish_level(Level& level, double min_texture) const {
   for (size_t k = 0; k < level.support.size(); ++k)
     weight[static_cast<Eigen::Index>(k)] = level.support[k];
   level.support_count = static_cast<int>(weight.sum());
+  if (!level.support.empty()) level.weight = weight;
   if (level.support_count < kMinSupportFraction * n) return;  // too little of the object
   const float count = static_cast<float>(level.support_count);
   level.steepest = weight.asDiagonal() * level.steepest;
@@ -276,10 +277,20 @@ bool AnchorTemplate::align_level(const cv::Mat& image, int level_index, Eigen::M
     // Brightness model: frame = gain * template + offset, over the pixels in the image.
     Eigen::Matrix<float, 6, 1> gradient;
     Eigen::Matrix<double, 6, 6> hessian;
-    if (valid == n) {
-      const float mean_i = workspace.warped.mean();
-      const float std_i =
-          std::sqrt((workspace.warped.array() - mean_i).square().sum() / static_cast<float>(n));
+    if (valid == level.support_count) {
+      // Every template pixel is in the image: the statistics and the Hessian precomputed over
+      // the support hold (off the support, the steepest-descent rows are zero).
+      float mean_i, std_i;
+      if (level.weight.size() == 0) {
+        mean_i = workspace.warped.mean();
+        std_i =
+            std::sqrt((workspace.warped.array() - mean_i).square().sum() / static_cast<float>(n));
+      } else {
+        const float count = static_cast<float>(valid);
+        mean_i = workspace.warped.dot(level.weight) / count;
+        std_i = std::sqrt((workspace.warped.array() - mean_i).square().matrix().dot(level.weight) /
+                          count);
+      }
       if (std_i < 1e-3f) return false;
       const float gain = level.stddev / std_i;
       workspace.error = gain * (workspace.warped.array() - mean_i).matrix() - level.centered;

@@ -96,6 +96,7 @@ class AnchorTemplate {
     float mean = 0, stddev = 0;
     // Window pixels on the support mask (empty: all of them), and how many there are.
     std::vector<unsigned char> support;
+    Eigen::VectorXf weight;  // the support as 0/1 weights (empty: all of the window)
     int support_count = 0;
     bool usable = false;
   };
