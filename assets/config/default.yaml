@@ -165,6 +165,9 @@ verify:
                               # points; an object standing on the table may not move down at all)
                               # [ours: twice motion_tolerance_mm, so that an accepted motion within
                               # tolerance never trips it]
+  overlay_scale: 0.5          # overlay videos (verify's overlays/<name>.mp4) at this fraction of the
+                              # candidate's size, in (0, 1] [ours: output only; at 0.5 drawing and
+                              # encoding cost about a third of full size (bench/verify_bench)]
 
 robot:                        # the arm model read from the URDF (core/kinematics): the TCP is this
                               # fixed offset from a flange link, so a URDF without a `tcp` link (the

@@ -24,9 +24,62 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Tracked anchors (green: visible, grey: dropped) against the anchors reprojected by the
-// frame's recovered pose (red crosses), with the frame's verdict.
-void write_overlay_video(const fs::path& path, const std::vector<cv::Mat>& frames,
+// A candidate frame as the overlay video keeps it: at `scale` of its size (a fresh buffer).
+cv::Mat overlay_copy(const cv::Mat& frame, double scale) {
+  cv::Mat copy;
+  if (scale == 1.0)
+    frame.copyTo(copy);
+  else
+    cv::resize(frame, copy, cv::Size(), scale, scale, cv::INTER_AREA);
+  return copy;
+}
+
+// Draws on one overlay frame (overlay_copy at `scale`): tracked anchors (green: visible, grey:
+// dropped) against the anchors reprojected by the frame's recovered pose (red crosses), with
+// the frame's verdict.
+void draw_overlay_frame(cv::Mat& canvas, double scale, size_t t, const AnchorSet& anchors,
+                        const Tracks& tracks, const CandidateResult& candidate, const Intrinsics& K,
+                        double min_confidence) {
+  const auto pixel = [scale](const Eigen::Vector2d& uv) {
+    return cv::Point(cvRound((uv.x() + 0.5) * scale - 0.5), cvRound((uv.y() + 0.5) * scale - 0.5));
+  };
+  // Every marker over a black copy of itself (drawn first), so that it shows on any texture.
+  const int radius = std::max(3, cvRound(4 * scale));
+  const FrameEstimate& estimate = candidate.frames[t];
+  for (const bool outline : {true, false}) {
+    const int thickness = outline ? 3 : 1;
+    for (int k = 0; k < tracks.anchors; ++k) {
+      const bool visible = tracks.alpha(static_cast<int>(t), k) >= min_confidence;
+      const cv::Scalar ring = visible ? cv::Scalar(0, 230, 0) : cv::Scalar(170, 170, 170);
+      cv::circle(canvas, pixel(tracks.at(static_cast<int>(t), k)), radius,
+                 outline ? cv::Scalar(0, 0, 0) : ring, thickness, cv::LINE_AA);
+      if (!estimate.valid) continue;
+      const Eigen::Vector3d p = estimate.dT_camera * anchors[static_cast<size_t>(k)].p_camera;
+      if (p.z() <= 0) continue;
+      cv::drawMarker(canvas, pixel(K.project(p)),
+                     outline ? cv::Scalar(0, 0, 0) : cv::Scalar(40, 40, 255), cv::MARKER_CROSS,
+                     2 * radius + 2, thickness, cv::LINE_AA);
+    }
+  }
+  char label[160];
+  if (estimate.valid)
+    std::snprintf(label, sizeof(label), "%s t=%zu valid inliers=%d e=%.2fpx",
+                  candidate.name.c_str(), t, estimate.inliers, estimate.reprojection_error_px);
+  else
+    std::snprintf(label, sizeof(label), "%s t=%zu INVALID: %s", candidate.name.c_str(), t,
+                  estimate.invalid_reason.c_str());
+  // White (valid) or red (invalid) text on a dark strip: a strip costs a tenth of an outline.
+  const double font = std::max(0.3, 0.5 * scale);
+  int baseline = 0;
+  const cv::Size text = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline);
+  cv::rectangle(canvas, cv::Rect(0, 0, canvas.cols, text.height + baseline + 6),
+                cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(canvas, label, cv::Point(4, text.height + 3), cv::FONT_HERSHEY_SIMPLEX, font,
+              estimate.valid ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255), 1, cv::LINE_AA);
+}
+
+// `frames`: the candidate's frames as overlay_copy made them at `scale`; drawn on in place.
+void write_overlay_video(const fs::path& path, std::vector<cv::Mat>& frames, double scale,
                          const AnchorSet& anchors, const Tracks& tracks,
                          const CandidateResult& candidate, const Intrinsics& K,
                          double min_confidence, double fps) {
@@ -34,37 +87,9 @@ void write_overlay_video(const fs::path& path, const std::vector<cv::Mat>& frame
   cv::VideoWriter writer(path.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
                          frames.front().size());
   require_input(writer.isOpened(), path.string() + ": cannot open an mp4 writer");
-  cv::Mat canvas;
   for (size_t t = 0; t < frames.size() && t < candidate.frames.size(); ++t) {
-    frames[t].copyTo(canvas);
-    const FrameEstimate& estimate = candidate.frames[t];
-    for (int k = 0; k < tracks.anchors; ++k) {
-      const Eigen::Vector2d q = tracks.at(static_cast<int>(t), k);
-      const bool visible = tracks.alpha(static_cast<int>(t), k) >= min_confidence;
-      cv::circle(canvas, cv::Point(cvRound(q.x()), cvRound(q.y())), 4,
-                 visible ? cv::Scalar(0, 220, 0) : cv::Scalar(150, 150, 150), 2, cv::LINE_AA);
-      if (estimate.valid) {
-        const Eigen::Vector3d p = estimate.dT_camera * anchors[static_cast<size_t>(k)].p_camera;
-        if (p.z() > 0) {
-          const Eigen::Vector2d r = K.project(p);
-          cv::drawMarker(canvas, cv::Point(cvRound(r.x()), cvRound(r.y())), cv::Scalar(0, 0, 255),
-                         cv::MARKER_CROSS, 8, 1, cv::LINE_AA);
-        }
-      }
-    }
-    char label[160];
-    if (estimate.valid)
-      std::snprintf(label, sizeof(label), "%s t=%zu valid inliers=%d e=%.2fpx",
-                    candidate.name.c_str(), t, estimate.inliers, estimate.reprojection_error_px);
-    else
-      std::snprintf(label, sizeof(label), "%s t=%zu INVALID: %s", candidate.name.c_str(), t,
-                    estimate.invalid_reason.c_str());
-    cv::putText(canvas, label, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3,
-                cv::LINE_AA);
-    cv::putText(canvas, label, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                estimate.valid ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255), 1,
-                cv::LINE_AA);
-    writer.write(canvas);
+    draw_overlay_frame(frames[t], scale, t, anchors, tracks, candidate, K, min_confidence);
+    writer.write(frames[t]);
   }
 }
 
@@ -135,12 +160,12 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     std::string of = "(";  // (not "(" + ...: GCC 12 warns falsely, -Wrestrict)
     of += std::to_string(i + 1) + "/" + std::to_string(count) + ")";
     StageLog tracking_stage("tracking", video.name() + " " + of);
-    std::vector<cv::Mat> frames;  // kept only for the overlay video
+    std::vector<cv::Mat> frames;  // kept only for the overlay video, at its scale
     const bool keep_frames = write && options.write_overlays;
     const int frame_total = video.frame_count().value_or(0);
     const std::string progress_label = "tracking " + video.name();
     const FrameCallback on_frame = [&](int t, const cv::Mat& frame) {
-      if (keep_frames) frames.push_back(frame);
+      if (keep_frames) frames.push_back(overlay_copy(frame, verify_params.overlay_scale));
       log_progress(progress_label, t + 1, frame_total);
     };
     const Tracks tracks = track_candidate(scene.rgb, run.result.anchors, video, tracking_params,
@@ -168,9 +193,11 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
           [path = options.out_dir / "overlays" / (video.name() + ".mp4"),
            frames = std::move(frames), anchors = run.result.anchors, tracks,
            candidate = run.result.candidates.back(), K = scene.intrinsics,
-           min_confidence = verify_params.min_confidence, fps = video.fps().value_or(30.0)] {
+           min_confidence = verify_params.min_confidence, scale = verify_params.overlay_scale,
+           fps = video.fps().value_or(30.0)]() mutable {
             const auto start = std::chrono::steady_clock::now();
-            write_overlay_video(path, frames, anchors, tracks, candidate, K, min_confidence, fps);
+            write_overlay_video(path, frames, scale, anchors, tracks, candidate, K, min_confidence,
+                                fps);
             return seconds_since(start);
           });
     }

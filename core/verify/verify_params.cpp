@@ -58,6 +58,7 @@ VerifyParams VerifyParams::from_config(const Config& config) {
   p.motion_tolerance_mm = config.get<double>("verify.motion_tolerance_mm");
   p.support_check = config.get<bool>("verify.support_check");
   p.max_support_penetration_mm = config.get<double>("verify.max_support_penetration_mm");
+  p.overlay_scale = config.get<double>("verify.overlay_scale");
   p.continuity_ratio = config.get<double>("verify.continuity_ratio");
   p.smooth_window = config.get<int>("verify.smooth_window");
   p.smooth_order = config.get<int>("verify.smooth_order");
@@ -93,6 +94,8 @@ VerifyParams VerifyParams::from_config(const Config& config) {
                 "verify.motion_tolerance_deg/_mm: must be positive");
   require_input(p.max_support_penetration_mm > 0,
                 "verify.max_support_penetration_mm: must be positive");
+  require_input(p.overlay_scale > 0 && p.overlay_scale <= 1,
+                "verify.overlay_scale: must be in (0, 1]");
   require_input(p.continuity_ratio > 0 && p.continuity_ratio < 1,
                 "verify.continuity_ratio: must be in (0, 1)");
   require_input(p.smooth_window >= 1 && p.smooth_window % 2 == 1,

@@ -60,6 +60,9 @@ struct VerifyParams {
   /// max_support_penetration_mm (support_check.hpp; an addition to the paper).
   bool support_check = true;
   double max_support_penetration_mm = 20.0;
+  /// Overlay videos (verify's overlays/<name>.mp4) are drawn at this fraction of the
+  /// candidate's size, in (0, 1].
+  double overlay_scale = 0.5;
 
   /// The same parameters with every pixel threshold scaled to an image `width` pixels wide.
   VerifyParams at_image_width(int width) const;
