@@ -1,8 +1,10 @@
 // Phase 2-3 runtime in the paper's setting (Table "Runtime profiling"): 5 candidates of 153
 // frames at 640x480 with 18 anchors (2 rigid, 2 non-rigid, 1 occluded). Compares our PnP stage
 // (seeded P3P RANSAC, verify.ransac_solver=p3p) with the plain OpenCV way (cv::solvePnPRansac
-// per frame: a default loop, and the whole verify with verify.ransac_solver=opencv_epnp), and
-// the whole verify with merely decoding the five videos; prints the ratios at the end.
+// per frame: a default loop, and the whole verify with verify.ransac_solver=opencv_epnp), the
+// whole verify with merely decoding the five videos (plain cv::VideoCapture, and our strict
+// decoder), and a plain OpenCV pipeline (VideoCapture, chained calcOpticalFlowPyrLK,
+// solvePnPRansac per frame) on the same videos; prints the ratios at the end.
 //
 //   ./build/bench/verify_bench --benchmark_min_time=1 --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
@@ -11,6 +13,9 @@
 #include <filesystem>
 #include <map>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "core/anchors/anchor_sampler.hpp"
 #include "core/config/config.hpp"
@@ -79,6 +84,69 @@ void BM_DecodeFiveVideos(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DecodeFiveVideos)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+// The plain way to only decode them: cv::VideoCapture (FFmpeg, its own decoding threads, no
+// damage detection).
+void BM_DecodeFiveVideos_OpenCv(benchmark::State& state) {
+  auto& f = fixture();
+  for (auto _ : state) {
+    for (const auto& c : list_candidates(f.candidates)) {
+      cv::VideoCapture capture(c.path.string(), cv::CAP_FFMPEG);
+      cv::Mat frame;
+      while (capture.read(frame)) benchmark::DoNotOptimize(frame.data);
+    }
+  }
+}
+BENCHMARK(BM_DecodeFiveVideos_OpenCv)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+// A plain OpenCV verifier on the same videos and anchors: VideoCapture, pyramidal LK chained
+// frame to frame from I0 (21 px window, 3 levels, as tracking.*), a forward-backward check,
+// and a default solvePnPRansac (SOLVEPNP_ITERATIVE) per frame with an inlier-ratio test.
+void BM_PlainOpenCvLkPnp(benchmark::State& state) {
+  auto& f = fixture();
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2f> start;
+  for (const auto& a : f.anchors) {
+    object.emplace_back(a.p_camera.x(), a.p_camera.y(), a.p_camera.z());
+    start.emplace_back(static_cast<float>(a.uv.x()), static_cast<float>(a.uv.y()));
+  }
+  cv::Mat first_gray;
+  cv::cvtColor(f.scene.rgb, first_gray, cv::COLOR_BGR2GRAY);
+  const cv::Size window(21, 21);
+  for (auto _ : state) {
+    for (const auto& c : list_candidates(f.candidates)) {
+      cv::VideoCapture capture(c.path.string(), cv::CAP_FFMPEG);
+      cv::Mat frame, gray, previous = first_gray;
+      std::vector<cv::Point2f> points = start, next, back;
+      std::vector<unsigned char> status, back_status;
+      std::vector<float> error;
+      int valid = 0;
+      while (capture.read(frame)) {
+        cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+        cv::calcOpticalFlowPyrLK(previous, gray, points, next, status, error, window, 3);
+        cv::calcOpticalFlowPyrLK(gray, previous, next, back, back_status, error, window, 3);
+        std::vector<cv::Point3d> kept_object;
+        std::vector<cv::Point2d> kept_image;
+        for (size_t k = 0; k < next.size(); ++k)
+          if (status[k] && back_status[k] && cv::norm(back[k] - points[k]) < 1.0f) {
+            kept_object.push_back(object[k]);
+            kept_image.emplace_back(next[k].x, next[k].y);
+          }
+        if (kept_object.size() >= 6) {
+          cv::Mat rvec, tvec;
+          std::vector<int> inliers;
+          cv::solvePnPRansac(kept_object, kept_image, f.scene.intrinsics.K_cv(), cv::noArray(),
+                             rvec, tvec, false, 100, 8.0f, 0.99, inliers);
+          valid += inliers.size() * 2 >= kept_object.size() ? 1 : 0;
+        }
+        points = next;
+        previous = gray.clone();
+      }
+      benchmark::DoNotOptimize(valid);
+    }
+  }
+}
+BENCHMARK(BM_PlainOpenCvLkPnp)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_TrackFiveVideos(benchmark::State& state) {
   auto& f = fixture();
@@ -269,6 +337,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
       };
       std::printf("\nRatios (%s, fastest repetition):\n",
                   times == &wall_ms_ ? "wall time" : "process CPU time");
+      ratio("decode (our strict decoder) / decode (cv::VideoCapture)", "BM_DecodeFiveVideos",
+            "BM_DecodeFiveVideos_OpenCv");
+      ratio("verify with files and overlays / decode (cv::VideoCapture)  [target <= 2]",
+            "BM_VerifyFiveVideos_WithOverlays", "BM_DecodeFiveVideos_OpenCv");
+      ratio("whole verify (ours) / decode (cv::VideoCapture)", "BM_VerifyFiveVideos",
+            "BM_DecodeFiveVideos_OpenCv");
+      ratio("plain OpenCV LK + solvePnPRansac / decode (cv::VideoCapture)", "BM_PlainOpenCvLkPnp",
+            "BM_DecodeFiveVideos_OpenCv");
+      ratio("verify with files and overlays / plain OpenCV LK + solvePnPRansac",
+            "BM_VerifyFiveVideos_WithOverlays", "BM_PlainOpenCvLkPnp");
       ratio("decode + tracking / decode", "BM_TrackFiveVideos", "BM_DecodeFiveVideos");
       ratio("tracking alone (pre-decoded) / decode", "BM_TrackFiveVideos_PreDecoded",
             "BM_DecodeFiveVideos");
