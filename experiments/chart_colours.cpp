@@ -21,23 +21,23 @@ std::string method_colour(std::string_view method) {
   return others[hash % others.size()];
 }
 
-std::string failure_class_colour(FailureClass failure) {
+std::string failure_class_colour(core::TrialFailure failure) {
   switch (failure) {
-    case FailureClass::none:
+    case core::TrialFailure::none:
       return "#2ca02c";
-    case FailureClass::no_accepted_candidate:
+    case core::TrialFailure::no_accepted_candidate:
       return "#9467bd";
-    case FailureClass::keypoint_loss:
+    case core::TrialFailure::keypoint_loss:
       return "#ff7f0e";
-    case FailureClass::workspace_limit:
+    case core::TrialFailure::workspace_limit:
       return "#d62728";
-    case FailureClass::grasp_failure:
+    case core::TrialFailure::grasp_failure:
       return "#8c564b";
-    case FailureClass::task_not_achieved:
+    case core::TrialFailure::task_not_achieved:
       return "#e377c2";
-    case FailureClass::not_run:
+    case core::TrialFailure::not_run:
       return "#c7c7c7";
-    case FailureClass::error:
+    case core::TrialFailure::error:
       return "#000000";
   }
   return "#7f7f7f";

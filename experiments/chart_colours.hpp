@@ -7,14 +7,14 @@
 #include <string>
 #include <string_view>
 
-#include "experiments/failure_class.hpp"
+#include "core/pipeline/trial_failure.hpp"
 
 namespace gv2r::exp {
 
 /// "#rrggbb" of a method (methods not in the table: a colour derived from the name, stable).
 std::string method_colour(std::string_view method);
 /// "#rrggbb" of a failure class (success is green).
-std::string failure_class_colour(FailureClass failure);
+std::string failure_class_colour(core::TrialFailure failure);
 /// gnuplot fill style of the k-th variant (0-based) of one method in a chart: "solid 0.85
 /// border -1" (a black outline) for the first, then hatch patterns in the method's colour.
 std::string chart_fill_style(int index_within_method);

@@ -594,8 +594,8 @@ std::vector<std::string> axis_entries(const ExperimentDefinition& definition,
       break;
     case TableAxis::failure:
       ids.push_back("success");
-      for (const FailureClass failure : all_failure_classes())
-        if (failure != FailureClass::none) ids.emplace_back(to_string(failure));
+      for (const core::TrialFailure failure : core::all_trial_failures())
+        if (failure != core::TrialFailure::none) ids.emplace_back(to_string(failure));
       break;
   }
   return ids;

@@ -33,7 +33,7 @@ std::vector<Bar> bars(const ExperimentDefinition& definition,
   return out;
 }
 
-int count_of(const Bar& bar, FailureClass failure) {
+int count_of(const Bar& bar, core::TrialFailure failure) {
   return static_cast<int>(
       std::count_if(bar.trials.begin(), bar.trials.end(),
                     [&](const TrialRecord* r) { return r->failure == failure; }));
@@ -54,11 +54,11 @@ bool wants_success_chart(const ExperimentDefinition& definition) {
          });
 }
 
-std::vector<FailureClass> failure_chart_classes(const ExperimentDefinition& definition,
-                                                const std::vector<TrialRecord>& records) {
-  std::vector<FailureClass> classes{FailureClass::none};
-  for (const FailureClass failure : all_failure_classes()) {
-    if (failure == FailureClass::none) continue;
+std::vector<core::TrialFailure> failure_chart_classes(const ExperimentDefinition& definition,
+                                                      const std::vector<TrialRecord>& records) {
+  std::vector<core::TrialFailure> classes{core::TrialFailure::none};
+  for (const core::TrialFailure failure : core::all_trial_failures()) {
+    if (failure == core::TrialFailure::none) continue;
     for (const Bar& bar : bars(definition, records))
       if (count_of(bar, failure) > 0) {
         classes.push_back(failure);
@@ -70,17 +70,17 @@ std::vector<FailureClass> failure_chart_classes(const ExperimentDefinition& defi
 
 std::string failure_chart_data(const ExperimentDefinition& definition,
                                const std::vector<TrialRecord>& records) {
-  const std::vector<FailureClass> classes = failure_chart_classes(definition, records);
+  const std::vector<core::TrialFailure> classes = failure_chart_classes(definition, records);
   std::string data = "# bar";
   // (data += ' ' then the number, not " " + ...: GCC 12 warns falsely, -Wrestrict)
-  for (const FailureClass failure : classes) {
+  for (const core::TrialFailure failure : classes) {
     data += ' ';
-    data += failure == FailureClass::none ? std::string_view("success") : to_string(failure);
+    data += failure == core::TrialFailure::none ? std::string_view("success") : to_string(failure);
   }
   data += " n   (trials per outcome class)\n";
   for (const Bar& bar : bars(definition, records)) {
     data += gnuplot_quote(bar.label);
-    for (const FailureClass failure : classes) {
+    for (const core::TrialFailure failure : classes) {
       data += ' ';
       data += std::to_string(count_of(bar, failure));
     }
@@ -96,7 +96,7 @@ std::string failure_chart_script(const ExperimentDefinition& definition,
                                  const std::filesystem::path& data_file,
                                  const std::filesystem::path& png_file,
                                  const ChartOptions& options) {
-  const std::vector<FailureClass> classes = failure_chart_classes(definition, records);
+  const std::vector<core::TrialFailure> classes = failure_chart_classes(definition, records);
   std::size_t most = 1;
   for (const Bar& bar : bars(definition, records)) most = std::max(most, bar.trials.size());
   std::string gp = gnuplot_png_header(png_file, options);
@@ -109,7 +109,7 @@ std::string failure_chart_script(const ExperimentDefinition& definition,
   gp += "plot ";
   for (std::size_t c = 0; c < classes.size(); ++c) {
     const std::string name =
-        classes[c] == FailureClass::none ? "success" : std::string(to_string(classes[c]));
+        classes[c] == core::TrialFailure::none ? "success" : std::string(to_string(classes[c]));
     gp += (c == 0 ? gnuplot_quote(data_file.string()) : std::string("''")) + " using " +
           std::to_string(c + 2) + (c == 0 ? ":xtic(1)" : "") + " lc rgb " +
           gnuplot_quote(failure_class_colour(classes[c])) + " title " + gnuplot_quote(name) +

@@ -1,9 +1,9 @@
 #pragma once
 // The failure-analysis chart (failure_classes.png): one stacked bar per task (per variant and
 // task when there are several variants) whose segments count the trials of each outcome class
-// (success and the failure classes of failure_class.hpp, each in its fixed colour), labelled
-// with the number of trials n. Drawn for a definition that tabulates failure classes (a table
-// with rows or columns `failure`); the success-rate chart only when some other table is there
+// (success and the failure classes of core/pipeline/trial_failure.hpp, each in its fixed colour),
+// labelled with the number of trials n. Drawn for a definition that tabulates failure classes (a
+// table with rows or columns `failure`); the success-rate chart only when some other table is there
 // (a failure analysis gets its failure chart, not success rates).
 
 #include <filesystem>
@@ -26,8 +26,8 @@ bool wants_success_chart(const ExperimentDefinition& definition);
 std::string failure_chart_data(const ExperimentDefinition& definition,
                                const std::vector<TrialRecord>& records);
 /// The classes shown: success, then every failure class some trial has, in declaration order.
-std::vector<FailureClass> failure_chart_classes(const ExperimentDefinition& definition,
-                                                const std::vector<TrialRecord>& records);
+std::vector<core::TrialFailure> failure_chart_classes(const ExperimentDefinition& definition,
+                                                      const std::vector<TrialRecord>& records);
 std::string failure_chart_script(const ExperimentDefinition& definition,
                                  const std::vector<TrialRecord>& records,
                                  const std::filesystem::path& data_file,

@@ -57,7 +57,7 @@ Method make_null_method() {
           [](const TrialSpec&, const core::Config&) {
             TrialRecord record;
             record.success = false;
-            record.failure = FailureClass::not_run;
+            record.failure = core::TrialFailure::not_run;
             return record;
           }};
 }

@@ -48,7 +48,7 @@ bool register_method(Method method);
 /// Name of the built-in dry-run method.
 inline constexpr const char* kNullMethodName = "null_method";
 /// The built-in dry-run / test method: runs nothing and records every trial as failed with
-/// FailureClass::not_run. It exists so that definitions, the runner, resume, shards, merge
+/// core::TrialFailure::not_run. It exists so that definitions, the runner, resume, shards, merge
 /// and tables can be exercised end to end (and in CLI tests) without the twin. Never a result.
 Method make_null_method();
 

@@ -33,7 +33,7 @@ std::string ProgressReporter::eta_text() const {
 void ProgressReporter::trial_finished(const TrialRecord& record) {
   ++done_;
   succeeded_ += record.success ? 1 : 0;
-  errors_ += record.failure == FailureClass::error ? 1 : 0;
+  errors_ += record.failure == core::TrialFailure::error ? 1 : 0;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (style_ == ProgressStyle::none) return;

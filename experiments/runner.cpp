@@ -38,18 +38,18 @@ std::string comparable_definition(ExperimentDefinition definition) {
 
 // A trial function's answer must be consistent; otherwise the trial counts as an error.
 void check_outcome(TrialRecord& record) {
-  if (record.success == (record.failure == FailureClass::none)) return;
+  if (record.success == (record.failure == core::TrialFailure::none)) return;
   record.error =
       "trial function returned success=" + std::string(record.success ? "true" : "false") +
       " with failure class '" + std::string(to_string(record.failure)) + "'";
   record.success = false;
-  record.failure = FailureClass::error;
+  record.failure = core::TrialFailure::error;
 }
 
 TrialRecord error_record(const std::string& message) {
   TrialRecord record;
   record.success = false;
-  record.failure = FailureClass::error;
+  record.failure = core::TrialFailure::error;
   record.error = message.empty() ? "unknown error" : message;
   return record;
 }
@@ -133,7 +133,7 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
     existing = combine_trial_records({{csv_path.string(), std::move(csv.records)}});
     if (options.retry_errors)
       std::erase_if(existing,
-                    [](const TrialRecord& r) { return r.failure == FailureClass::error; });
+                    [](const TrialRecord& r) { return r.failure == core::TrialFailure::error; });
     // A clean file (no torn row, no retried errors) before appending to it.
     write_trials_csv(csv_path, existing);
   }
@@ -267,7 +267,7 @@ RunSummary run_experiment(ExperimentDefinition definition, const MethodRegistry&
     if (fs::is_empty(out / "shared", ignored)) fs::remove(out / "shared", ignored);
   }
   for (const auto& record : records)
-    if (record.failure == FailureClass::error && is_planned(definition, record.id()))
+    if (record.failure == core::TrialFailure::error && is_planned(definition, record.id()))
       ++summary.errors;
   if (options.write_tables) {
     core::StageLog stage("tables", "of " + std::to_string(records.size()) + " trials");

@@ -28,7 +28,7 @@ bool matches(const TrialRecord& record, TableAxis axis, const std::string& id) {
 }
 
 bool is_optional_failure(const std::string& id) {
-  return id == to_string(FailureClass::not_run) || id == to_string(FailureClass::error);
+  return id == to_string(core::TrialFailure::not_run) || id == to_string(core::TrialFailure::error);
 }
 
 std::vector<std::string> entries_with_total(const ExperimentDefinition& definition,

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "core/config/config.hpp"
-#include "experiments/failure_class.hpp"
+#include "core/pipeline/trial_failure.hpp"
 #include "experiments/shared_trial_dir.hpp"
 #include "experiments/trial_identity.hpp"
 
@@ -66,7 +66,7 @@ struct TrialRecord {
 
   // Outcome. success == true exactly when failure == none.
   bool success = false;
-  FailureClass failure = FailureClass::task_not_achieved;
+  core::TrialFailure failure = core::TrialFailure::task_not_achieved;
 
   // Stage 1-2 statistics.
   int candidates_drawn =
@@ -97,9 +97,9 @@ struct TrialRecord {
 /// with different specs -- possibly two variants of the same trial at once, which is why the
 /// shared folder has a lock. The function must therefore be reentrant: no unsynchronised
 /// mutable global state, each call owns its engines (twin, renderer). A std::exception it
-/// throws marks that trial failed (FailureClass::error, the message kept) and the run goes on;
-/// core::InputError (bad configuration, which would fail every trial) and AbortRun stop the
-/// run and propagate.
+/// throws marks that trial failed (core::TrialFailure::error, the message kept) and the run goes
+/// on; core::InputError (bad configuration, which would fail every trial) and AbortRun stop the run
+/// and propagate.
 using TrialFunction = std::function<TrialRecord(const TrialSpec& spec, const core::Config& config)>;
 
 /// Thrown by a trial function to stop the whole run at once (nothing more is recorded; the

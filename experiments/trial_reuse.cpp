@@ -24,7 +24,7 @@ ReusedTrials find_reusable_trials(const std::vector<fs::path>& dirs,
         combine_trial_records({{csv_path.string(), std::move(csv.records)}});
     std::map<TrialId, const TrialRecord*> by_id;
     for (const auto& record : records)
-      if (record.failure != FailureClass::error) by_id[record.id()] = &record;
+      if (record.failure != core::TrialFailure::error) by_id[record.id()] = &record;
     // Which variants that run resolved to the same configuration as this one.
     std::map<std::string, bool> same_config;
     for (const auto& [name, text] : variant_configs) {

@@ -138,7 +138,7 @@ TrialRecord parse_row(const std::vector<std::string>& fields, const std::string&
   ++i;
   core::require_input(cell(i) == "true" || cell(i) == "false", at(i) + ": expected true or false");
   r.success = cell(i++) == "true";
-  r.failure = parse_failure_class(cell(i), at(i));
+  r.failure = core::parse_trial_failure(cell(i), at(i));
   ++i;
   r.candidates_drawn = parse_integer<int>(cell(i), at(i));
   ++i;
@@ -153,7 +153,7 @@ TrialRecord parse_row(const std::vector<std::string>& fields, const std::string&
     ++i;
   }
   r.error = cell(i++);
-  core::require_input(r.success == (r.failure == FailureClass::none),
+  core::require_input(r.success == (r.failure == core::TrialFailure::none),
                       where + ": success and failure disagree");
   return r;
 }

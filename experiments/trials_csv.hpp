@@ -1,6 +1,6 @@
 #pragma once
 // trials.csv: one row per finished trial, the only input of the tables. Columns (in order):
-//   variant, method, task, perturb, trial, seed, success (true/false), failure (failure_class.hpp),
+//   variant, method, task, perturb, trial, seed, success (true/false), failure (TrialFailure),
 //   candidates_drawn, candidates_accepted, reprojection_error_px, anchor_survival,
 //   valid_pnp_rate, rotation_error_deg, translation_error_mm, depth_error_compensated_mm,
 //   depth_error_uncompensated_mm, time_video_s, time_anchors_s, time_tracking_s, time_pnp_s,

@@ -25,8 +25,8 @@ exp::TrialRecord to_record(const sim::SimTrialOutcome& outcome, const core::Conf
   const nlohmann::json& j = outcome.trial_json;
   exp::TrialRecord record;
   record.success = r.success;
-  record.failure = r.failure ? exp::parse_failure_class(*r.failure, "trial.json failure")
-                             : exp::FailureClass::none;
+  record.failure = r.failure ? core::parse_trial_failure(*r.failure, "trial.json failure")
+                             : core::TrialFailure::none;
   record.candidates_drawn = r.candidates_drawn;
   // Means over the candidates the method estimated (those the screen passed). A baseline's
   // candidates left "not evaluated" after its selection have no frames and are not counted;

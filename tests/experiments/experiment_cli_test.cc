@@ -70,7 +70,7 @@ TEST(ExperimentCli, DryRunWritesTrialsAndTables) {
   EXPECT_NE(result.err.find("dry [8/8] "), std::string::npos) << result.err;
   const auto records = read_trials_csv(dir / "run" / "trials.csv").records;
   ASSERT_EQ(records.size(), 8u);
-  for (const auto& record : records) EXPECT_EQ(record.failure, FailureClass::not_run);
+  for (const auto& record : records) EXPECT_EQ(record.failure, core::TrialFailure::not_run);
   EXPECT_NE(read_text(dir / "run" / "outcomes.md").find("| Not run | 4 | 4 |"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "run" / "definition.yaml"));
   EXPECT_TRUE(fs::exists(dir / "run" / "config" / "b.yaml"));

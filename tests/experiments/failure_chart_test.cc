@@ -25,9 +25,9 @@ std::vector<TrialRecord> records() {
       r.perturb = "fixed";
       r.trial_index = i;
       const bool good = std::string(variant) == "good";
-      r.failure = good ? (i == 0 ? FailureClass::none : FailureClass::workspace_limit)
-                       : FailureClass::keypoint_loss;
-      r.success = r.failure == FailureClass::none;
+      r.failure = good ? (i == 0 ? core::TrialFailure::none : core::TrialFailure::workspace_limit)
+                       : core::TrialFailure::keypoint_loss;
+      r.success = r.failure == core::TrialFailure::none;
       result.push_back(r);
     }
   return result;
@@ -62,16 +62,18 @@ TEST(FailureChart, ScriptStacksTheClassesInTheirColoursAndLabelsN) {
   EXPECT_NE(gp.find("set style histogram rowstacked"), std::string::npos) << gp;
   EXPECT_EQ(gp.find("Success rate"), std::string::npos) << gp;
   EXPECT_NE(gp.find("\"f.dat\" using 2:xtic(1) lc rgb \"" +
-                    failure_class_colour(FailureClass::none) + "\" title \"success\""),
+                    failure_class_colour(core::TrialFailure::none) + "\" title \"success\""),
             std::string::npos)
       << gp;
-  EXPECT_NE(gp.find("'' using 3 lc rgb \"" + failure_class_colour(FailureClass::keypoint_loss) +
-                    "\" title \"keypoint_loss\""),
-            std::string::npos)
+  EXPECT_NE(
+      gp.find("'' using 3 lc rgb \"" + failure_class_colour(core::TrialFailure::keypoint_loss) +
+              "\" title \"keypoint_loss\""),
+      std::string::npos)
       << gp;
-  EXPECT_NE(gp.find("'' using 4 lc rgb \"" + failure_class_colour(FailureClass::workspace_limit) +
-                    "\" title \"workspace_limit\""),
-            std::string::npos)
+  EXPECT_NE(
+      gp.find("'' using 4 lc rgb \"" + failure_class_colour(core::TrialFailure::workspace_limit) +
+              "\" title \"workspace_limit\""),
+      std::string::npos)
       << gp;
   EXPECT_NE(gp.find("'' using 0:5:(sprintf(\"n=%d\", $5)) with labels"), std::string::npos) << gp;
 }

@@ -22,7 +22,7 @@ TrialRecord record(const std::string& variant, int index, bool success) {
   r.perturb = "fixed";
   r.trial_index = index;
   r.success = success;
-  r.failure = success ? FailureClass::none : FailureClass::grasp_failure;
+  r.failure = success ? core::TrialFailure::none : core::TrialFailure::grasp_failure;
   r.wall_time_s = index;
   return r;
 }

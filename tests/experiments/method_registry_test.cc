@@ -48,7 +48,7 @@ TEST(MethodRegistry, GlobalRegistryHasTheNullMethod) {
   ASSERT_NE(null_method, nullptr);
   const TrialRecord record = null_method->run(TrialSpec{}, core::Config{});
   EXPECT_FALSE(record.success);
-  EXPECT_EQ(record.failure, FailureClass::not_run);
+  EXPECT_EQ(record.failure, core::TrialFailure::not_run);
   EXPECT_EQ(record.candidates_drawn, 0);
 }
 

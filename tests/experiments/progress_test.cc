@@ -15,7 +15,7 @@ TrialRecord finished(int index, bool success) {
   r.trial_index = index;
   r.seed = 1000 + static_cast<std::uint64_t>(index);
   r.success = success;
-  r.failure = success ? FailureClass::none : FailureClass::workspace_limit;
+  r.failure = success ? core::TrialFailure::none : core::TrialFailure::workspace_limit;
   r.wall_time_s = 2.5;
   return r;
 }

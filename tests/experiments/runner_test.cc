@@ -304,7 +304,7 @@ TEST(Runner, AThrowingTrialIsRecordedAndCanBeRetried) {
   EXPECT_EQ(summary.errors, 1);
   const auto records = read_trials_csv(out / "trials.csv").records;
   const auto it = std::find_if(records.begin(), records.end(), [](const TrialRecord& r) {
-    return r.failure == FailureClass::error;
+    return r.failure == core::TrialFailure::error;
   });
   ASSERT_NE(it, records.end());
   EXPECT_EQ(it->id(), (TrialId{"good", "lifting", "fixed", 0}));
@@ -327,7 +327,7 @@ TEST(Runner, InconsistentOutcomeIsRecordedAsAnError) {
     liar.add({name, "success with a failure class", [](const TrialSpec&, const core::Config&) {
                 TrialRecord record;
                 record.success = true;
-                record.failure = FailureClass::grasp_failure;
+                record.failure = core::TrialFailure::grasp_failure;
                 return record;
               }});
   const fs::path out = fresh_dir("runner_inconsistent");

@@ -21,7 +21,7 @@ std::vector<TrialRecord> records() {
       r.perturb = "fixed";
       r.trial_index = i;
       r.success = std::string(variant) == "good" || i == 0;
-      r.failure = r.success ? FailureClass::none : FailureClass::grasp_failure;
+      r.failure = r.success ? core::TrialFailure::none : core::TrialFailure::grasp_failure;
       result.push_back(r);
     }
   return result;

@@ -71,7 +71,7 @@ class RenderedTable : public ::testing::Test {
           r.perturb = "fixed";
           r.trial_index = i;
           r.success = std::string(variant) == "good";
-          r.failure = r.success ? FailureClass::none : FailureClass::grasp_failure;
+          r.failure = r.success ? core::TrialFailure::none : core::TrialFailure::grasp_failure;
           records.push_back(r);
         }
     table = build_table(definition, definition.tables[0], records);

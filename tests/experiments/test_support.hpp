@@ -40,9 +40,9 @@ inline TrialRecord fake_outcome(const TrialSpec& spec) {
   const bool good = spec.method == "fake_good";
   record.success = good ? !(spec.task == "lifting" && spec.trial_index == 1)
                         : (spec.task == "pouring" && spec.trial_index == 0);
-  record.failure =
-      record.success ? FailureClass::none
-                     : (good ? FailureClass::workspace_limit : FailureClass::no_accepted_candidate);
+  record.failure = record.success ? core::TrialFailure::none
+                                  : (good ? core::TrialFailure::workspace_limit
+                                          : core::TrialFailure::no_accepted_candidate);
   record.candidates_drawn = 1 + static_cast<int>(spec.seed % 3);
   record.candidates_accepted = record.success ? 1 : 0;
   record.reprojection_error_px = 1.0 + 0.5 * static_cast<double>(spec.seed % 4);

@@ -24,7 +24,7 @@ TrialRecord sample_record(int index) {
   r.trial_index = index;
   r.seed = 1000 + static_cast<std::uint64_t>(index);
   r.success = index % 2 == 0;
-  r.failure = r.success ? FailureClass::none : FailureClass::keypoint_loss;
+  r.failure = r.success ? core::TrialFailure::none : core::TrialFailure::keypoint_loss;
   r.candidates_drawn = 3;
   r.candidates_accepted = 1;
   r.reprojection_error_px = 0.1 + index;  // not exactly representable: shortest round trip
@@ -49,7 +49,7 @@ TEST(TrialsCsv, RecordsRoundTripExactly) {
   const auto dir = fresh_dir("trials_csv_round_trip");
   std::vector<TrialRecord> records = {sample_record(0), sample_record(1)};
   records[1].error = "tracker said \"no\", then\nfailed";
-  records[1].failure = FailureClass::error;
+  records[1].failure = core::TrialFailure::error;
   write_trials_csv(dir / "trials.csv", records);
   const TrialsCsv csv = read_trials_csv(dir / "trials.csv");
   EXPECT_FALSE(csv.dropped_partial_line);
