@@ -54,7 +54,7 @@ struct RunArguments {
 
 // A fault while the arm could be moving is exit 4 (after trial.json and the summary).
 void throw_if_hardware_fault(const hw::TrialResult& result) {
-  if (result.execution && result.execution->failure == "backend_fault")
+  if (result.execution && result.execution->failure == core::TrialFailure::error)
     throw core::HardwareFault(result.execution->failure_detail);
 }
 

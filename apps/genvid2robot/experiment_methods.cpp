@@ -25,8 +25,7 @@ exp::TrialRecord to_record(const sim::SimTrialOutcome& outcome, const core::Conf
   const nlohmann::json& j = outcome.trial_json;
   exp::TrialRecord record;
   record.success = r.success;
-  record.failure = r.failure ? core::parse_trial_failure(*r.failure, "trial.json failure")
-                             : core::TrialFailure::none;
+  record.failure = r.failure;
   record.candidates_drawn = r.candidates_drawn;
   // Means over the candidates the method estimated (those the screen passed). A baseline's
   // candidates left "not evaluated" after its selection have no frames and are not counted;
@@ -69,7 +68,7 @@ exp::TrialRecord to_record(const sim::SimTrialOutcome& outcome, const core::Conf
     record.times.ik_s = t.ik_s;
   }
   if (r.execution) record.times.execution_s = t.execution_s;
-  if (r.failure && *r.failure == "error") record.error = r.failure_detail;
+  if (r.failure == core::TrialFailure::error) record.error = r.failure_detail;
   return record;
 }
 

@@ -106,7 +106,7 @@ class Streamer {
 // A failure while the arm may be moving: stop it and say whether the stop was confirmed.
 void record_fault(Backend& backend, const std::string& what, ExecutionResult& result) {
   result.stop = backend.arm->stop_and_confirm();
-  result.failure = "backend_fault";
+  result.failure = core::TrialFailure::error;
   result.failure_detail = what + " -- stop after the fault: " + result.stop->description;
 }
 
@@ -187,7 +187,7 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
     streamer.hold(0.2);
     backend.gripper->close(options.grip_force_n);
     if (!backend.gripper->holding_object()) {
-      result.failure = "grasp_failure";
+      result.failure = core::TrialFailure::grasp_failure;
       result.failure_detail = "the gripper closed on nothing";
       backend.arm->stop();
       return result;
@@ -267,7 +267,7 @@ ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain
     if (result.measured_samples > 0)
       result.depth_error_rms_m = std::sqrt(sum_squares / result.measured_samples);
     if (!backend.gripper->holding_object()) {
-      result.failure = "grasp_failure";
+      result.failure = core::TrialFailure::grasp_failure;
       result.failure_detail = "the object was lost during the follow phase";
       backend.arm->stop();
       return result;

@@ -4,7 +4,7 @@
 //
 //   1. open the gripper; blocking joint move to the pre-grasp solution (q_pregrasp);
 //   2. straight-line TCP descent pre-grasp -> grasp (IK per stream period, warm-started);
-//   3. close with the configured force; not holding afterwards = "grasp_failure";
+//   3. close with the configured force; not holding afterwards = failure grasp_failure;
 //   4. follow the smoothed joint trajectory at the arm's stream period. Every
 //      measure_period_s the camera is read and the held object's depth error e_d is measured
 //      on the anchors moved by the nominal motion (held_object_depth.hpp); with compensation
@@ -25,6 +25,7 @@
 #include "core/kinematics/ik_solver.hpp"
 #include "core/kinematics/kinematic_chain.hpp"
 #include "core/pipeline/plan.hpp"
+#include "core/pipeline/trial_failure.hpp"
 #include "core/trajectory/depth_compensation.hpp"
 #include "hardware/backend.hpp"
 #include "hardware/execution/anchor_relocalizer.hpp"
@@ -84,13 +85,14 @@ class ExecutionObserver {
 
 struct ExecutionResult {
   bool completed = false;  ///< every phase ran
-  /// "grasp_failure" (nothing held after closing, or the object was lost before the end of
-  /// the follow phase), or "backend_fault" (an exception while the arm could be moving).
-  std::optional<std::string> failure;
-  /// For backend_fault: the exception's message, then what the stop achieved (ending in
+  /// none, grasp_failure (nothing held after closing, or the object was lost before the end
+  /// of the follow phase), or error: a backend fault (an exception while the arm could be
+  /// moving).
+  core::TrialFailure failure = core::TrialFailure::none;
+  /// For a backend fault: the exception's message, then what the stop achieved (ending in
   /// kEmergencyStopAdvice when the stop was not acknowledged).
   std::string failure_detail;
-  std::optional<StopReport> stop;  ///< backend_fault: the stop sent after the fault
+  std::optional<StopReport> stop;  ///< backend fault: the stop sent after the fault
   std::vector<ExecutionSample> samples;
   std::vector<ControlSample> control;  ///< every streamed target, in order
   double control_period_s = 0.0;       ///< the arm's stream period
@@ -106,7 +108,7 @@ struct ExecutionResult {
 /// `first_rgb` the O0 image they were sampled in (the depth measurement finds them in the live
 /// images by their appearance there; empty: read at their projections). Any exception once
 /// the first motion command may have been sent stops the arm (Arm::stop_and_confirm) and is
-/// reported as failure "backend_fault", not thrown.
+/// reported as failure error (a backend fault), not thrown.
 ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain,
                              const core::Plan& plan, const core::AnchorSet& anchors,
                              const cv::Mat& first_rgb, const ExecutionOptions& options,

@@ -3,6 +3,7 @@
 #include "core/common/error.hpp"
 #include "core/common/log.hpp"
 #include "core/io/json_file.hpp"
+#include "core/pipeline/trial_failure.hpp"
 
 namespace gv2r::hw {
 namespace {
@@ -32,7 +33,7 @@ nlohmann::json failed_trial_json(const TrialSetup& setup, const std::string& sta
           {"seed", setup.seed},
           {"perturb", setup.perturb},
           {"success", false},
-          {"failure", "error"},
+          {"failure", std::string(to_string(core::TrialFailure::error))},
           {"failure_detail", message},
           {"error_kind", kind},
           {"stage", stage.empty() ? "setup" : stage},

@@ -59,7 +59,11 @@ std::string execution_summary(const ExecutionResult& execution) {
   std::snprintf(text, sizeof(text), "%zu samples, depth error %.1f mm RMS over %d measurements",
                 execution.samples.size(), 1000.0 * execution.depth_error_rms_m,
                 execution.measured_samples);
-  if (execution.failure) return *execution.failure + " (" + execution.failure_detail + "), " + text;
+  if (execution.failure == core::TrialFailure::error)
+    return "backend fault (" + execution.failure_detail + "), " + text;
+  if (execution.failure != core::TrialFailure::none)
+    return std::string(to_string(execution.failure)) + " (" + execution.failure_detail + "), " +
+           text;
   return std::string(execution.completed ? "completed, " : "stopped early, ") + text;
 }
 

@@ -23,6 +23,12 @@ nlohmann::json optional_string(const std::optional<std::string>& s) {
   return s ? nlohmann::json(*s) : nlohmann::json(nullptr);
 }
 
+// trial.json "failure": null for a success, else the class's name.
+nlohmann::json failure_json(core::TrialFailure failure) {
+  if (failure == core::TrialFailure::none) return nullptr;
+  return std::string(to_string(failure));
+}
+
 // Rejections for want of valid frames are the paper's "excessive keypoint loss"; any other
 // reason (reprojection error, no valid frame at all is also loss) is "no accepted candidate".
 bool lost_keypoints(const core::CandidateResult& c) {
@@ -159,7 +165,8 @@ class TrialRun {
   void classify_no_selection() {
     bool all_lost = !trial_.estimated.empty();
     for (const auto& c : trial_.estimated) all_lost = all_lost && lost_keypoints(c);
-    trial_.failure = all_lost ? "keypoint_loss" : "no_accepted_candidate";
+    trial_.failure =
+        all_lost ? core::TrialFailure::keypoint_loss : core::TrialFailure::no_accepted_candidate;
     trial_.failure_detail = trial_.estimated.empty()
                                 ? "the semantic screen rejected every one of the " +
                                       std::to_string(trial_.candidates_drawn) + " candidates drawn"
@@ -179,10 +186,11 @@ class TrialRun {
       stage.done(plan_summary(*trial_.plan));
     }
     if (trial_.plan->feasible) return true;
-    const std::string why = trial_.plan->failure.value_or("workspace_limit");
-    trial_.failure = why == "no_grasp" ? "grasp_failure" : "workspace_limit";
-    trial_.failure_detail = why == "no_grasp" ? "no mask-valid grasp candidate"
-                                              : "the induced trajectory is not IK-feasible";
+    const bool no_grasp = trial_.plan->failure == "no_grasp";
+    trial_.failure =
+        no_grasp ? core::TrialFailure::grasp_failure : core::TrialFailure::workspace_limit;
+    trial_.failure_detail =
+        no_grasp ? "no mask-valid grasp candidate" : "the induced trajectory is not IK-feasible";
     return false;
   }
 
@@ -200,14 +208,13 @@ class TrialRun {
       stage.done(execution_summary(*trial_.execution));
     }
     trial_.timings.execution_s = seconds_since(t0);
-    if (trial_.execution->failure) {
-      const bool fault = *trial_.execution->failure == "backend_fault";
-      trial_.failure = fault ? "error" : *trial_.execution->failure;
+    if (trial_.execution->failure != core::TrialFailure::none) {
+      trial_.failure = trial_.execution->failure;
       trial_.failure_detail = trial_.execution->failure_detail;
     }
     if (setup_.execute) return true;
-    if (!trial_.failure) {
-      trial_.failure = "not_run";
+    if (trial_.failure == core::TrialFailure::none) {
+      trial_.failure = core::TrialFailure::not_run;
       trial_.failure_detail =
           "dry run: every motion command was checked and logged, none was sent; nothing moved";
     }
@@ -224,11 +231,12 @@ class TrialRun {
                            trial_.task_check->summary
                      : "none available");
     }
-    if (!trial_.failure && trial_.task_check && !trial_.task_check->success) {
-      trial_.failure = "task_not_achieved";
+    if (trial_.failure == core::TrialFailure::none && trial_.task_check &&
+        !trial_.task_check->success) {
+      trial_.failure = core::TrialFailure::task_not_achieved;
       trial_.failure_detail = trial_.task_check->summary;
     }
-    trial_.success = !trial_.failure.has_value();
+    trial_.success = trial_.failure == core::TrialFailure::none;
   }
 
   const TrialInterfaces& in_;
@@ -263,7 +271,7 @@ nlohmann::json trial_to_json(const TrialResult& trial, const TrialSetup& setup,
   j["seed"] = setup.seed;
   j["perturb"] = setup.perturb;
   j["success"] = trial.success;
-  j["failure"] = optional_string(trial.failure);
+  j["failure"] = failure_json(trial.failure);
   j["failure_detail"] = trial.failure_detail;
   j["stage"] = trial.stage;
   j["candidates_drawn"] = trial.candidates_drawn;

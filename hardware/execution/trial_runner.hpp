@@ -24,6 +24,7 @@
 #include "core/pipeline/motion_estimator.hpp"
 #include "core/pipeline/plan.hpp"
 #include "core/pipeline/semantic_screen.hpp"
+#include "core/pipeline/trial_failure.hpp"
 #include "hardware/backend.hpp"
 #include "hardware/execution/executor.hpp"
 
@@ -81,8 +82,8 @@ struct TrialTimings {  ///< wall-clock seconds per module (the paper's runtime t
 
 struct TrialResult {
   bool success = false;
-  /// docs/architecture.md trial.json failure classes; "error" for a backend fault during execution.
-  std::optional<std::string> failure;
+  /// none exactly when success; error for a backend fault during execution.
+  core::TrialFailure failure = core::TrialFailure::none;
   std::string failure_detail;
   /// The last stage the trial entered (core/common/stage_log.hpp): snapshot, videogen, screen,
   /// anchors, tracking, verification, selection, plan, execution, task_check.

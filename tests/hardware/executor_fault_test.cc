@@ -93,7 +93,7 @@ TEST(ExecutorFault, AnOutOfRangeNumberInAJointStateStopsTheArm) {
        R"({"state":"joint_state","joint":[1e999,0,0,0,0,0,0],"arm_err":0})"});
   const ExecutionResult result = f.execute();
   EXPECT_FALSE(result.completed);
-  ASSERT_EQ(result.failure, std::optional<std::string>("backend_fault"));
+  ASSERT_EQ(result.failure, core::TrialFailure::error);
   EXPECT_NE(result.failure_detail.find("number overflow"), std::string::npos)
       << result.failure_detail;
   ASSERT_TRUE(result.stop.has_value());
@@ -105,7 +105,7 @@ TEST(ExecutorFault, AnOutOfRangeNumberInAJointStateStopsTheArm) {
 TEST(ExecutorFault, AnyExceptionTypeStopsTheArm) {
   Fixture f(/*camera_throws_on=*/2);  // a std::logic_error from the camera mid-descent
   const ExecutionResult result = f.execute();
-  ASSERT_EQ(result.failure, std::optional<std::string>("backend_fault"));
+  ASSERT_EQ(result.failure, core::TrialFailure::error);
   EXPECT_NE(result.failure_detail.find("camera driver bug"), std::string::npos)
       << result.failure_detail;
   ASSERT_TRUE(result.stop.has_value());
@@ -119,7 +119,7 @@ TEST(ExecutorFault, AnUnacknowledgedStopGivesTheEmergencyStopAdvice) {
   Fixture f;
   f.robot.emulator.set_fault({EmulatorFault::stop_answering, 4});
   const ExecutionResult result = f.execute();
-  ASSERT_EQ(result.failure, std::optional<std::string>("backend_fault"));
+  ASSERT_EQ(result.failure, core::TrialFailure::error);
   ASSERT_TRUE(result.stop.has_value());
   EXPECT_FALSE(result.stop->acknowledged);
   EXPECT_NE(result.failure_detail.find("reply timeout"), std::string::npos)

@@ -168,7 +168,8 @@ TEST(PipelineIsolation, ATrialThroughProxiesWithPixelOnlyCandidatesSucceeds) {
   const auto gripper =
       core::GripperModel::from_urdf_file(core::KinematicChain::default_urdf_path());
   const hw::TrialResult result = hw::run_trial(in, chain, gripper, config, setup);
-  ASSERT_FALSE(result.failure.has_value()) << *result.failure << ": " << result.failure_detail;
+  ASSERT_EQ(result.failure, core::TrialFailure::none)
+      << to_string(result.failure) << ": " << result.failure_detail;
   // Success judged outside the pipeline, from the physics state.
   EXPECT_TRUE(twin->task_outcome().success) << twin->task_outcome().summary;
   EXPECT_GT(counts.captures, 10);

@@ -143,10 +143,10 @@ TEST(SimTrial, FilterRejectsNonRigidCandidatesAndAcceptsCleanOnesOfTheSameScene)
   const SimTrialOutcome corrupted =
       trial("lifting", 3, ci_config(nonrigid_only(true)), out_dir("filter_nonrigid"));
   EXPECT_FALSE(corrupted.result.success);
-  ASSERT_TRUE(corrupted.result.failure.has_value());
-  EXPECT_TRUE(*corrupted.result.failure == "no_accepted_candidate" ||
-              *corrupted.result.failure == "keypoint_loss")
+  EXPECT_TRUE(corrupted.result.failure == core::TrialFailure::no_accepted_candidate ||
+              corrupted.result.failure == core::TrialFailure::keypoint_loss)
       << describe(corrupted);
+  EXPECT_EQ(corrupted.trial_json["failure"], std::string(to_string(corrupted.result.failure)));
   EXPECT_TRUE(corrupted.trial_json["selected"].is_null());
   for (const auto& c : corrupted.evaluation["candidates"]) {
     EXPECT_FALSE(c["clean"].get<bool>());
