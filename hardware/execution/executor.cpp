@@ -155,140 +155,191 @@ ExecutionOptions ExecutionOptions::from_config(const core::Config& config,
   return o;
 }
 
-ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain,
-                             const core::Plan& plan, const core::AnchorSet& anchors,
-                             const cv::Mat& first_rgb, const ExecutionOptions& options,
-                             ExecutionObserver* observer) {
-  const core::ScoredGrasp* grasp = plan.grasps.best();
-  core::require_input(
-      plan.feasible && grasp != nullptr && !plan.trajectory.smoothed.trajectory.q.empty(),
-      "execute: the plan is not feasible; only a verified, IK-feasible plan runs");
-  core::require_input(backend.arm && backend.gripper && backend.camera,
-                      "execute: the backend lacks an arm, a gripper or a camera");
-  const core::JointTrajectory& trajectory = plan.trajectory.smoothed.trajectory;
+namespace {
 
-  ExecutionResult result;
-  core::IkWorkspace workspace(chain);
-  const core::Pose T_base_camera = backend.camera->T_base_camera();
-  const core::Pose T_camera_base = T_base_camera.inverse();
-  const core::Intrinsics K = backend.camera->intrinsics();
-  std::vector<Eigen::Vector3d> p_base_anchors;  // first-frame anchors in the base frame
-  for (const core::Anchor& a : anchors) p_base_anchors.push_back(T_base_camera * a.p_camera);
+// One execution of a verified plan (executor.hpp), phase by phase, filling `result`.
+class PlanExecution {
+ public:
+  PlanExecution(Backend& backend, const core::KinematicChain& chain, const core::Plan& plan,
+                const core::AnchorSet& anchors, const cv::Mat& first_rgb,
+                const ExecutionOptions& options, ExecutionObserver* observer,
+                ExecutionResult& result)
+      : backend_(backend),
+        chain_(chain),
+        grasp_(*plan.grasps.best()),
+        trajectory_(plan.trajectory.smoothed.trajectory),
+        anchors_(anchors),
+        first_rgb_(first_rgb),
+        options_(options),
+        observer_(observer),
+        result_(result),
+        workspace_(chain),
+        T_base_camera_(backend.camera->T_base_camera()),
+        T_camera_base_(T_base_camera_.inverse()),
+        K_(backend.camera->intrinsics()),
+        r_base_(T_base_camera_.linear() * Eigen::Vector3d::UnitZ()) {
+    for (const core::Anchor& a : anchors) p_base_anchors_.push_back(T_base_camera_ * a.p_camera);
+  }
 
-  try {
-    // 1-3: approach, descent, grasp.
-    backend.gripper->open();
-    backend.arm->move_to_joints(grasp->q_pregrasp, options.approach_speed_fraction);
-    Streamer streamer(backend, chain, options, observer, result.control);
-    result.control_period_s = streamer.period_s();
-    streamer.set_phase("descent");
-    streamer.stream_linear_to(grasp->q_grasp, options.descent_duration_s);
-    streamer.set_phase("close");
-    streamer.hold(0.2);
-    backend.gripper->close(options.grip_force_n);
-    if (!backend.gripper->holding_object()) {
-      result.failure = core::TrialFailure::grasp_failure;
-      result.failure_detail = "the gripper closed on nothing";
-      backend.arm->stop();
-      return result;
-    }
+  /// Phases 1-5; stops early (result_.failure set) when the grasp fails or the object is lost.
+  void run() {
+    if (!approach_and_grasp()) return fail("the gripper closed on nothing");
+    follow();
+    if (!backend_.gripper->holding_object())
+      return fail("the object was lost during the follow phase");
+    settle_and_release();
+    result_.completed = true;
+  }
 
-    // 4: follow the trajectory with the bounded depth correction.
+ private:
+  void fail(const std::string& detail) {
+    result_.failure = core::TrialFailure::grasp_failure;
+    result_.failure_detail = detail;
+    backend_.arm->stop();
+  }
+
+  // 1-3: approach, descent, grasp. False when nothing is held after closing.
+  bool approach_and_grasp() {
+    backend_.gripper->open();
+    backend_.arm->move_to_joints(grasp_.q_pregrasp, options_.approach_speed_fraction);
+    streamer_.emplace(backend_, chain_, options_, observer_, result_.control);
+    result_.control_period_s = streamer_->period_s();
+    streamer_->set_phase("descent");
+    streamer_->stream_linear_to(grasp_.q_grasp, options_.descent_duration_s);
+    streamer_->set_phase("close");
+    streamer_->hold(0.2);
+    backend_.gripper->close(options_.grip_force_n);
+    return backend_.gripper->holding_object();
+  }
+
+  // 4: follow the trajectory with the bounded depth correction.
+  void follow() {
+    Streamer& streamer = *streamer_;
     streamer.set_phase("to_start");
-    streamer.stream_linear_to(trajectory.q.front(), 0.2);
+    streamer.stream_linear_to(trajectory_.q.front(), 0.2);
     streamer.set_phase("follow");
     // The first follow target (trajectory time 0) is due at the end of the next period.
-    result.follow_start_s = streamer.clock_s() + streamer.period_s();
-    const core::Pose T_base_tcp_start = chain.fk(trajectory.q.front());
-    const core::Pose T_start_inverse = T_base_tcp_start.inverse();
-    const Eigen::Vector3d r_base = T_base_camera.linear() * Eigen::Vector3d::UnitZ();
-    const double duration = trajectory.time_s.back();
-    result.follow_duration_s = duration;
-    double correction_m = 0.0;
-    Eigen::VectorXd q_cmd = trajectory.q.front();
-    double sum_squares = 0.0;
-    std::vector<Eigen::Vector3d> expected(p_base_anchors.size());
-    std::vector<Eigen::Vector2d> predicted_uv(p_base_anchors.size());
-    std::optional<AnchorRelocalizer> relocalizer;
-    if (options.measurement.relocalize && !first_rgb.empty())
-      relocalizer.emplace(first_rgb, anchors, options.relocalizer);
+    result_.follow_start_s = streamer.clock_s() + streamer.period_s();
+    T_start_inverse_ = chain_.fk(trajectory_.q.front()).inverse();
+    const double duration = trajectory_.time_s.back();
+    result_.follow_duration_s = duration;
+    if (options_.measurement.relocalize && !first_rgb_.empty())
+      relocalizer_.emplace(first_rgb_, anchors_, options_.relocalizer);
+    Eigen::VectorXd q_cmd = trajectory_.q.front();
     const int steps = static_cast<int>(std::ceil(duration / streamer.period_s()));
     for (int i = 0; i <= steps; ++i) {
       const double t = std::min(duration, i * streamer.period_s());
-      const Eigen::VectorXd q_nominal = sample_at(trajectory, t);
-      const core::Pose T_base_tcp_nominal = chain.fk(q_nominal);
-      if (auto frame = streamer.maybe_capture()) {
-        ExecutionSample sample;
-        sample.t_s = t;
-        sample.T_base_tcp_nominal = T_base_tcp_nominal;
-        // Where the held anchors should be if the object follows the nominal TCP rigidly.
-        const core::Pose motion_base = T_base_tcp_nominal * T_start_inverse;
-        for (size_t k = 0; k < p_base_anchors.size(); ++k)
-          expected[k] = T_camera_base * (motion_base * p_base_anchors[k]);
-        std::vector<std::optional<Eigen::Vector2d>> found;
-        if (relocalizer) {
-          for (size_t k = 0; k < expected.size(); ++k) predicted_uv[k] = K.project(expected[k]);
-          found = relocalizer->locate(frame->rgb, predicted_uv);
-        }
-        if (auto depth = measure_held_object_depth(frame->depth_m, K, expected, options.measurement,
-                                                   relocalizer ? &found : nullptr)) {
-          sample.measured = true;
-          sample.depth_error_m = depth->depth_error_m;
-          sample.anchors_used = depth->anchors_used;
-          ++result.measured_samples;
-          sum_squares += depth->depth_error_m * depth->depth_error_m;
-          // The law on (d_rs, d_exp) = (d_exp + e_d, d_exp); only the correction is used.
-          const double d_exp =
-              core::expected_depth(T_base_camera, T_base_tcp_nominal.translation());
-          if (options.depth_compensation)
-            correction_m = core::compensate_depth(T_base_tcp_nominal, d_exp + depth->depth_error_m,
-                                                  d_exp, T_base_camera, options.depth)
-                               .correction_m;
-        } else if (options.depth_compensation) {
-          correction_m = 0.0;  // no reliable measurement: no correction (paper)
-        }
-        sample.correction_m = correction_m;
-        sample.T_base_tcp_cmd = T_base_tcp_nominal;
-        sample.T_base_tcp_cmd.translation() += correction_m * r_base;
-        result.max_correction_m = std::max(result.max_correction_m, std::fabs(correction_m));
-        if (observer) observer->on_sample(sample);
-        result.samples.push_back(sample);
-      }
-      if (correction_m != 0.0) {
+      const Eigen::VectorXd q_nominal = sample_at(trajectory_, t);
+      const core::Pose T_base_tcp_nominal = chain_.fk(q_nominal);
+      if (auto frame = streamer.maybe_capture()) measure(*frame, t, T_base_tcp_nominal);
+      if (correction_m_ != 0.0) {
         core::Pose T_cmd = T_base_tcp_nominal;
-        T_cmd.translation() += correction_m * r_base;
-        const core::IkResult ik = core::solve_ik(chain, T_cmd, q_cmd, options.ik, workspace);
+        T_cmd.translation() += correction_m_ * r_base_;
+        const core::IkResult ik = core::solve_ik(chain_, T_cmd, q_cmd, options_.ik, workspace_);
         q_cmd = ik.feasible ? ik.q : q_nominal;
       } else {
         q_cmd = q_nominal;
       }
       streamer.stream(q_cmd);
     }
-    if (result.measured_samples > 0)
-      result.depth_error_rms_m = std::sqrt(sum_squares / result.measured_samples);
-    if (!backend.gripper->holding_object()) {
-      result.failure = core::TrialFailure::grasp_failure;
-      result.failure_detail = "the object was lost during the follow phase";
-      backend.arm->stop();
-      return result;
-    }
+    if (result_.measured_samples > 0)
+      result_.depth_error_rms_m = std::sqrt(sum_squares_ / result_.measured_samples);
+  }
 
-    // 5: hold, and for placing tasks release and retreat along the approach axis.
-    streamer.set_phase("settle");
-    streamer.hold(options.settle_s);
-    if (options.release_at_end) {
-      backend.gripper->open();
-      streamer.set_phase("retreat");
-      core::Pose T_retreat = chain.fk(streamer.last());
-      const double back =
-          (grasp->T_base_pregrasp.translation() - grasp->candidate.T_base_tcp.translation()).norm();
-      T_retreat.translation() -= back * T_retreat.linear().col(2);
-      const core::IkResult ik =
-          core::solve_ik(chain, T_retreat, streamer.last(), options.ik, workspace);
-      if (ik.feasible) streamer.stream_linear_to(ik.q, options.retreat_duration_s);
-      streamer.hold(options.settle_s);
+  // The held object's depth in one camera frame of the follow phase, and the correction it
+  // sets (correction_m_) until the next frame.
+  void measure(const RgbdFrame& frame, double t, const core::Pose& T_base_tcp_nominal) {
+    ExecutionSample sample;
+    sample.t_s = t;
+    sample.T_base_tcp_nominal = T_base_tcp_nominal;
+    // Where the held anchors should be if the object follows the nominal TCP rigidly.
+    const core::Pose motion_base = T_base_tcp_nominal * T_start_inverse_;
+    std::vector<Eigen::Vector3d> expected(p_base_anchors_.size());
+    for (size_t k = 0; k < p_base_anchors_.size(); ++k)
+      expected[k] = T_camera_base_ * (motion_base * p_base_anchors_[k]);
+    std::vector<std::optional<Eigen::Vector2d>> found;
+    if (relocalizer_) {
+      std::vector<Eigen::Vector2d> predicted_uv(expected.size());
+      for (size_t k = 0; k < expected.size(); ++k) predicted_uv[k] = K_.project(expected[k]);
+      found = relocalizer_->locate(frame.rgb, predicted_uv);
     }
-    result.completed = true;
+    if (auto depth = measure_held_object_depth(frame.depth_m, K_, expected, options_.measurement,
+                                               relocalizer_ ? &found : nullptr)) {
+      sample.measured = true;
+      sample.depth_error_m = depth->depth_error_m;
+      sample.anchors_used = depth->anchors_used;
+      ++result_.measured_samples;
+      sum_squares_ += depth->depth_error_m * depth->depth_error_m;
+      // The law on (d_rs, d_exp) = (d_exp + e_d, d_exp); only the correction is used.
+      const double d_exp = core::expected_depth(T_base_camera_, T_base_tcp_nominal.translation());
+      if (options_.depth_compensation)
+        correction_m_ = core::compensate_depth(T_base_tcp_nominal, d_exp + depth->depth_error_m,
+                                               d_exp, T_base_camera_, options_.depth)
+                            .correction_m;
+    } else if (options_.depth_compensation) {
+      correction_m_ = 0.0;  // no reliable measurement: no correction (paper)
+    }
+    sample.correction_m = correction_m_;
+    sample.T_base_tcp_cmd = T_base_tcp_nominal;
+    sample.T_base_tcp_cmd.translation() += correction_m_ * r_base_;
+    result_.max_correction_m = std::max(result_.max_correction_m, std::fabs(correction_m_));
+    if (observer_) observer_->on_sample(sample);
+    result_.samples.push_back(sample);
+  }
+
+  // 5: hold, and for placing tasks release and retreat along the approach axis.
+  void settle_and_release() {
+    Streamer& streamer = *streamer_;
+    streamer.set_phase("settle");
+    streamer.hold(options_.settle_s);
+    if (!options_.release_at_end) return;
+    backend_.gripper->open();
+    streamer.set_phase("retreat");
+    core::Pose T_retreat = chain_.fk(streamer.last());
+    const double back =
+        (grasp_.T_base_pregrasp.translation() - grasp_.candidate.T_base_tcp.translation()).norm();
+    T_retreat.translation() -= back * T_retreat.linear().col(2);
+    const core::IkResult ik =
+        core::solve_ik(chain_, T_retreat, streamer.last(), options_.ik, workspace_);
+    if (ik.feasible) streamer.stream_linear_to(ik.q, options_.retreat_duration_s);
+    streamer.hold(options_.settle_s);
+  }
+
+  Backend& backend_;
+  const core::KinematicChain& chain_;
+  const core::ScoredGrasp& grasp_;
+  const core::JointTrajectory& trajectory_;
+  const core::AnchorSet& anchors_;
+  const cv::Mat& first_rgb_;
+  const ExecutionOptions& options_;
+  ExecutionObserver* observer_;
+  ExecutionResult& result_;
+  core::IkWorkspace workspace_;
+  const core::Pose T_base_camera_, T_camera_base_;
+  const core::Intrinsics K_;
+  const Eigen::Vector3d r_base_;                 // the camera's optical axis in the base frame
+  std::vector<Eigen::Vector3d> p_base_anchors_;  // first-frame anchors in the base frame
+  std::optional<Streamer> streamer_;             // from the pre-grasp pose on
+  std::optional<AnchorRelocalizer> relocalizer_;
+  core::Pose T_start_inverse_;  // the TCP at the trajectory's start, inverted
+  double correction_m_ = 0.0;
+  double sum_squares_ = 0.0;
+};
+
+}  // namespace
+
+ExecutionResult execute_plan(Backend& backend, const core::KinematicChain& chain,
+                             const core::Plan& plan, const core::AnchorSet& anchors,
+                             const cv::Mat& first_rgb, const ExecutionOptions& options,
+                             ExecutionObserver* observer) {
+  core::require_input(plan.feasible && plan.grasps.best() != nullptr &&
+                          !plan.trajectory.smoothed.trajectory.q.empty(),
+                      "execute: the plan is not feasible; only a verified, IK-feasible plan runs");
+  core::require_input(backend.arm && backend.gripper && backend.camera,
+                      "execute: the backend lacks an arm, a gripper or a camera");
+  ExecutionResult result;
+  try {
+    PlanExecution(backend, chain, plan, anchors, first_rgb, options, observer, result).run();
   } catch (const std::exception& fault) {
     // Whatever failed (link, controller, camera, a bug), the arm must not keep moving.
     record_fault(backend, fault.what(), result);
