@@ -36,6 +36,15 @@ anchors:
                               # (largest min-eigenvalue of the structure tensor) within this radius
                               # (px at 640 width); 0 = the pixel nearest the centre (the paper)
                               # [ours: not in the paper (0 keeps its rule)]
+  depth_window_px: 7          # side (odd px) of the window around an anchor whose valid depths, on
+                              # its part mask eroded like the tracker's template support, give
+                              # its depth: a robust plane fit (holes and outliers left out); an
+                              # anchor with under a quarter of the window valid moves to the
+                              # nearest pixel of its cluster that has one, or is dropped; 1 = the
+                              # pixel's own depth (the paper's back-projection)
+                              # [ours: the paper back-projects one depth pixel; the twin's D435-like
+                              # depth (about 2.5 mm at 0.77 m) then tilts the pouring seed 1 pose
+                              # 1.2 deg while the object is only lifted, 0.3 deg with a 7x7 mean]
   kmeans_iterations: 50       # [ours: iteration cap of OpenCV's kmeans]
   kmeans_attempts: 3          # [ours: restarts of OpenCV's kmeans; the most compact clustering is
                               # kept]

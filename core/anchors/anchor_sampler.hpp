@@ -30,6 +30,9 @@ struct AnchorParams {
   /// of the 7x7 structure tensor (cv::cornerMinEigenVal), so that an anchor sits on texture a
   /// tracker can follow rather than inside a uniform patch. 0: the nearest pixel to the centre.
   double trackable_radius_px = 0.0;
+  /// Side (odd, px) of the window whose valid depths give an anchor's depth (local_depth.hpp);
+  /// 1: the depth at the anchor's pixel alone.
+  int depth_window_px = 7;
   int kmeans_iterations = 50;
   int kmeans_attempts = 3;
   uint64_t seed = 0;
@@ -42,14 +45,20 @@ AnchorStrategy parse_anchor_strategy(const std::string& name);
 
 /// Samples anchors with `params.strategy`. The random and uniform-mask strategies draw as many
 /// anchors as the semantic strategy yields on the same scene, so the ablation compares equal
-/// counts. Anchor ids are 0..N-1 in the returned order; p_camera is metric in the camera frame.
+/// counts. Anchor ids are 0..N-1 in the returned order; p_camera is metric in the camera frame,
+/// its depth the local estimate of `params.depth_window_px` around the pixel (local_depth.hpp,
+/// on the anchor's part mask eroded as the lk tracker erodes its templates' support); a pixel
+/// without an estimate gets no anchor.
 /// Throws InputError when no part yields an anchor.
 AnchorSet sample_anchors(const SceneBundle& scene, const AnchorParams& params);
 
 /// The semantic strategy alone (exposed for tests): per part, the valid region Omega_m (mask,
 /// depth > 0, distance to the mask edge > eps_b), thinning, KMeans on [u/W, v/H, D/d_s], the
 /// nearest valid pixel to each centre (or the most trackable one of its cluster near it),
-/// suppression of near duplicates.
+/// suppression of near duplicates. A centre's pixel that has no local depth estimate gives way
+/// to the nearest pixel of its cluster, then of its part, that has one and keeps
+/// min_separation_px from the anchors already placed; when none does, the cluster gives no
+/// anchor.
 AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& params);
 
 }  // namespace gv2r::core

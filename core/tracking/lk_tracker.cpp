@@ -11,6 +11,7 @@
 #include "core/tracking/anchor_template.hpp"
 #include "core/tracking/frame_pyramid.hpp"
 #include "core/tracking/pyramid_lk.hpp"
+#include "core/tracking/template_support.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -32,8 +33,6 @@ struct AnchorState {
 // search that has not settled by then has not found the anchor.
 constexpr int kMaxSearchInterval = 4;
 constexpr int kSearchIterations = 10;
-// Pixels the object mask loses at its outline before it becomes the templates' support.
-constexpr int kMaskErosionPx = 2;
 
 bool inside_image(const Eigen::Vector2d& uv, cv::Size size) {
   return uv.x() >= 0 && uv.y() >= 0 && uv.x() <= size.width - 1.0 && uv.y() <= size.height - 1.0;
@@ -194,10 +193,8 @@ LkTracker::LkTracker(const cv::Mat& first_frame_bgr, const AnchorSet& anchors,
       good_now_(static_cast<size_t>(K_)),
       was_lost_(static_cast<size_t>(K_)) {
   search_options_.max_iterations = std::min(params.max_iterations, kSearchIterations);
-  // Pixels at the mask's outline mix object and background (and a segmentation's outline is
-  // uncertain by a pixel or two): the templates keep the object's interior only.
-  cv::Mat support;
-  if (!object_mask.empty()) cv::erode(object_mask, support, cv::Mat(), {-1, -1}, kMaskErosionPx);
+  // The templates keep the object's interior only (template_support.hpp).
+  const cv::Mat support = lk_template_support(object_mask);
   reference_.build(first_frame_bgr, params.window_px, params.pyramid_levels);
   templates_.reserve(static_cast<size_t>(K_));
   states_.resize(static_cast<size_t>(K_));

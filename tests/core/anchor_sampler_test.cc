@@ -4,8 +4,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+#include <random>
+
+#include "core/anchors/local_depth.hpp"
 #include "core/common/error.hpp"
 #include "core/io/scene_bundle.hpp"
+#include "core/tracking/template_support.hpp"
 #include "tests/common/shared_data.hpp"
 
 namespace gv2r::core {
@@ -31,8 +36,13 @@ TEST(AnchorSampler, SemanticAnchorsOnTheRealSceneAvoidHolesAndEdges) {
     const float depth = scene.depth_m.at<float>(v, u);
     EXPECT_GT(depth, 0.0f);
     EXPECT_GT(distance.at<float>(v + 1, u + 1), params.boundary_margin_px);
-    EXPECT_NEAR(a.p_camera.z(), depth, 1e-9);
-    EXPECT_TRUE(a.p_camera.isApprox(scene.intrinsics.back_project(u, v, depth), 1e-12));
+    // The 3D point is the local estimate on the part's interior, near the pixel's own depth.
+    const auto local = local_depth(scene.depth_m, lk_template_support(scene.parts[0].mask), u, v,
+                                   params.depth_window_px);
+    ASSERT_TRUE(local.has_value());
+    EXPECT_NEAR(a.p_camera.z(), *local, 1e-9);
+    EXPECT_NEAR(a.p_camera.z(), depth, 0.01);
+    EXPECT_TRUE(a.p_camera.isApprox(scene.intrinsics.back_project(u, v, *local), 1e-12));
     for (const auto& b : anchors)
       if (a.id != b.id) {
         EXPECT_GE((a.uv - b.uv).norm(), params.min_separation_px);
@@ -82,6 +92,7 @@ TEST(AnchorSampler, APartSmallerThanKmGivesOneAnchorPerPixel) {
   auto params = defaults();
   params.boundary_margin_px = 0.0;
   params.min_separation_px = 0.5;
+  params.depth_window_px = 1;  // a 7 px window would hold too few of the part's 3 depths
   EXPECT_EQ(sample_semantic_anchors(scene, params).size(), 3u);
   params.boundary_margin_px = 4.0;  // then nothing is far enough from the edge
   EXPECT_THROW(sample_anchors(scene, params), InputError);
@@ -122,6 +133,47 @@ TEST(AnchorSampler, UnknownStrategyIsAnInputError) {
   Config config;
   config.set("anchors.strategy=sift");
   EXPECT_THROW(AnchorParams::from_config(config), InputError);
+}
+
+TEST(AnchorSampler, AnchorPointsFromTheLocalDepthAreCloserToTheTrueBoxThanOnePixel) {
+  // A textured box face (a slanted plane, 0.6 to 0.9 m) seen by a D435-like sensor: Gaussian
+  // depth noise of 2.5 mm and holes at 3 % of the pixels.
+  constexpr double kSigma = 0.0025;
+  SceneBundle scene;
+  scene.rgb = cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(120));
+  scene.intrinsics = {320, 240, 300, 300, 160, 120};
+  const auto truth = [](int u, int v) { return 0.75 + 0.0015 * (u - 160) + 0.0005 * (v - 120); };
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, kSigma);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  scene.depth_m = cv::Mat(240, 320, CV_32F);
+  for (int v = 0; v < 240; ++v)
+    for (int u = 0; u < 320; ++u)
+      scene.depth_m.at<float>(v, u) =
+          uniform(rng) < 0.03 ? 0.0f : static_cast<float>(truth(u, v) + noise(rng));
+  cv::Mat box = cv::Mat::zeros(240, 320, CV_8U);
+  box(cv::Rect(40, 30, 240, 180)).setTo(255);
+  scene.parts.push_back({"box", box});
+  auto params = defaults();
+  params.clusters_per_part = 60;
+  const auto rms_error = [&](int window_px) {
+    params.depth_window_px = window_px;
+    const AnchorSet anchors = sample_semantic_anchors(scene, params);
+    EXPECT_GE(anchors.size(), 50u);
+    double sum2 = 0;
+    for (const auto& a : anchors) {
+      const Eigen::Vector3d p =
+          scene.intrinsics.back_project(a.uv.x(), a.uv.y(), truth(a.uv.x(), a.uv.y()));
+      sum2 += (a.p_camera - p).squaredNorm();
+    }
+    return std::sqrt(sum2 / static_cast<double>(anchors.size()));
+  };
+  const double pixel = rms_error(1), local = rms_error(7);
+  // The point errs along its ray (|ray| < 1.2 here) by the depth error: one pixel has the full
+  // sigma; a plane over the ~47 valid depths of a 7x7 window sigma / sqrt(47). With ~60
+  // anchors the RMS is known to ~10 %; 1.5 x the bound leaves room for that and the gate.
+  EXPECT_GT(pixel, 0.8 * kSigma);
+  EXPECT_LT(local, 1.5 * 1.2 * kSigma / std::sqrt(47.0));
 }
 
 }  // namespace
