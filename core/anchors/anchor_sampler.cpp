@@ -150,20 +150,22 @@ size_t nearest_feature(const std::vector<Eigen::Vector3d>& features,
   return best;
 }
 
-// Places a part's anchors: a cluster's pixel becomes an anchor when it has a local depth
-// estimate; otherwise the nearest such pixel of its cluster, then of the rest of the part, that
-// keeps min_separation_px from the anchors placed so far; none: the cluster gives no anchor. A
-// pixel's verdict is computed once.
+// Places a part's anchors: a cluster's pixel becomes an anchor when the tracker can use it
+// (`usable`, when given) and it has a local depth estimate; otherwise the nearest such pixel of
+// its cluster, then of the rest of the part, that keeps min_separation_px from the anchors
+// placed so far; none: the cluster gives no anchor. A pixel's verdict is computed once.
 class PartPlacement {
  public:
   PartPlacement(const SceneBundle& scene, const PartMask& part, const std::vector<Pixel>& region,
-                const std::vector<int>& labels, const AnchorParams& params)
+                const std::vector<int>& labels, const AnchorParams& params,
+                const AnchorUsability& usable)
       : scene_(scene),
         part_(part),
         support_(part.mask),
         region_(region),
         labels_(labels),
         params_(params),
+        usable_(usable),
         tried_(region.size(), 0) {}
 
   std::optional<Anchor> place(size_t start, const AnchorSet& placed) {
@@ -189,6 +191,7 @@ class PartPlacement {
     if (tried_[i]) return std::nullopt;
     tried_[i] = 1;
     const int u = region_[i].u, v = region_[i].v;
+    if (usable_ && !usable_(Eigen::Vector2d(u, v))) return std::nullopt;
     return make_anchor(scene_, part_.name, support_.at(u, v), u, v, params_.depth_window_px);
   }
 
@@ -198,6 +201,7 @@ class PartPlacement {
   const std::vector<Pixel>& region_;
   const std::vector<int>& labels_;
   const AnchorParams& params_;
+  const AnchorUsability& usable_;
   std::vector<unsigned char> tried_;  // pixels found unusable (a usable one becomes an anchor)
 };
 
@@ -238,7 +242,8 @@ AnchorParams AnchorParams::from_config(const Config& config) {
   return p;
 }
 
-AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& params) {
+AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& params,
+                                  const AnchorUsability& usable) {
   const double W = scene.rgb.cols, H = scene.rgb.rows;
   const double radius = params.trackable_radius_px * W / 640.0;
   const cv::Mat trackability = radius > 0.0 ? min_eigenvalue_map(scene.rgb) : cv::Mat();
@@ -255,7 +260,7 @@ AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& 
     // A per-part seed keeps parts independent of each other's order.
     const auto clusters = kmeans(features, params.clusters_per_part, params.kmeans_iterations,
                                  params.kmeans_attempts, params.seed * 1000003ULL + m);
-    PartPlacement placement(scene, part, region, clusters.labels, params);
+    PartPlacement placement(scene, part, region, clusters.labels, params, usable);
     for (size_t c = 0; c < clusters.centres.size(); ++c) {
       size_t best = nearest_feature(features, clusters.centres[c]);
       if (radius > 0.0)
@@ -269,8 +274,9 @@ AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& 
   return anchors;
 }
 
-AnchorSet sample_anchors(const SceneBundle& scene, const AnchorParams& params) {
-  AnchorSet anchors = sample_semantic_anchors(scene, params);
+AnchorSet sample_anchors(const SceneBundle& scene, const AnchorParams& params,
+                         const AnchorUsability& usable) {
+  AnchorSet anchors = sample_semantic_anchors(scene, params, usable);
   require_input(!anchors.empty(),
                 "scene: no part mask has valid pixels farther than anchors.boundary_margin_px from "
                 "its edge; no anchor can be sampled");

@@ -3,7 +3,9 @@
 // two point-selection strategies of the paper's anchor ablation (Table "Anchor selection and
 // PnP diagnostic").
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "core/anchors/anchor_set.hpp"
@@ -43,22 +45,29 @@ struct AnchorParams {
 
 AnchorStrategy parse_anchor_strategy(const std::string& name);
 
+/// Whether the tracker can follow an anchor at a pixel of I0 (tracker_anchor_usability in
+/// core/tracking/lk_anchor_usability.hpp); empty: every pixel.
+using AnchorUsability = std::function<bool(const Eigen::Vector2d&)>;
+
 /// Samples anchors with `params.strategy`. The random and uniform-mask strategies draw as many
 /// anchors as the semantic strategy yields on the same scene, so the ablation compares equal
 /// counts. Anchor ids are 0..N-1 in the returned order; p_camera is metric in the camera frame,
 /// its depth the local estimate of `params.depth_window_px` around the pixel (local_depth.hpp,
 /// on the anchor's part mask eroded as the lk tracker erodes its templates' support); a pixel
-/// without an estimate gets no anchor.
+/// without an estimate gets no anchor. `usable` applies to the semantic strategy only (the
+/// ablation strategies draw blind on purpose).
 /// Throws InputError when no part yields an anchor.
-AnchorSet sample_anchors(const SceneBundle& scene, const AnchorParams& params);
+AnchorSet sample_anchors(const SceneBundle& scene, const AnchorParams& params,
+                         const AnchorUsability& usable = {});
 
 /// The semantic strategy alone (exposed for tests): per part, the valid region Omega_m (mask,
 /// depth > 0, distance to the mask edge > eps_b), thinning, KMeans on [u/W, v/H, D/d_s], the
 /// nearest valid pixel to each centre (or the most trackable one of its cluster near it),
-/// suppression of near duplicates. A centre's pixel that has no local depth estimate gives way
-/// to the nearest pixel of its cluster, then of its part, that has one and keeps
-/// min_separation_px from the anchors already placed; when none does, the cluster gives no
-/// anchor.
-AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& params);
+/// suppression of near duplicates. A centre's pixel that `usable` rejects or that has no local
+/// depth estimate gives way to the nearest pixel of its cluster, then of its part, that passes
+/// both and keeps min_separation_px from the anchors already placed; when none does, the
+/// cluster gives no anchor.
+AnchorSet sample_semantic_anchors(const SceneBundle& scene, const AnchorParams& params,
+                                  const AnchorUsability& usable = {});
 
 }  // namespace gv2r::core

@@ -13,6 +13,7 @@
 #include "core/common/stage_log.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/io/json_file.hpp"
+#include "core/tracking/lk_anchor_usability.hpp"
 #include "core/tracking/track_candidate.hpp"
 #include "core/verify/motion_smoothing.hpp"
 #include "core/verify/rigid_verifier.hpp"
@@ -107,9 +108,12 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
   }
   const VerifyParams verify_params = VerifyParams::from_config(config);
 
+  const cv::Mat object_mask = scene.object_mask();
   auto t0 = std::chrono::steady_clock::now();
   StageLog anchors_stage("anchors");
-  run.result.anchors = sample_anchors(scene, anchor_params);
+  // Only anchors the tracker can follow: its rule, on the mask its templates are restricted to.
+  run.result.anchors = sample_anchors(
+      scene, anchor_params, tracker_anchor_usability(scene.rgb, tracking_params, object_mask));
   run.timings.anchors_s = seconds_since(t0);
   anchors_stage.done(std::to_string(run.result.anchors.size()) + " anchors on " +
                      std::to_string(scene.parts.size()) + " parts");
@@ -124,7 +128,6 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
     if (options.write_overlays) fs::create_directories(options.out_dir / "overlays");
   }
 
-  const cv::Mat object_mask = scene.object_mask();
   const std::optional<SupportCheck> support =
       verify_params.support_check ? SupportCheck::from_scene(scene, object_mask) : std::nullopt;
   std::future<double> pending_overlay;

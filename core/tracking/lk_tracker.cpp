@@ -10,6 +10,7 @@
 
 #include "core/tracking/anchor_template.hpp"
 #include "core/tracking/frame_pyramid.hpp"
+#include "core/tracking/lk_anchor_usability.hpp"
 #include "core/tracking/pyramid_lk.hpp"
 #include "core/tracking/template_support.hpp"
 
@@ -203,7 +204,7 @@ LkTracker::LkTracker(const cv::Mat& first_frame_bgr, const AnchorSet& anchors,
                             params.min_texture, support);
     AnchorState& s = state(k);
     s.warp.b = anchors[static_cast<size_t>(k)].uv;
-    s.usable = templates_.back().textured() && inside_image(s.warp.b, size_);
+    s.usable = lk_template_usable(templates_.back(), size_);
     s.lost = !s.usable;
   }
   if (diagnostics_) *diagnostics_ = LkDiagnostics{};

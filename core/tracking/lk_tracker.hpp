@@ -39,8 +39,9 @@
 // With tracking.mask_templates (on by default), each template holds only the object's pixels of its
 // window (the union of the part masks): a window across the object's outline would otherwise match
 // the background too, which stays put while the object moves.
-// Anchors whose I0 patch is too flat to localise (tracking.min_texture), or closer to the
-// border than half a window, are invisible (alpha 0) in every frame. Brightness differences
+// Anchors whose I0 patch is too flat to localise (tracking.min_texture), keeps too little of the
+// mask, or is closer to the border than half a window, are invisible (alpha 0) in every frame
+// (lk_anchor_usability.hpp, whose rule the anchor sampler applies too). Brightness differences
 // between I0 and the video (gain and offset) are compensated.
 // Cost: one gray image per frame (coarse levels only when a step needs them) and a few
 // window-sized LK problems per anchor; nothing per pixel of the frame beyond that.
