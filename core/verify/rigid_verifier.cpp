@@ -186,13 +186,18 @@ bool hopeless(const FrameEstimate& frame, int invalid_run, int invalid_frames, i
          (frame.valid && frame.reprojection_error_px >= params.eps_max_px);
 }
 
-// A generated video starts at the observation it was conditioned on: a valid frame 0 farther
-// than one motion tolerance from the identity shows another view (e.g. a video framed as a crop
-// of the camera image but read as the whole of it), and its motion would start with a jump.
+// A generated video starts at the observation it was conditioned on, and its motion is
+// measured from there: frame 0 must be verified, and within one motion tolerance of the
+// identity. A frame 0 farther away shows another view (e.g. a video framed as a crop of the
+// camera image but read as the whole of it), and its motion would start with a jump; an
+// invalid frame 0 leaves the same jump unseen, hidden before the first valid frame.
 std::optional<std::string> start_failure(const std::vector<FrameEstimate>& frames,
                                          const std::vector<Eigen::Vector3d>& anchor_points,
                                          const VerifyParams& params) {
-  if (frames.empty() || !frames.front().valid || frames.front().t != 0) return std::nullopt;
+  if (frames.empty() || frames.front().t != 0) return std::nullopt;
+  if (!frames.front().valid)
+    return "frame 0 is invalid (" + frames.front().invalid_reason +
+           "): the motion cannot be tied to the observation O0";
   const Pose& first = frames.front().dT_camera;
   const Eigen::Vector3d c = centroid_of(anchor_points);
   if (motion_distance(first, Pose::Identity(), c, params.motion_tolerance_deg,

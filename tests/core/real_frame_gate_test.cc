@@ -37,9 +37,11 @@ struct Verdicts {
 };
 
 // Verifies every candidate of the case and compares each accepted one with gt.json.
-Verdicts verify_against_truth(const RerenderCase& c, const fs::path& out, bool pose_gate) {
+Verdicts verify_against_truth(const RerenderCase& c, const fs::path& out, bool pose_gate,
+                              const std::string& fit_mode = "none") {
   Config config;
   config.set(std::string("verify.pose_gate=") + (pose_gate ? "true" : "false"));
+  config.set("tracking.fit_mode=" + fit_mode);
   const VerifyParams params = VerifyParams::from_config(config);
   const VerifyRun run =
       run_verify(read_scene_bundle(c.scene_dir), c.candidates_dir, config, VerifyRunOptions{});
@@ -92,6 +94,28 @@ TEST(RealFrameGate, TheConditioningRuleRefusesThePlantsNonRigidCandidates) {
   std::cout << "[plant, 40 frames] pose gate on: " << gated.accepted << " accepted, " << gated.wrong
             << " wrong (" << gated.detail << "); off: " << ungated.accepted << " accepted, "
             << ungated.wrong << " wrong (" << ungated.detail << ")\n";
+}
+
+// A 4:3 video framed as a centred cut of the 16:9 camera view, read with fit_mode=crop as if it
+// showed the whole view: every frame is another view than O0's (about 100 mm off). Tracking
+// into frame 0 loses the anchors, so the jump lies before the first valid frame; the gate must
+// still accept none of these motions.
+TEST(RealFrameGate, AVideoFramedAsACropOfTheViewIsNeverAcceptedAsTheMotion) {
+  if (!fs::exists(kRealScene))
+    GTEST_SKIP() << "the real frame rigvid-wateringcan/scene is not in GV2R_SHARED_DATA_DIR ("
+                 << GV2R_SHARED_DATA_DIR << ")";
+  const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "real_frame_gate_plant_crop";
+  RerenderCaseOptions options;
+  options.scene_dir = kRealScene;
+  options.object = "plant";
+  options.frames = 40;
+  options.aspect_width = 4;
+  options.aspect_height = 3;
+  options.framing = AspectFraming::crop;
+  options.kinds = {"turn", "lift"};
+  const RerenderCase c = write_rerender_case(out, options);
+  const Verdicts v = verify_against_truth(c, out, true, "crop");
+  EXPECT_EQ(v.wrong, 0) << v.detail;
 }
 
 }  // namespace

@@ -560,6 +560,26 @@ TEST(RigidVerifier, AVideoThatDoesNotStartAtTheObservationIsRejected) {
   EXPECT_NE(shifted.reject_reason->find("80 mm"), std::string::npos) << *shifted.reject_reason;
 }
 
+TEST(RigidVerifier, AVideoWhoseFrameZeroCannotBeVerifiedIsRejected) {
+  // The same jump, hidden: every anchor is lost in frame 0 (e.g. tracking from the observation
+  // into a video framed differently fails there), and from frame 1 on the shifted motion fits.
+  // Only frame 0 ties the motion to the observation, so without it the jump goes unseen.
+  const auto anchors = object_anchors(7);
+  auto truth = trajectory(40, 0.5, {0.05, 0.0, 0.0});
+  const Pose offset = make_pose({0.0, 0.08, 0.0}, Eigen::Quaterniond::Identity());
+  for (auto& T : truth) T = offset * T;
+  Tracks tracks = project(anchors, truth);
+  for (int k = 0; k < tracks.anchors; ++k) tracks.alpha(0, k) = 0.0;
+  const auto hidden = verify_candidate("hidden", anchors, tracks, camera(), defaults());
+  EXPECT_FALSE(hidden.frames[0].valid);
+  EXPECT_TRUE(hidden.frames[1].valid);
+  EXPECT_GE(hidden.r_valid, 0.95) << "every other gate rule is met";
+  EXPECT_FALSE(hidden.accepted);
+  ASSERT_TRUE(hidden.reject_reason.has_value());
+  EXPECT_NE(hidden.reject_reason->find("frame 0 is invalid"), std::string::npos)
+      << *hidden.reject_reason;
+}
+
 TEST(RigidVerifier, CollinearAnchorsAreDegenerate) {
   std::vector<Eigen::Vector3d> line;
   for (int i = 0; i < 8; ++i) line.emplace_back(0.01 * i, 0.002 * i, 0.8);
