@@ -2,6 +2,7 @@
 
 #include <array>
 #include <map>
+#include <set>
 
 namespace gv2r::exp {
 
@@ -50,6 +51,34 @@ std::string chart_fill_style(int index_within_method) {
          std::to_string(
              patterns[static_cast<std::size_t>(index_within_method - 1) % patterns.size()]) +
          " border -1";
+}
+
+double chart_fill_opacity(int index_within_method) {
+  if (index_within_method <= 0) return 1.0;
+  static const std::array<double, 4> shades = {0.55, 0.3, 0.75, 0.42};
+  return shades[static_cast<std::size_t>(index_within_method - 1) % shades.size()];
+}
+
+int variant_index_within_method(const ExperimentDefinition& definition, std::size_t v) {
+  const Variant& variant = definition.variants.at(v);
+  if (variant.name == variant.method) return 0;
+  bool has_plain = false;
+  int before = 0;
+  for (std::size_t i = 0; i < definition.variants.size(); ++i) {
+    const Variant& other = definition.variants[i];
+    if (other.method != variant.method) continue;
+    if (other.name == other.method)
+      has_plain = true;
+    else if (i < v)
+      ++before;
+  }
+  return (has_plain ? 1 : 0) + before;
+}
+
+std::string pooled_colour(const ExperimentDefinition& definition) {
+  std::set<std::string> methods;
+  for (const Variant& variant : definition.variants) methods.insert(variant.method);
+  return methods.size() == 1 ? method_colour(*methods.begin()) : "#444444";
 }
 
 }  // namespace gv2r::exp

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/pipeline/trial_failure.hpp"
+#include "experiments/definition.hpp"
 
 namespace gv2r::exp {
 
@@ -18,5 +19,15 @@ std::string failure_class_colour(core::TrialFailure failure);
 /// gnuplot fill style of the k-th variant (0-based) of one method in a chart: "solid 0.85
 /// border -1" (a black outline) for the first, then hatch patterns in the method's colour.
 std::string chart_fill_style(int index_within_method);
+/// The same for the report's SVG charts: the fill opacity of the k-th variant of a method (1 for
+/// the first, then lighter shades of the method's colour).
+double chart_fill_opacity(int index_within_method);
+/// Which variant of its method variant `v` of the definition is, for chart_fill_style and
+/// chart_fill_opacity: 0 for the variant named after its method (the method as it is), then the
+/// method's other variants in definition order.
+int variant_index_within_method(const ExperimentDefinition& definition, std::size_t v);
+/// The colour of bars that pool several variants: their method's when they all share one, else
+/// a neutral dark grey.
+std::string pooled_colour(const ExperimentDefinition& definition);
 
 }  // namespace gv2r::exp

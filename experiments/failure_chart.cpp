@@ -8,22 +8,21 @@
 #include "experiments/trial_plan.hpp"
 
 namespace gv2r::exp {
-namespace {
+int FailureBar::count(core::TrialFailure failure) const {
+  return static_cast<int>(std::count_if(
+      trials.begin(), trials.end(), [&](const TrialRecord* r) { return r->failure == failure; }));
+}
 
-struct Bar {
-  std::string label;
-  std::vector<const TrialRecord*> trials;
-};
-
-std::vector<Bar> bars(const ExperimentDefinition& definition,
-                      const std::vector<TrialRecord>& records) {
-  std::vector<Bar> out;
+std::vector<FailureBar> failure_chart_bars(const ExperimentDefinition& definition,
+                                           const std::vector<TrialRecord>& records) {
+  std::vector<FailureBar> out;
   const bool per_variant = definition.variants.size() > 1;
   for (const auto& variant : definition.variants)
     for (const auto& task : definition.tasks) {
-      Bar bar;
-      bar.label = axis_entry_label(definition, TableSpec{}, TableAxis::task, task);
-      if (per_variant) bar.label += " / " + variant.display_label();
+      FailureBar bar;
+      bar.task_label = axis_entry_label(definition, TableSpec{}, TableAxis::task, task);
+      if (per_variant) bar.variant_label = variant.display_label();
+      bar.label = bar.task_label + (per_variant ? " / " + bar.variant_label : "");
       for (const auto& record : records)
         if (record.variant == variant.name && record.task == task &&
             is_planned(definition, record.id()))
@@ -32,14 +31,6 @@ std::vector<Bar> bars(const ExperimentDefinition& definition,
     }
   return out;
 }
-
-int count_of(const Bar& bar, core::TrialFailure failure) {
-  return static_cast<int>(
-      std::count_if(bar.trials.begin(), bar.trials.end(),
-                    [&](const TrialRecord* r) { return r->failure == failure; }));
-}
-
-}  // namespace
 
 bool wants_failure_chart(const ExperimentDefinition& definition) {
   return std::any_of(definition.tables.begin(), definition.tables.end(), [](const TableSpec& t) {
@@ -59,8 +50,8 @@ std::vector<core::TrialFailure> failure_chart_classes(const ExperimentDefinition
   std::vector<core::TrialFailure> classes{core::TrialFailure::none};
   for (const core::TrialFailure failure : core::all_trial_failures()) {
     if (failure == core::TrialFailure::none) continue;
-    for (const Bar& bar : bars(definition, records))
-      if (count_of(bar, failure) > 0) {
+    for (const FailureBar& bar : failure_chart_bars(definition, records))
+      if (bar.count(failure) > 0) {
         classes.push_back(failure);
         break;
       }
@@ -78,11 +69,11 @@ std::string failure_chart_data(const ExperimentDefinition& definition,
     data += failure == core::TrialFailure::none ? std::string_view("success") : to_string(failure);
   }
   data += " n   (trials per outcome class)\n";
-  for (const Bar& bar : bars(definition, records)) {
+  for (const FailureBar& bar : failure_chart_bars(definition, records)) {
     data += gnuplot_quote(bar.label);
     for (const core::TrialFailure failure : classes) {
       data += ' ';
-      data += std::to_string(count_of(bar, failure));
+      data += std::to_string(bar.count(failure));
     }
     data += ' ';
     data += std::to_string(bar.trials.size());
@@ -98,7 +89,8 @@ std::string failure_chart_script(const ExperimentDefinition& definition,
                                  const ChartOptions& options) {
   const std::vector<core::TrialFailure> classes = failure_chart_classes(definition, records);
   std::size_t most = 1;
-  for (const Bar& bar : bars(definition, records)) most = std::max(most, bar.trials.size());
+  for (const FailureBar& bar : failure_chart_bars(definition, records))
+    most = std::max(most, bar.trials.size());
   std::string gp = gnuplot_png_header(png_file, options);
   gp += "set title " +
         gnuplot_quote("Trial outcomes by failure class (" + definition.name + "), label: n") + "\n";

@@ -22,6 +22,20 @@ bool wants_failure_chart(const ExperimentDefinition& definition);
 /// Whether some table does not (it has success rates or other metrics to chart).
 bool wants_success_chart(const ExperimentDefinition& definition);
 
+/// One bar of the failure chart: the planned trials of one task (of one variant when the
+/// definition has several).
+struct FailureBar {
+  std::string label;  ///< "<task>" or "<task> / <variant>"
+  std::string task_label;
+  std::string variant_label;  ///< empty when the definition has one variant
+  std::vector<const TrialRecord*> trials;
+  /// How many of the trials ended in `failure` (none: succeeded).
+  int count(core::TrialFailure failure) const;
+};
+/// The bars in definition order (variants, then tasks); they point into `records`.
+std::vector<FailureBar> failure_chart_bars(const ExperimentDefinition& definition,
+                                           const std::vector<TrialRecord>& records);
+
 /// One line per bar: "label", then the count of each class of failure_chart_classes(), then n.
 std::string failure_chart_data(const ExperimentDefinition& definition,
                                const std::vector<TrialRecord>& records);

@@ -2,8 +2,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <map>
-#include <set>
 
 #include "experiments/chart_colours.hpp"
 #include "experiments/gnuplot_runner.hpp"
@@ -89,18 +87,10 @@ std::string success_chart_script(const ExperimentDefinition& definition,
   gp += "bar_width = " + number("%.4f", width) + "\n";
   gp += "plot ";
   // The variant named after its method (the method as it is) is solid, its ablations hatched.
-  std::map<std::string, int> seen_per_method;
-  std::set<std::string> has_plain;
-  for (const Variant& variant : definition.variants)
-    if (variant.name == variant.method) has_plain.insert(variant.method);
   for (std::size_t v = 0; v < definition.variants.size(); ++v) {
     const Variant& variant = definition.variants[v];
     const std::string colour = gnuplot_quote(method_colour(variant.method));
-    const int fill_index =
-        variant.name == variant.method
-            ? 0
-            : (has_plain.count(variant.method) ? 1 : 0) + seen_per_method[variant.method]++;
-    const std::string fill = chart_fill_style(fill_index);
+    const std::string fill = chart_fill_style(variant_index_within_method(definition, v));
     const std::string source = (v == 0 ? gnuplot_quote(data_file.string()) : std::string("''")) +
                                " index " + std::to_string(v);
     const std::string x =

@@ -66,15 +66,8 @@ std::vector<std::filesystem::path> write_tables(const std::filesystem::path& dir
   return written;
 }
 
-std::vector<std::filesystem::path> regenerate_tables(const std::filesystem::path& dir,
-                                                     const std::filesystem::path& definition_file,
-                                                     const ChartOptions& chart, std::ostream& log) {
-  const auto csv_path = dir / "trials.csv";
-  core::require_input(std::filesystem::exists(csv_path),
-                      csv_path.string() + ": missing (not an experiment output folder)");
-  const auto definition_path = definition_file.empty() ? dir / "definition.yaml" : definition_file;
-  const ExperimentDefinition definition =
-      read_definition_file(definition_path, DefinitionChecks{nullptr, false});
+std::vector<TrialRecord> read_experiment_trials(const std::filesystem::path& csv_path,
+                                                std::ostream& log) {
   TrialsCsv csv = read_trials_csv(csv_path);
   if (csv.dropped_partial_line)
     log << "warning: " << csv_path.string() << " ends in a torn row (a crash); it was ignored\n";
@@ -86,7 +79,19 @@ std::vector<std::filesystem::path> regenerate_tables(const std::filesystem::path
   if (records.size() < rows)
     log << "warning: " << csv_path.string() << " repeats " << rows - records.size()
         << " trial row(s) with the same result; each trial is counted once\n";
-  return write_tables(dir, definition, records, chart, log);
+  return records;
+}
+
+std::vector<std::filesystem::path> regenerate_tables(const std::filesystem::path& dir,
+                                                     const std::filesystem::path& definition_file,
+                                                     const ChartOptions& chart, std::ostream& log) {
+  const auto csv_path = dir / "trials.csv";
+  core::require_input(std::filesystem::exists(csv_path),
+                      csv_path.string() + ": missing (not an experiment output folder)");
+  const auto definition_path = definition_file.empty() ? dir / "definition.yaml" : definition_file;
+  const ExperimentDefinition definition =
+      read_definition_file(definition_path, DefinitionChecks{nullptr, false});
+  return write_tables(dir, definition, read_experiment_trials(csv_path, log), chart, log);
 }
 
 }  // namespace gv2r::exp

@@ -23,6 +23,12 @@ std::vector<std::filesystem::path> write_tables(const std::filesystem::path& dir
                                                 const std::vector<TrialRecord>& records,
                                                 const ChartOptions& chart, std::ostream& log);
 
+/// The records of an experiment's trials.csv (a missing file: none), each trial once: a torn last
+/// row is dropped and a repeated row with the same result counted once, each with a warning in
+/// `log`. Throws core::InputError on a malformed file or rows of one trial that disagree.
+std::vector<TrialRecord> read_experiment_trials(const std::filesystem::path& csv_path,
+                                                std::ostream& log);
+
 /// `genvid2robot tables DIR`: reads DIR/trials.csv and DIR/definition.yaml (or
 /// `definition_file` when not empty, e.g. to tabulate a finished run with another layout) and
 /// writes the tables into DIR. Throws core::InputError when DIR has no trials.csv or the
