@@ -39,7 +39,12 @@ void draw_legend(SvgCanvas& svg, const std::vector<LegendEntry>& entries, double
         svg.line(sx, sy - 4, sx + kSwatch, sy - 4, Stroke{e.colour, 2.0, e.dashed ? "5 3" : ""});
         break;
       case LegendEntry::kBox:
-        svg.rect(sx + 4, sy - 10, 12, 10, e.colour);
+        if (e.opacity < 1.0) {
+          const Stroke outline{e.colour, 1.0};
+          svg.rect(sx + 4, sy - 10, 12, 10, e.colour, &outline, e.opacity);
+        } else {
+          svg.rect(sx + 4, sy - 10, 12, 10, e.colour);
+        }
         break;
       case LegendEntry::kTriangle:
         svg.raw("<path d=\"M" + svg_number(sx + 11) + " " + svg_number(sy - 10) +

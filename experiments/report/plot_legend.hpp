@@ -15,6 +15,7 @@ struct LegendEntry {
   std::string colour;
   bool dashed = false;
   Swatch swatch = kLine;
+  double opacity = 1.0;  ///< of a box's fill
 };
 
 /// Rows the entries take within `width` (0 for no entry).
