@@ -13,6 +13,8 @@ h2 { font-size: 17px; border-bottom: 1px solid #ccc; padding-bottom: 3px; margin
 section { margin-bottom: 12px; }
 figure { display: inline-block; vertical-align: top; margin: 6px 10px 10px 0;
          background: #fff; border: 1px solid #ddd; padding: 4px; }
+figure { max-width: 100%; box-sizing: border-box; }
+figure svg { max-width: 100%; height: auto; }
 figcaption { font-size: 12px; color: #555; max-width: 560px; margin-top: 3px; }
 table { border-collapse: collapse; font-size: 12px; margin: 6px 0; background: #fff; }
 th, td { border: 1px solid #ccc; padding: 3px 7px; text-align: left; vertical-align: top; }
@@ -23,6 +25,10 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .ok { color: #16702c; font-weight: bold; }
 .bad { color: #b01a1a; font-weight: bold; }
 .small { font-size: 12px; color: #555; }
+.note { color: #8a5a00; font-size: 12px; }
+.swatch { display: inline-block; width: 11px; height: 11px; border: 1px solid #555;
+          vertical-align: middle; }
+h3 { font-size: 14px; margin: 16px 0 4px; }
 .sheet { display: flex; flex-wrap: wrap; gap: 10px; }
 .card { background: #fff; border: 1px solid #ccc; padding: 6px; width: 360px; font-size: 12px; }
 .card.accepted { border: 2px solid #2ca02c; }
