@@ -1,6 +1,7 @@
 // `genvid2robot experiment FILE.yaml --out DIR`: runs every trial of an experiment definition
 // (experiments/*.yaml) on worker threads, appends each finished trial to DIR/trials.csv and
-// writes the tables. Exit 0 when every trial ran (whatever its outcome), 1 when a trial
+// writes the tables and the experiment report (DIR/report.html; with --trial-reports also each
+// trial's report). Exit 0 when every trial ran (whatever its outcome), 1 when a trial
 // function raised an internal error (recorded in trials.csv), 2 on a bad definition or usage.
 
 #include <unistd.h>
@@ -12,9 +13,11 @@
 #include "apps/genvid2robot/command_log.hpp"
 #include "apps/genvid2robot/command_registry.hpp"
 #include "core/common/error.hpp"
+#include "core/common/stage_log.hpp"
 #include "experiments/definition.hpp"
 #include "experiments/method_registry.hpp"
 #include "experiments/progress.hpp"
+#include "experiments/report/experiment_report.hpp"
 #include "experiments/runner.hpp"
 
 namespace gv2r::app {
@@ -30,6 +33,7 @@ struct ExperimentOptions {
   std::string shard;
   int trials_per_task = 0;
   std::string progress = "auto";
+  bool trial_reports = false;
   ConfigOptions config;
   LogOptions log;
 };
@@ -61,6 +65,10 @@ int run(const ExperimentOptions& options) {
   if (options.log.verbose) run.trial_console = log.console();
   log.write_to(options.out, /*append=*/options.resume);
   const exp::RunSummary summary = exp::run_experiment(definition, methods, run);
+  {
+    core::StageLog stage("report", options.trial_reports ? "with the trial reports" : "");
+    exp::write_experiment_report(options.out, {{}, options.trial_reports, {}}, std::cerr);
+  }
   std::ostringstream line;
   line << definition.name << ": " << summary.planned << " trials planned";
   if (run.shard.count > 1) line << " in shard " << options.shard;
@@ -85,7 +93,9 @@ const bool kRegistered = register_command(
            "experiment",
            "Run an experiment definition (experiments/*.yaml): every trial of every variant, "
            "in parallel, each finished trial appended to DIR/trials.csv, then the tables "
-           "(Markdown, CSV, LaTeX) and the charts. DIR/log.txt keeps the run's log and each "
+           "(Markdown, CSV, LaTeX), the charts and the experiment report DIR/report.html (tables, "
+           "charts and links to the trial reports; `genvid2robot report DIR` rewrites it). "
+           "DIR/log.txt keeps the run's log and each "
            "trial folder its own log.txt (-v also prints the trials' stage lines, prefixed with "
            "the trial). Method '" +
                std::string(exp::kNullMethodName) +
@@ -113,6 +123,9 @@ const bool kRegistered = register_command(
        cmd->add_option("--progress", options->progress,
                        "auto (a bar on a terminal, lines otherwise), bar, lines or none")
            ->capture_default_str();
+       cmd->add_flag("--trial-reports", options->trial_reports,
+                     "Also write each trial's report (trials/<variant>/<trial_key>/report.html, "
+                     "linked from DIR/report.html)");
        options->config.add_to(*cmd);
        options->log.add_to(*cmd);
        return [options] { return run(*options); };

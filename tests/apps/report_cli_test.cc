@@ -1,6 +1,7 @@
-// `genvid2robot report` and the report `run` writes: refused on a folder that is not a trial
-// (exit 2), and a small twin trial's report rendered by headless Chromium (installed by
-// scripts/install-deps.sh): a non-blank screenshot and every figure element in the DOM.
+// `genvid2robot report` and the reports `run` and `experiment` write: refused on a folder that is
+// neither a trial nor an experiment (exit 2), and a small twin trial's report and a dry-run
+// experiment's report rendered by headless Chromium (installed by scripts/install-deps.sh): a
+// non-blank screenshot and every figure element in the DOM.
 
 #include <gtest/gtest.h>
 
@@ -29,8 +30,17 @@ TEST(ReportCli, NotATrialFolderIsExit2) {
   const fs::path dir = fresh("report_cli_empty");
   const auto r = fixtures::run_cli("report '" + dir.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output();
-  EXPECT_NE(r.err.find(dir.string() + ": not a trial folder (no trial.json)"), std::string::npos)
+  EXPECT_NE(
+      r.err.find(dir.string() + ": not a trial folder (no trial.json) nor an experiment folder (no "
+                                "trials.csv and definition.yaml)"),
+      std::string::npos)
       << r.err;
+  // trials.csv without its definition: an experiment folder that lacks definition.yaml.
+  std::ofstream(dir / "trials.csv") << "variant\n";
+  const auto half = fixtures::run_cli("report '" + dir.string() + "'");
+  EXPECT_EQ(half.exit_code, 2) << half.output();
+  EXPECT_NE(half.err.find((dir / "definition.yaml").string() + ": missing"), std::string::npos)
+      << half.err;
   const auto missing = fixtures::run_cli("report");
   EXPECT_EQ(missing.exit_code, 2) << missing.output();
 }
@@ -54,6 +64,49 @@ std::string find_program(std::initializer_list<const char*> names) {
 int run_shell(const std::string& command) {
   const int status = std::system(command.c_str());
   return (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+}
+
+// Renders `html` with headless Chromium: checks that its screenshot (1200 x `height`) is not
+// blank and returns the DOM after rendering.
+std::string render_in_chromium(const std::string& chromium, const fs::path& html,
+                               const fs::path& dir, int height) {
+  const std::string flags =
+      " --headless --no-sandbox --disable-gpu --no-first-run "
+      "--hide-scrollbars --user-data-dir='" +
+      (dir / "profile").string() + "' ";
+  const fs::path png = dir / "screenshot.png";
+  const std::string url = "'file://" + fs::absolute(html).string() + "'";
+  EXPECT_EQ(
+      run_shell("timeout 60 '" + chromium + "'" + flags + "--screenshot='" + png.string() +
+                "' --window-size=1200," + std::to_string(height) + " " + url + " >/dev/null 2>&1"),
+      0);
+  const cv::Mat shot = cv::imread(png.string(), cv::IMREAD_COLOR);
+  EXPECT_FALSE(shot.empty()) << png;
+  if (shot.empty()) return "";
+  EXPECT_EQ(shot.cols, 1200);
+  cv::Mat grey;
+  cv::cvtColor(shot, grey, cv::COLOR_BGR2GRAY);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  EXPECT_GT(hi - lo, 100) << "the screenshot is blank";
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(grey, mean, stddev);
+  EXPECT_GT(stddev[0], 10.0) << "the screenshot is nearly a single colour";
+  const fs::path dom = dir / "dom.html";
+  EXPECT_EQ(run_shell("timeout 60 '" + chromium + "'" + flags + "--dump-dom " + url + " >'" +
+                      dom.string() + "' 2>/dev/null"),
+            0);
+  return fixtures::read_whole_file(dom);
+}
+
+// The rendered <svg id="`id`..."> holds more than `min_size` characters of drawing.
+void expect_figure(const std::string& dom, const std::string& id, size_t min_size = 1000) {
+  const bool prefix = id.back() == '-';
+  const size_t at = dom.find("id=\"" + id + (prefix ? "" : "\""));
+  ASSERT_NE(at, std::string::npos) << id << " missing from the rendered page";
+  const size_t end = dom.find("</svg>", at);
+  ASSERT_NE(end, std::string::npos) << id;
+  EXPECT_GT(end - at, min_size) << id << " is nearly empty";
 }
 
 // The twin trial of the CI tests (320x240, 40 frames, the paper's verification rules).
@@ -82,42 +135,11 @@ TEST(ReportCli, TrialReportRendersInHeadlessChromium) {
   ASSERT_EQ(report.exit_code, 0) << report.output();
   EXPECT_EQ(report.out, "report: " + html.string() + "\n");
 
-  const std::string flags =
-      " --headless --no-sandbox --disable-gpu --no-first-run "
-      "--hide-scrollbars --user-data-dir='" +
-      (dir / "profile").string() + "' ";
-  const fs::path png = dir / "screenshot.png";
-  const std::string url = "'file://" + fs::absolute(html).string() + "'";
-  ASSERT_EQ(run_shell("timeout 60 '" + chromium + "'" + flags + "--screenshot='" + png.string() +
-                      "' --window-size=1200,3000 " + url + " >/dev/null 2>&1"),
-            0);
-  const cv::Mat shot = cv::imread(png.string(), cv::IMREAD_COLOR);
-  ASSERT_FALSE(shot.empty()) << png;
-  EXPECT_EQ(shot.cols, 1200);
-  cv::Mat grey;
-  cv::cvtColor(shot, grey, cv::COLOR_BGR2GRAY);
-  double lo = 0, hi = 0;
-  cv::minMaxLoc(grey, &lo, &hi);
-  EXPECT_GT(hi - lo, 100) << "the screenshot is blank";
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(grey, mean, stddev);
-  EXPECT_GT(stddev[0], 10.0) << "the screenshot is nearly a single colour";
-
-  const fs::path dom = dir / "dom.html";
-  ASSERT_EQ(run_shell("timeout 60 '" + chromium + "'" + flags + "--dump-dom " + url + " >'" +
-                      dom.string() + "' 2>/dev/null"),
-            0);
-  const std::string text = fixtures::read_whole_file(dom);
+  const std::string text = render_in_chromium(chromium, html, dir, 3000);
+  // (fig-error-<c>, fig-inliers-<c>: the first estimated candidate's)
   for (const std::string id :
-       {"fig-observation", "fig-timings", "fig-rvalid", "fig-error-", "fig-inliers-"}) {
-    // (fig-error-<c>, fig-inliers-<c>: the first estimated candidate's)
-    const bool prefix = id.back() == '-';
-    const size_t at = text.find("id=\"" + id + (prefix ? "" : "\""));
-    ASSERT_NE(at, std::string::npos) << id << " missing from the rendered page";
-    const size_t end = text.find("</svg>", at);
-    ASSERT_NE(end, std::string::npos) << id;
-    EXPECT_GT(end - at, 1000u) << id << " is nearly empty";
-  }
+       {"fig-observation", "fig-timings", "fig-rvalid", "fig-error-", "fig-inliers-"})
+    expect_figure(text, id);
   const size_t sheet = text.find("id=\"fig-candidates\"");
   ASSERT_NE(sheet, std::string::npos);
   EXPECT_NE(text.find("class=\"card", sheet), std::string::npos);
@@ -133,6 +155,44 @@ TEST(ReportCli, TrialReportRendersInHeadlessChromium) {
                                  "fig-motion-translation", "fig-motion-rotation"})
       EXPECT_NE(text.find("id=\"" + id + "\""), std::string::npos) << id;
   }
+}
+
+// A dry-run experiment (method null_method: every trial not_run) writes its report; rendered, it
+// shows the tables, the success charts (0 % bars) and the outcome classes.
+TEST(ReportCli, ExperimentReportRendersInHeadlessChromium) {
+  const std::string chromium = find_program({"chromium", "chromium-browser"});
+  ASSERT_FALSE(chromium.empty()) << "chromium is not installed: run scripts/install-deps.sh";
+  const fs::path dir = fresh("report_cli_experiment");
+  std::ofstream(dir / "dry.yaml") << "name: dry\n"
+                                     "description: a dry run\n"
+                                     "tasks: [pouring, lifting]\n"
+                                     "trials_per_task: 2\n"
+                                     "variants:\n"
+                                     "  - {name: genvid2robot, method: null_method}\n"
+                                     "  - {name: unfiltered, method: null_method,\n"
+                                     "     overrides: {verify.filter: false}}\n"
+                                     "tables:\n"
+                                     "  - {name: success, rows: variant, columns: task}\n"
+                                     "  - {name: outcomes, rows: failure, columns: variant}\n";
+  const fs::path run = dir / "run";
+  const auto experiment =
+      fixtures::run_cli("experiment '" + (dir / "dry.yaml").string() + "' --out '" + run.string() +
+                        "' -q --set 'experiments.gnuplot=\"\"'");
+  ASSERT_EQ(experiment.exit_code, 0) << experiment.output();
+  ASSERT_TRUE(fs::is_regular_file(run / "report.html"));
+  const auto report = fixtures::run_cli("report '" + run.string() + "'");
+  ASSERT_EQ(report.exit_code, 0) << report.output();
+  EXPECT_EQ(report.out, "report: " + (run / "report.html").string() + "\n");
+
+  const std::string text = render_in_chromium(chromium, run / "report.html", dir, 2400);
+  for (const std::string id : {"fig-success-methods", "fig-success-success", "fig-failures"})
+    expect_figure(text, id);
+  for (const std::string id : {"table-success", "table-outcomes", "trials", "variants"})
+    EXPECT_NE(text.find("id=\"" + id + "\""), std::string::npos) << id;
+  EXPECT_NE(text.find(">0/2<"), std::string::npos) << "n/N labels";
+  EXPECT_NE(text.find("8 of 8 planned trials ran (0 succeeded)"), std::string::npos);
+  EXPECT_NE(text.find("no trial folder trials/genvid2robot/pouring-fixed-000"), std::string::npos);
+  EXPECT_EQ(text.find("<script"), std::string::npos);
 }
 
 }  // namespace
