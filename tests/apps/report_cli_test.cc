@@ -195,5 +195,32 @@ TEST(ReportCli, ExperimentReportRendersInHeadlessChromium) {
   EXPECT_EQ(text.find("<script"), std::string::npos);
 }
 
+// `experiment --trial-reports` on one small twin trial: the trial's report is written in its
+// folder and the experiment report links to it (relative).
+TEST(ReportCli, ExperimentWritesAndLinksTheTrialReports) {
+  const fs::path dir = fresh("report_cli_experiment_trials");
+  std::ofstream(dir / "one.yaml") << "name: one\n"
+                                     "tasks: [lifting]\n"
+                                     "trials_per_task: 1\n"
+                                     "variants:\n"
+                                     "  - {name: genvid2robot, method: genvid2robot}\n";
+  const std::string small =
+      " --set sim.image_width=320 --set sim.image_height=240 --set videogen.frames=40 --set "
+      "run.candidates_per_batch=3 --set run.candidate_budget=3 --set verify.pose_gate=false";
+  const fs::path run = dir / "run";
+  const auto experiment =
+      fixtures::run_cli("experiment '" + (dir / "one.yaml").string() + "' --out '" + run.string() +
+                        "' -q --trial-reports --set 'experiments.gnuplot=\"\"'" + small);
+  ASSERT_EQ(experiment.exit_code, 0) << experiment.output();
+  const fs::path trial_report =
+      run / "trials" / "genvid2robot" / "lifting-fixed-000" / "report.html";
+  ASSERT_TRUE(fs::is_regular_file(trial_report));
+  EXPECT_NE(fixtures::read_whole_file(trial_report).find("id=\"summary\""), std::string::npos);
+  const std::string page = fixtures::read_whole_file(run / "report.html");
+  EXPECT_NE(page.find("<a href=\"trials/genvid2robot/lifting-fixed-000/report.html\">"),
+            std::string::npos);
+  EXPECT_NE(page.find("1 of 1 planned trials ran"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gv2r
