@@ -1,5 +1,6 @@
 // The report's SVG plotting helpers: nice axis ranges, gaps for missing samples, visible
-// zero bars, escaping, base64 and non-overlapping labels.
+// zero bars, success rates with their intervals and counts, stacked counts, escaping, base64 and
+// non-overlapping labels.
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,10 @@
 #include "experiments/report/label_placement.hpp"
 #include "experiments/report/line_plot.hpp"
 #include "experiments/report/png_data_uri.hpp"
+#include "experiments/report/rate_bar_chart.hpp"
+#include "experiments/report/stacked_bar_chart.hpp"
 #include "experiments/report/svg_canvas.hpp"
+#include "experiments/wilson_interval.hpp"
 
 namespace gv2r::exp {
 namespace {
@@ -124,6 +128,59 @@ TEST(ReportSvg, ZeroBarIsAVisibleMarkerAndNanIsLabelled) {
   EXPECT_NE(svg.find(">50 %<"), std::string::npos);
   EXPECT_NE(svg.find(">n/a<"), std::string::npos);
   EXPECT_EQ(svg.find("fill=\"#0000aa\""), std::string::npos);
+}
+
+TEST(ReportSvg, RateBarsHaveTheirHeightIntervalAndCount) {
+  const ProportionInterval half = wilson_interval(1, 2);
+  RateBarChart chart;
+  chart.id = "fig-rates";
+  chart.groups = {"pouring", "lifting"};
+  chart.series = {
+      {"A", "#aa0000", 1.0, {{1, 2, half.low, half.high}, {0, 0, NAN, NAN}}},
+      {"B", "#00aa00", 0.55, {{0, 3, 0.0, wilson_interval(0, 3).high}, {3, 3, 0.4, 1}}}};
+  const std::string svg = render_rate_bar_chart(chart);
+  // 50 %: a rectangle of 50/118 of the plot area (top 30, bottom height - 40).
+  const double plot = chart.height - 40 - 30;
+  const std::regex bar(
+      "<rect x=\"[^\"]*\" y=\"([^\"]*)\" width=\"[^\"]*\" height=\"([^\"]*)\" "
+      "fill=\"#aa0000\"/>");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(svg, m, bar)) << svg;
+  EXPECT_NEAR(std::stod(m[2]), plot * 50 / 118, 0.02);
+  // Its interval: a vertical line from the Wilson low to the high bound.
+  const auto y_of = [&](double fraction) {
+    return chart.height - 40 - plot * 100 * fraction / 118;
+  };
+  const std::regex whisker(
+      "<line x1=\"([^\"]*)\" y1=\"([^\"]*)\" x2=\"\\1\" y2=\"([^\"]*)\" stroke=\"#000\"");
+  ASSERT_TRUE(std::regex_search(svg, m, whisker)) << svg;
+  EXPECT_NEAR(std::stod(m[2]), y_of(half.low), 0.02);
+  EXPECT_NEAR(std::stod(m[3]), y_of(half.high), 0.02);
+  for (const char* label : {">1/2<", ">50%<", ">0/0<", ">n/a<", ">0/3<", ">0%<", ">3/3<", ">100%<"})
+    EXPECT_EQ(count(svg, label), 1) << label;
+  // 0 %: a line in B's colour on the axis; B's shade is a lighter fill with an outline.
+  EXPECT_NE(svg.find("stroke=\"#00aa00\" stroke-width=\"3\""), std::string::npos);
+  EXPECT_NE(svg.find("fill=\"#00aa00\" fill-opacity=\"0.55\""), std::string::npos);
+  // Three intervals of three lines each (the bar without trials has none).
+  EXPECT_EQ(count(svg, "stroke=\"#000\" stroke-width=\"1.2\""), 9);
+}
+
+TEST(ReportSvg, StackedSegmentsAreProportionalToTheirCounts) {
+  StackedBarChart chart;
+  chart.id = "fig-stack";
+  chart.classes = {{"success", "#00aa00"}, {"failure", "#aa0000"}};
+  chart.bars = {{"pouring", "A", {3, 1}}, {"lifting", "", {0, 0}}};
+  const std::string svg = render_stacked_bar_chart(chart);
+  const std::regex segment("height=\"([^\"]*)\" fill=\"(#00aa00|#aa0000)\" stroke=\"#fff\"");
+  std::vector<double> heights;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), segment);
+       it != std::sregex_iterator(); ++it)
+    heights.push_back(std::stod((*it)[1]));
+  ASSERT_EQ(heights.size(), 2u) << svg;  // no segment for a count of 0
+  EXPECT_NEAR(heights[0], 3 * heights[1], 0.05);
+  EXPECT_EQ(count(svg, ">n=4<"), 1);
+  EXPECT_EQ(count(svg, ">n=0<"), 1);
+  EXPECT_EQ(count(svg, "text-anchor=\"middle\" fill=\"#111\">3<"), 1);  // inside the segment
 }
 
 TEST(ReportSvg, Base64MatchesRfc4648) {
