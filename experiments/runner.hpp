@@ -11,6 +11,8 @@
 //   it) shared/<trial_key>/    the folder all variants of a trial share (SharedTrialDir), removed
 //                          after the trial's last variant unless experiments.keep_shared_dirs
 //   <table>.md/.csv/.tex, tables.md, success_rates.png   (tables_output.hpp)
+//   report.html            the experiment report, written by the `experiment` command after the
+//                          run (experiments/report/experiment_report.hpp)
 
 #include <filesystem>
 #include <memory>
