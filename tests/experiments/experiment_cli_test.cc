@@ -74,6 +74,15 @@ TEST(ExperimentCli, DryRunWritesTrialsAndTables) {
   EXPECT_NE(read_text(dir / "run" / "outcomes.md").find("| Not run | 4 | 4 |"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "run" / "definition.yaml"));
   EXPECT_TRUE(fs::exists(dir / "run" / "config" / "b.yaml"));
+  // The experiment report, with both tables and a note per trial (a dry run has no folders).
+  const std::string report = read_text(dir / "run" / "report.html");
+  EXPECT_NE(report.find("<table id=\"table-success\">"), std::string::npos);
+  EXPECT_NE(report.find("<table id=\"table-outcomes\">"), std::string::npos);
+  int notes = 0;
+  for (size_t at = report.find("no trial folder trials/"); at != std::string::npos;
+       at = report.find("no trial folder trials/", at + 1))
+    ++notes;
+  EXPECT_EQ(notes, 8);
 
   // Without --resume an existing run is refused; with it nothing is left to do.
   const std::string again = "experiment '" + (dir / "dry.yaml").string() + "' --out '" +
@@ -109,6 +118,8 @@ TEST(ExperimentCli, ShardsMergeIntoTheWholeRun) {
               dir);
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   EXPECT_NE(merged.out.find("8 trials written (8 planned)"), std::string::npos) << merged.out;
+  EXPECT_NE(read_text(dir / "merged" / "report.html").find("8 of 8 planned trials ran"),
+            std::string::npos);
   std::vector<std::vector<std::string>> whole, combined;
   for (const auto& r : read_trials_csv(dir / "whole" / "trials.csv").records)
     whole.push_back(deterministic_fields(r));

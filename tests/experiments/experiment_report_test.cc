@@ -94,9 +94,8 @@ std::vector<std::vector<std::string>> markdown_rows(const std::string& markdown)
 // for their fixed colours; the outcomes are fake_good's and fake_bad's.
 ExperimentDefinition coloured_definition() {
   std::string yaml = testing::small_definition_yaml();
-  for (const auto& [from, to] :
-       {std::pair<std::string, std::string>{"fake_good", "genvid2robot"},
-        {"fake_bad", "rigvid_style"}})
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"fake_good", "genvid2robot"},
+                                 {"fake_bad", "rigvid_style"}})
     yaml.replace(yaml.find(from), from.size(), to);
   return parse_definition(yaml, "small.yaml", DefinitionChecks{nullptr, false});
 }
