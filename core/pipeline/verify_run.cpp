@@ -121,107 +121,143 @@ void reject_if_implausible(CandidateResult& candidate, const SupportCheck& suppo
 
 }  // namespace
 
-VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& open,
-                     const Config& config, const VerifyRunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  VerifyRun run;
-  const AnchorParams anchor_params = AnchorParams::from_config(config);
-  TrackingParams tracking_params = tracking_params_from_config(config);
-  if (!options.tracks_dir.empty()) {
-    tracking_params.tracker = TrackerKind::external;
-    tracking_params.external_tracks_dir = options.tracks_dir;
-  }
-  const VerifyParams verify_params = VerifyParams::from_config(config);
+namespace {
 
-  const cv::Mat object_mask = scene.object_mask();
-  auto t0 = std::chrono::steady_clock::now();
-  StageLog anchors_stage("anchors");
-  // Only anchors the tracker can follow: its rule, on the mask its templates are restricted to.
-  run.result.anchors = sample_anchors(
-      scene, anchor_params, tracker_anchor_usability(scene.rgb, tracking_params, object_mask));
-  run.timings.anchors_s = seconds_since(t0);
-  anchors_stage.done(std::to_string(run.result.anchors.size()) + " anchors on " +
-                     std::to_string(scene.parts.size()) + " parts");
-
-  const bool write = !options.out_dir.empty();
-  if (write) {
-    fs::create_directories(options.out_dir);
-    write_anchors_json(options.out_dir / "anchors.json", run.result.anchors);
-    cv::imwrite((options.out_dir / "anchors_overlay.png").string(),
-                draw_anchor_overlay(scene.rgb, run.result.anchors));
-    config.write_resolved(options.out_dir);
-    if (options.write_overlays) fs::create_directories(options.out_dir / "overlays");
+// One verify run (verify_run.hpp), step by step: anchors, then per candidate tracking,
+// verification and its overlay video, then the selection.
+class VerifyBatch {
+ public:
+  VerifyBatch(const SceneBundle& scene, const Config& config, const VerifyRunOptions& options)
+      : scene_(scene),
+        config_(config),
+        options_(options),
+        tracking_params_(tracking_params_from_config(config)),
+        verify_params_(VerifyParams::from_config(config)),
+        object_mask_(scene.object_mask()),
+        write_(!options.out_dir.empty()) {
+    if (!options.tracks_dir.empty()) {
+      tracking_params_.tracker = TrackerKind::external;
+      tracking_params_.external_tracks_dir = options.tracks_dir;
+    }
   }
 
-  const std::optional<SupportCheck> support =
-      verify_params.support_check ? SupportCheck::from_scene(scene, object_mask) : std::nullopt;
-  std::future<double> pending_overlay;
-  for (size_t i = 0; i < count; ++i) {
-    t0 = std::chrono::steady_clock::now();
+  VerifyRun run(size_t count, const VideoOpener& open) {
+    const auto start = std::chrono::steady_clock::now();
+    sample_anchors_and_write_inputs();
+    if (verify_params_.support_check) support_ = SupportCheck::from_scene(scene_, object_mask_);
+    for (size_t i = 0; i < count; ++i) verify_one(i, count, open);
+    finish(pending_overlay_, run_.timings);
+    select();
+    run_.timings.total_s = seconds_since(start);
+    if (write_) write_json_file(options_.out_dir / "result.json", to_json(run_.result));
+    return std::move(run_);
+  }
+
+ private:
+  void sample_anchors_and_write_inputs() {
+    const auto t0 = std::chrono::steady_clock::now();
+    StageLog anchors_stage("anchors");
+    // Only anchors the tracker can follow: its rule, on the mask its templates are restricted to.
+    run_.result.anchors =
+        sample_anchors(scene_, AnchorParams::from_config(config_),
+                       tracker_anchor_usability(scene_.rgb, tracking_params_, object_mask_));
+    run_.timings.anchors_s = seconds_since(t0);
+    anchors_stage.done(std::to_string(run_.result.anchors.size()) + " anchors on " +
+                       std::to_string(scene_.parts.size()) + " parts");
+    if (!write_) return;
+    fs::create_directories(options_.out_dir);
+    write_anchors_json(options_.out_dir / "anchors.json", run_.result.anchors);
+    cv::imwrite((options_.out_dir / "anchors_overlay.png").string(),
+                draw_anchor_overlay(scene_.rgb, run_.result.anchors));
+    config_.write_resolved(options_.out_dir);
+    if (options_.write_overlays) fs::create_directories(options_.out_dir / "overlays");
+  }
+
+  // Candidate i of count: tracked, verified, its overlay video queued.
+  void verify_one(size_t i, size_t count, const VideoOpener& open) {
+    auto t0 = std::chrono::steady_clock::now();
     set_current_stage("tracking");  // opening decodes the video: bad input is found here
     VideoSource video = open(i);
     std::string of = "(";  // (not "(" + ...: GCC 12 warns falsely, -Wrestrict)
     of += std::to_string(i + 1) + "/" + std::to_string(count) + ")";
     StageLog tracking_stage("tracking", video.name() + " " + of);
     std::vector<cv::Mat> frames;  // kept only for the overlay video, at its scale
-    const bool keep_frames = write && options.write_overlays;
+    const bool keep_frames = write_ && options_.write_overlays;
     const int frame_total = video.frame_count().value_or(0);
     const std::string progress_label = "tracking " + video.name();
     const FrameCallback on_frame = [&](int t, const cv::Mat& frame) {
-      if (keep_frames) frames.push_back(overlay_copy(frame, verify_params.overlay_scale));
+      if (keep_frames) frames.push_back(overlay_copy(frame, verify_params_.overlay_scale));
       log_progress(progress_label, t + 1, frame_total);
     };
-    const Tracks tracks = track_candidate(scene.rgb, run.result.anchors, video, tracking_params,
-                                          on_frame, object_mask);
-    run.timings.tracking_s += seconds_since(t0);
-    tracking_stage.done(tracks_summary(tracks, verify_params.min_confidence));
+    const Tracks tracks = track_candidate(scene_.rgb, run_.result.anchors, video, tracking_params_,
+                                          on_frame, object_mask_);
+    run_.timings.tracking_s += seconds_since(t0);
+    tracking_stage.done(tracks_summary(tracks, verify_params_.min_confidence));
 
     t0 = std::chrono::steady_clock::now();
     StageLog verify_stage("verification", video.name() + " " + of);
-    run.result.candidates.push_back(verify_candidate(video.name(), run.result.anchors, tracks,
-                                                     scene.intrinsics, verify_params));
-    if (support) reject_if_implausible(run.result.candidates.back(), *support, verify_params);
-    run.timings.pnp_s += seconds_since(t0);
-    const CandidateResult& verified = run.result.candidates.back();
+    run_.result.candidates.push_back(verify_candidate(video.name(), run_.result.anchors, tracks,
+                                                      scene_.intrinsics, verify_params_));
+    if (support_) reject_if_implausible(run_.result.candidates.back(), *support_, verify_params_);
+    run_.timings.pnp_s += seconds_since(t0);
+    const CandidateResult& verified = run_.result.candidates.back();
     if (log_enabled(LogLevel::detail))
       for (const FrameEstimate& f : verified.frames) log_detail(frame_detail(verified.name, f));
     verify_stage.done(candidate_verdict(verified));
+    if (!frames.empty())
+      queue_overlay(video.name(), std::move(frames), tracks, video.fps().value_or(30.0));
+  }
 
-    if (!frames.empty()) {
-      // Drawn and encoded beside the next candidate's decoding and tracking (one at a time,
-      // so at most two candidates' frames are held).
-      finish(pending_overlay, run.timings);
-      pending_overlay = std::async(
-          std::launch::async,
-          [path = options.out_dir / "overlays" / (video.name() + ".mp4"),
-           frames = std::move(frames), anchors = run.result.anchors, tracks,
-           candidate = run.result.candidates.back(), K = scene.intrinsics,
-           min_confidence = verify_params.min_confidence, scale = verify_params.overlay_scale,
-           fps = video.fps().value_or(30.0)]() mutable {
-            const auto start = std::chrono::steady_clock::now();
-            write_overlay_video(path, frames, scale, anchors, tracks, candidate, K, min_confidence,
-                                fps);
-            return seconds_since(start);
-          });
+  // Drawn and encoded beside the next candidate's decoding and tracking (one at a time, so at
+  // most two candidates' frames are held).
+  void queue_overlay(const std::string& name, std::vector<cv::Mat> frames, const Tracks& tracks,
+                     double fps) {
+    finish(pending_overlay_, run_.timings);
+    pending_overlay_ = std::async(
+        std::launch::async,
+        [path = options_.out_dir / "overlays" / (name + ".mp4"), frames = std::move(frames),
+         anchors = run_.result.anchors, tracks, candidate = run_.result.candidates.back(),
+         K = scene_.intrinsics, min_confidence = verify_params_.min_confidence,
+         scale = verify_params_.overlay_scale, fps]() mutable {
+          const auto start = std::chrono::steady_clock::now();
+          write_overlay_video(path, frames, scale, anchors, tracks, candidate, K, min_confidence,
+                              fps);
+          return seconds_since(start);
+        });
+  }
+
+  void select() {
+    const auto t0 = std::chrono::steady_clock::now();
+    StageLog selection_stage("selection");
+    const int selected = select_candidate(run_.result.candidates, verify_params_);
+    if (selected >= 0) {
+      const CandidateResult& chosen = run_.result.candidates[static_cast<size_t>(selected)];
+      run_.result.selected = chosen.name;
+      run_.result.motion = selected_motion(
+          chosen, scene_.T_base_camera, verify_params_.smooth_window, verify_params_.smooth_order);
     }
+    run_.timings.pnp_s += seconds_since(t0);
+    selection_stage.done(
+        selection_explanation(run_.result.candidates, run_.result.selected, verify_params_));
   }
-  finish(pending_overlay, run.timings);
 
-  t0 = std::chrono::steady_clock::now();
-  StageLog selection_stage("selection");
-  const int selected = select_candidate(run.result.candidates, verify_params);
-  if (selected >= 0) {
-    const CandidateResult& chosen = run.result.candidates[static_cast<size_t>(selected)];
-    run.result.selected = chosen.name;
-    run.result.motion = selected_motion(chosen, scene.T_base_camera, verify_params.smooth_window,
-                                        verify_params.smooth_order);
-  }
-  run.timings.pnp_s += seconds_since(t0);
-  run.timings.total_s = seconds_since(start);
-  if (write) write_json_file(options.out_dir / "result.json", to_json(run.result));
-  selection_stage.done(
-      selection_explanation(run.result.candidates, run.result.selected, verify_params));
-  return run;
+  const SceneBundle& scene_;
+  const Config& config_;
+  const VerifyRunOptions& options_;
+  TrackingParams tracking_params_;
+  const VerifyParams verify_params_;
+  const cv::Mat object_mask_;
+  const bool write_;
+  std::optional<SupportCheck> support_;
+  std::future<double> pending_overlay_;
+  VerifyRun run_;
+};
+
+}  // namespace
+
+VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& open,
+                     const Config& config, const VerifyRunOptions& options) {
+  return VerifyBatch(scene, config, options).run(count, open);
 }
 
 VerifyRun run_verify(const SceneBundle& scene, const fs::path& candidates_dir, const Config& config,
