@@ -1,10 +1,11 @@
-# One GoogleTest executable per top-level folder (tests/<folder>/*_test.cc), discovered by
+# One GoogleTest executable per top-level folder (tests/<folder>/**/*_test.cc, the folders below
+# mirroring the source tree: tests/core/tracking/ tests core/tracking/), discovered by
 # ctest test by test. Tests read the shared real data from GV2R_SHARED_DATA_DIR and write
 # into the build tree.
 set(GV2R_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 
 function(gv2r_add_test_suite folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT sources)
     return()
   endif()

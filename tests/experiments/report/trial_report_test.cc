@@ -9,7 +9,7 @@
 
 #include "core/io/json_file.hpp"
 #include "core/verify/verification_result.hpp"
-#include "test_support.hpp"
+#include "tests/experiments/test_support.hpp"
 #include "tests/fixtures/input_error.hpp"
 #include "tests/fixtures/motions.hpp"
 

@@ -145,7 +145,7 @@ TEST(TwinRmServer, DryRunLeavesTheTwinWhereItIs) {
 // Faults of the emulator mid-stream, with the twin behind it: the client stops the arm, and
 // the stop reaches the twin (its position reference is where the arm was stopped, not the
 // last streamed target), the twin holds, and no motion command follows. (The client's side
-// of each fault is covered against the kinematic fake in tests/hardware/realman_arm_test.cc.)
+// of each fault is covered against the kinematic fake in tests/hardware/realman/realman_arm_test.cc.)
 struct TwinFault {
   const char* name;
   hw::realman::EmulatorFault fault;

@@ -9,8 +9,8 @@
 
 #include "core/common/error.hpp"
 #include "hardware/realman/json_framer.hpp"
-#include "raw_client.hpp"
-#include "realman_test_support.hpp"
+#include "tests/hardware/raw_client.hpp"
+#include "tests/hardware/realman_test_support.hpp"
 
 namespace gv2r::hw::realman {
 namespace {

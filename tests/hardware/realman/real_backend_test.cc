@@ -5,7 +5,7 @@
 #include "core/common/error.hpp"
 #include "hardware/realman/loopback_listener.hpp"
 #include "hardware/replay/replay_camera.hpp"
-#include "realman_test_support.hpp"
+#include "tests/hardware/realman_test_support.hpp"
 #include "tests/common/shared_data.hpp"
 
 namespace gv2r::hw::realman {

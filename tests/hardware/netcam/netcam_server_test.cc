@@ -5,7 +5,7 @@
 #include "core/common/error.hpp"
 #include "hardware/netcam/netcam_camera.hpp"
 #include "hardware/realman/real_backend.hpp"
-#include "realman_test_support.hpp"
+#include "tests/hardware/realman_test_support.hpp"
 
 namespace gv2r::hw::netcam {
 namespace {

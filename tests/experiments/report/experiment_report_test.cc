@@ -17,7 +17,7 @@
 #include "experiments/table_render.hpp"
 #include "experiments/trial_plan.hpp"
 #include "experiments/trials_csv.hpp"
-#include "test_support.hpp"
+#include "tests/experiments/test_support.hpp"
 #include "tests/fixtures/input_error.hpp"
 
 namespace gv2r::exp {

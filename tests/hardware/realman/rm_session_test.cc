@@ -4,7 +4,7 @@
 
 #include "hardware/realman/loopback_listener.hpp"
 #include "hardware/realman/realman_error.hpp"
-#include "realman_test_support.hpp"
+#include "tests/hardware/realman_test_support.hpp"
 
 namespace gv2r::hw::realman {
 namespace {

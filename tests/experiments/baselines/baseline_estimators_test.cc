@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "baseline_fixture.hpp"
+#include "tests/experiments/baseline_fixture.hpp"
 #include "core/common/error.hpp"
 #include "core/config/config.hpp"
 #include "core/pipeline/verify_run.hpp"

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "hardware/realman/realman_error.hpp"
-#include "realman_test_support.hpp"
+#include "tests/hardware/realman_test_support.hpp"
 
 namespace gv2r::hw::realman {
 

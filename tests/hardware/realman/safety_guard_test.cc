@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.hpp"
-#include "realman_test_support.hpp"
+#include "tests/hardware/realman_test_support.hpp"
 
 namespace gv2r::hw::realman {
 namespace {
