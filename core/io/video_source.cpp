@@ -288,10 +288,6 @@ bool VideoSource::decode_next(cv::Mat& decoded) {
     return false;
   }
   check_timestamp(t_ms);
-  if (video_size_.width > 0)
-    require_input(decoded.size() == video_size_,
-                  path_.string() + ": frame " + std::to_string(next_raw_) + " is " +
-                      size_text(decoded.size()) + " but frame 0 is " + size_text(video_size_));
   ++next_raw_;
   return true;
 }
@@ -322,13 +318,15 @@ bool VideoSource::read_raw(cv::Mat& raw) {
       memory_frames_[next_raw_++] = cv::Mat();
       require_input(decoded.type() == CV_8UC3 || decoded.type() == CV_8UC1,
                     path_.string() + ": in-memory frames must be CV_8UC3 or CV_8UC1");
-      if (video_size_.width > 0)
-        require_input(decoded.size() == video_size_,
-                      path_.string() + ": frame " + std::to_string(next_raw_ - 1) + " is " +
-                          size_text(decoded.size()) + " but frame 0 is " + size_text(video_size_));
       break;
     }
   }
+  // Every frame of a video or of memory has frame 0's size (a folder's images are checked
+  // above, naming the image file).
+  if (kind_ != Kind::frame_folder && video_size_.width > 0)
+    require_input(decoded.size() == video_size_,
+                  path_.string() + ": frame " + std::to_string(next_raw_ - 1) + " is " +
+                      size_text(decoded.size()) + " but frame 0 is " + size_text(video_size_));
   to_bgr(decoded, raw);
   require_input(!raw.empty(), path_.string() + ": frames are not 8-bit images");
   return true;
