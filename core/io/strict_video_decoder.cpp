@@ -157,7 +157,7 @@ struct StrictVideoDecoder::State {
     return static_cast<double>(pts - start) * seconds(s.time_base) * 1000.0;
   }
 
-  void state_counts() {
+  void read_counts() {
     const AVStream& s = *format->streams[stream];
     const double rate =
         seconds(av_guess_frame_rate(format.get(), format->streams[stream], nullptr));
@@ -188,7 +188,7 @@ StrictVideoDecoder::StrictVideoDecoder(const std::filesystem::path& path)
   require_input(state_->codec != nullptr, unopenable + " (no decoder for its stream)");
   require_input(state_->packet && state_->ahead && state_->frame, "video: out of memory");
   state_->rotation_deg = upright_rotation_deg(*raw_format->streams[state_->stream]);
-  state_->state_counts();
+  state_->read_counts();
   state_->read_ahead();
 }
 
