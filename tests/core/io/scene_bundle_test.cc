@@ -97,6 +97,7 @@ TEST(SceneBundle, EightBitDepthIsRejected) {
 // libpng gives up part-way through the pixels after OpenCV allocated the 16-bit image: the
 // bundle names the file instead of failing on the empty image it got back.
 TEST(SceneBundle, DepthThatFailsPartWayThroughDecodingIsNamed) {
+  GV2R_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = copy_real_scene("depthcut");
   std::string bytes = read_file_text(dir / "depth.png").value_or(std::string());
   bytes.erase(bytes.size() / 2, 4);
