@@ -29,11 +29,13 @@ JointSeries planned_joints(const nlohmann::json& plan, double offset_s, int dof)
   return s;
 }
 
-JointSeries executed_joints(const nlohmann::json& execution, int dof) {
+// The joints of trial.json's execution samples under `key`: "control" (commanded) or
+// "joint_states" (measured).
+JointSeries executed_joints(const nlohmann::json& execution, const char* key, int dof) {
   JointSeries s;
   s.q.resize(dof);
-  if (!field(execution, "control").is_array()) return s;
-  for (const auto& sample : field(execution, "control")) {
+  if (!field(execution, key).is_array()) return s;
+  for (const auto& sample : field(execution, key)) {
     const auto q = numbers_or_empty(sample, "q");
     if (static_cast<int>(q.size()) != dof) continue;
     s.t.push_back(number_or_nan(sample, "t"));
@@ -85,7 +87,9 @@ void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chai
   const double start = execution.is_object() ? number_or_nan(execution, "follow_start_s") : 0.0;
   const JointSeries planned = planned_joints(plan, std::isfinite(start) ? start : 0.0, dof);
   const JointSeries executed =
-      execution.is_object() ? executed_joints(execution, dof) : JointSeries{};
+      execution.is_object() ? executed_joints(execution, "control", dof) : JointSeries{};
+  const JointSeries measured =
+      execution.is_object() ? executed_joints(execution, "joint_states", dof) : JointSeries{};
   if (dof == 0 || (planned.t.empty() && executed.t.empty())) {
     page.missing("No joint trajectory: " +
                  (folder.plan ? std::string("plan.json has no joint trajectory and trial.json no "
@@ -96,7 +100,14 @@ void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chai
   if (!chain) page.missing("Joint limits not drawn: the robot model could not be loaded.");
   for (int k = 0; k < dof; ++k) {
     LinePlot p = joint_plot(names[k], k, executed.t.empty());
-    if (!executed.t.empty()) p.series.push_back({"executed", "#1f77b4", executed.t, executed.q[k]});
+    if (!executed.t.empty())
+      p.series.push_back({"commanded", "#1f77b4", executed.t, executed.q[k]});
+    if (!measured.t.empty()) {
+      LineSeries m{"measured", "#2ca02c", measured.t, measured.q[k]};
+      m.dots = true;
+      m.width = 0.8;
+      p.series.push_back(m);
+    }
     LineSeries plan_series{"planned", "#ff7f0e", planned.t, planned.q[k]};
     plan_series.dashed = true;
     if (!planned.t.empty()) p.series.push_back(plan_series);

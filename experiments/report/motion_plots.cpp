@@ -56,6 +56,18 @@ LinePlot motion_plot(const std::string& id, const std::string& title, const std:
   return p;
 }
 
+// Axis k of the TCP positions of trial.json samples ({"t", "T_base_tcp"}), named "<axis> <kind>".
+LineSeries tcp_axis(const nlohmann::json& samples, int k, const std::string& kind) {
+  LineSeries axis{std::string(kAxisNames[k]) + " " + kind, kAxisColours[k]};
+  if (!samples.is_array()) return axis;
+  for (const auto& s : samples) {
+    const auto T = pose_or_none(s, "T_base_tcp");
+    axis.x.push_back(number_or_nan(s, "t"));
+    axis.y.push_back(T ? T->translation()[k] : std::nan(""));
+  }
+  return axis;
+}
+
 }  // namespace
 
 void add_object_motion_plots(const TrialFolder& folder, HtmlPage& page) {
@@ -125,28 +137,24 @@ void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
   }
   LinePlot p;
   p.id = "fig-tcp";
-  p.title = "TCP position: executed (control samples) and planned";
+  p.title = "TCP position: commanded, measured and planned";
   p.x_label = "time since the pre-grasp (s)";
   p.y_label = "position in the base frame (m)";
   p.height = 300;
-  LineSeries axes[3];
   std::string phase;
-  for (const auto& s : field(execution, "control")) {
-    const auto T = pose_or_none(s, "T_base_tcp");
-    const double t = number_or_nan(s, "t");
-    for (int k = 0; k < 3; ++k) {
-      axes[k].x.push_back(t);
-      axes[k].y.push_back(T ? T->translation()[k] : std::nan(""));
-    }
+  for (const auto& s : field(execution, "control"))
     if (string_or(s, "phase") != phase) {
       phase = string_or(s, "phase");
-      p.markers.push_back({t, "phase start", "#555"});
+      p.markers.push_back({number_or_nan(s, "t"), "phase start", "#555"});
     }
-  }
   for (int k = 0; k < 3; ++k) {
-    axes[k].name = std::string(kAxisNames[k]) + " executed";
-    axes[k].colour = kAxisColours[k];
-    p.series.push_back(axes[k]);
+    LineSeries commanded = tcp_axis(field(execution, "control"), k, "commanded");
+    commanded.width = 1.2;
+    p.series.push_back(commanded);
+    LineSeries measured = tcp_axis(field(execution, "joint_states"), k, "measured");
+    measured.dots = true;
+    measured.width = 0.8;
+    if (!measured.x.empty()) p.series.push_back(measured);
   }
   const nlohmann::json plan = folder.plan.value_or(nlohmann::json::object());
   const auto waypoint_t = numbers_or_empty(field(plan, "joint_trajectory"), "waypoint_time_s");
@@ -173,8 +181,11 @@ void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
       phases +=
           (phases.empty() ? "" : ", ") + phase + " " + svg_number(number_or_nan(s, "t"), 2) + " s";
     }
-  page.figure(render_line_plot(p), "Phase starts (markers): " + phases +
-                                       ". Executed = the joint targets streamed, through FK.");
+  page.figure(
+      render_line_plot(p),
+      "Phase starts (markers): " + phases +
+          ". Commanded = the joint targets streamed, measured = the joint states the arm reported "
+          "at each camera read; both through FK.");
 }
 
 }  // namespace gv2r::exp

@@ -39,6 +39,8 @@ nlohmann::json execution_to_json(const ExecutionResult& e,
                                  const std::vector<std::string>& joint_names) {
   nlohmann::json control = nlohmann::json::array();
   for (const ControlSample& c : e.control) control.push_back(control_json(c));
+  nlohmann::json measured = nlohmann::json::array();
+  for (const ControlSample& c : e.measured) measured.push_back(control_json(c));
   nlohmann::json measurements = nlohmann::json::array();
   for (const ExecutionSample& s : e.samples) measurements.push_back(measurement_json(s));
   return {{"completed", e.completed},
@@ -48,6 +50,7 @@ nlohmann::json execution_to_json(const ExecutionResult& e,
           {"follow_start_s", rounded(e.follow_start_s)},
           {"joint_names", joint_names},
           {"control", control},
+          {"joint_states", measured},
           {"measurements", measurements}};
 }
 

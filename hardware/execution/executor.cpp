@@ -28,12 +28,13 @@ Eigen::VectorXd sample_at(const core::JointTrajectory& trajectory, double t) {
 class Streamer {
  public:
   Streamer(Backend& backend, const core::KinematicChain& chain, const ExecutionOptions& options,
-           ExecutionObserver* observer, std::vector<ControlSample>& control)
+           ExecutionObserver* observer, ExecutionResult& result)
       : backend_(backend),
         chain_(chain),
         options_(options),
         observer_(observer),
-        control_(control),
+        control_(result.control),
+        measured_(result.measured),
         period_s_(backend.arm->stream_period_s()),
         // 2 % under the arm's cap, so rounding never trips it.
         max_step_rad_(0.98 * backend.arm->max_stream_speed_rad_s() * period_s_) {
@@ -79,10 +80,13 @@ class Streamer {
     }
   }
 
-  /// Reads the camera when a measure period has passed; returns the frame then.
+  /// Reads the camera (and the arm's joint state, for the record) when a measure period has
+  /// passed; returns the frame then.
   std::optional<RgbdFrame> maybe_capture() {
     if (clock_s_ + 1e-9 < next_capture_s_) return std::nullopt;
     next_capture_s_ = clock_s_ + options_.measure_period_s;
+    const Eigen::VectorXd q = backend_.arm->joint_state().position_rad;
+    measured_.push_back({clock_s_, phase_, q, chain_.fk(q)});
     RgbdFrame frame = backend_.camera->capture();
     if (observer_) observer_->on_frame(frame);
     return frame;
@@ -96,6 +100,7 @@ class Streamer {
   const ExecutionOptions& options_;
   ExecutionObserver* observer_;
   std::vector<ControlSample>& control_;
+  std::vector<ControlSample>& measured_;
   const char* phase_ = "pregrasp";
   double period_s_;
   double max_step_rad_;
@@ -202,7 +207,7 @@ class PlanExecution {
   bool approach_and_grasp() {
     backend_.gripper->open();
     backend_.arm->move_to_joints(grasp_.q_pregrasp, options_.approach_speed_fraction);
-    streamer_.emplace(backend_, chain_, options_, observer_, result_.control);
+    streamer_.emplace(backend_, chain_, options_, observer_, result_);
     result_.control_period_s = streamer_->period_s();
     streamer_->set_phase("descent");
     streamer_->stream_linear_to(grasp_.q_grasp, options_.descent_duration_s);

@@ -95,8 +95,11 @@ struct ExecutionResult {
   std::optional<StopReport> stop;  ///< backend fault: the stop sent after the fault
   std::vector<ExecutionSample> samples;
   std::vector<ControlSample> control;  ///< every streamed target, in order
-  double control_period_s = 0.0;       ///< the arm's stream period
-  double follow_start_s = 0.0;         ///< control time (ControlSample::t_s) of trajectory time 0
+  /// The joint state read from the arm at every camera read (each measure period): q is
+  /// measured, T_base_tcp its FK; t_s and phase as for `control`.
+  std::vector<ControlSample> measured;
+  double control_period_s = 0.0;  ///< the arm's stream period
+  double follow_start_s = 0.0;    ///< control time (ControlSample::t_s) of trajectory time 0
   int measured_samples = 0;
   double depth_error_rms_m = 0.0;  ///< camera-measured e_d over the measured samples
   double max_correction_m = 0.0;   ///< largest |correction| commanded

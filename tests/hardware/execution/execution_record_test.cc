@@ -113,5 +113,53 @@ TEST(ExecutionRecord, EveryStreamedTargetIsRecordedWithItsPhaseAndTcp) {
   EXPECT_FALSE(j["measurements"][0]["measured"].get<bool>());
 }
 
+// An arm that lags its targets by a constant 0.01 rad on joint 0, as a real controller's
+// tracking error would: what it reports is not what it was sent.
+class LaggingArm : public fake::KinematicFakeArm {
+ public:
+  using KinematicFakeArm::KinematicFakeArm;
+  JointState joint_state() override {
+    JointState state = KinematicFakeArm::joint_state();
+    state.position_rad[0] -= kLagRad;
+    return state;
+  }
+  static constexpr double kLagRad = 0.01;
+};
+
+TEST(ExecutionRecord, TheJointStatesAreWhatTheArmReportedAtEveryCameraRead) {
+  const auto chain =
+      core::KinematicChain::from_urdf_file(core::KinematicChain::default_urdf_path());
+  Backend backend;
+  backend.arm = std::make_unique<LaggingArm>(Eigen::VectorXd::Zero(7), 0.02);
+  auto gripper = std::make_unique<fake::KinematicFakeGripper>(0.08);
+  gripper->set_object_width(0.03);
+  backend.gripper = std::move(gripper);
+  backend.camera = std::make_unique<BlankCamera>();
+  ExecutionOptions options;
+  options.descent_duration_s = 0.4;
+  options.settle_s = 0.2;
+  options.measure_period_s = 0.1;
+  const ExecutionResult r =
+      execute_plan(backend, chain, small_plan(), {}, cv::Mat(), options, nullptr);
+  ASSERT_TRUE(r.completed) << r.failure_detail;
+  // One read per measure period over the whole execution (~2.6 s of control time).
+  const double duration = r.control.back().t_s - r.control.front().t_s;
+  EXPECT_NEAR(static_cast<double>(r.measured.size()), duration / 0.1, 2.0);
+  std::map<double, const ControlSample*> commanded;
+  for (const ControlSample& c : r.control) commanded[c.t_s] = &c;
+  for (const ControlSample& m : r.measured) {
+    const auto c = commanded.find(m.t_s);
+    ASSERT_NE(c, commanded.end()) << "a read at " << m.t_s << " s between control samples";
+    EXPECT_STREQ(m.phase, c->second->phase);
+    EXPECT_NEAR(c->second->q[0] - m.q[0], LaggingArm::kLagRad, 1e-12) << m.t_s;
+    EXPECT_TRUE(m.q.tail(6).isApprox(c->second->q.tail(6), 1e-12)) << m.t_s;
+    EXPECT_TRUE(m.T_base_tcp.isApprox(chain.fk(m.q), 1e-12)) << m.t_s;
+  }
+  const nlohmann::json j = execution_to_json(r, chain.joint_names());
+  ASSERT_EQ(j["joint_states"].size(), r.measured.size());
+  EXPECT_NEAR(j["joint_states"][3]["q"][0].get<double>(), r.measured[3].q[0], 1e-6);
+  EXPECT_EQ(j["joint_states"][3]["T_base_tcp"].size(), 16u);
+}
+
 }  // namespace
 }  // namespace gv2r::hw
