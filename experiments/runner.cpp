@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "core/common/build_commit.hpp"
 #include "core/common/error.hpp"
 #include "core/common/log_sinks.hpp"
 #include "core/common/stage_log.hpp"
@@ -240,6 +241,7 @@ class ExperimentRun {
       record = error_record("non-standard exception");
     }
     fill_identity(record, trial);
+    record.commit = std::string(core::build_commit());
     record.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - trial_started).count();
     try {

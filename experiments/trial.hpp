@@ -87,6 +87,9 @@ struct TrialRecord {
   double wall_time_s = kNotMeasured;  // whole trial, measured by the runner
 
   std::string error;  // message when the trial function threw (failure == error); else empty
+  // The build that ran the trial (core::build_commit(), set by the runner); "" when the
+  // trials.csv it was read from predates the column.
+  std::string commit;
 
   TrialId id() const { return {variant, task, perturb, trial_index}; }
 };

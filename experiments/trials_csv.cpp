@@ -68,11 +68,13 @@ std::vector<std::string> all_fields(const TrialRecord& r) {
           format_number(r.times.ik_s),
           format_number(r.times.execution_s),
           format_number(r.wall_time_s),
-          one_line(r.error)};
+          one_line(r.error),
+          r.commit};
 }
 
-bool is_timing_column(const std::string& name) {
-  return name.rfind("time_", 0) == 0 || name == "wall_time_s";
+// Columns that differ between two runs of the same trial: its timings and the build that ran it.
+bool varies_between_runs(const std::string& name) {
+  return name.rfind("time_", 0) == 0 || name == "wall_time_s" || name == "commit";
 }
 
 std::vector<std::string> split_csv_line(const std::string& line, const std::string& where) {
@@ -153,6 +155,7 @@ TrialRecord parse_row(const std::vector<std::string>& fields, const std::string&
     ++i;
   }
   r.error = cell(i++);
+  if (i < fields.size()) r.commit = cell(i++);
   core::require_input(r.success == (r.failure == core::TrialFailure::none),
                       where + ": success and failure disagree");
   return r;
@@ -193,7 +196,8 @@ const std::vector<std::string>& trials_csv_columns() {
                                                    "time_ik_s",
                                                    "time_execution_s",
                                                    "wall_time_s",
-                                                   "error"};
+                                                   "error",
+                                                   "commit"};
   return columns;
 }
 
@@ -218,7 +222,7 @@ const std::vector<std::string>& deterministic_columns() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> result;
     for (const auto& column : trials_csv_columns())
-      if (!is_timing_column(column)) result.push_back(column);
+      if (!varies_between_runs(column)) result.push_back(column);
     return result;
   }();
   return columns;
@@ -229,7 +233,7 @@ std::vector<std::string> deterministic_fields(const TrialRecord& record) {
   const auto& columns = trials_csv_columns();
   std::vector<std::string> result;
   for (std::size_t i = 0; i < columns.size(); ++i)
-    if (!is_timing_column(columns[i])) result.push_back(fields[i]);
+    if (!varies_between_runs(columns[i])) result.push_back(fields[i]);
   return result;
 }
 
@@ -239,7 +243,7 @@ TrialsCsv read_trials_csv(const std::filesystem::path& path) {
   if (text.empty()) return csv;  // missing, unreadable or empty: no trials yet
   std::size_t start = 0;
   int line_number = 0;
-  const std::size_t columns = trials_csv_columns().size();
+  std::size_t columns = trials_csv_columns().size();
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
     ++line_number;
@@ -252,9 +256,12 @@ TrialsCsv read_trials_csv(const std::filesystem::path& path) {
     start = end + 1;
     const std::string where = path.string() + ":" + std::to_string(line_number);
     if (line_number == 1) {
-      core::require_input(line + "\n" == trials_csv_header(),
-                          where + ": not a trials.csv header (expected " +
-                              trials_csv_header().substr(0, trials_csv_header().size() - 1) + ")");
+      const std::string header = trials_csv_header().substr(0, trials_csv_header().size() - 1);
+      // Files written before the commit column have every other column.
+      const bool before_commit = line + ",commit" == header;
+      core::require_input(line == header || before_commit,
+                          where + ": not a trials.csv header (expected " + header + ")");
+      if (before_commit) --columns;
       continue;
     }
     if (line.empty()) continue;
@@ -286,6 +293,11 @@ TrialsCsvAppender::TrialsCsvAppender(const std::filesystem::path& path) : path_(
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const bool fresh = !std::filesystem::exists(path) || std::filesystem::file_size(path) == 0;
   if (fresh) write_trials_csv(path, {});
+  // A file from before the commit column gets today's header (its rows an empty commit), so
+  // that the rows appended now match it.
+  const std::string text = core::read_file_text(path).value_or(std::string());
+  if (!fresh && text.compare(0, trials_csv_header().size(), trials_csv_header()) != 0)
+    write_trials_csv(path, read_trials_csv(path).records);
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0)
     throw std::runtime_error(path.string() +

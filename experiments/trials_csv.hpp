@@ -28,7 +28,8 @@ std::string trials_csv_header();
 /// One row, ending in '\n'.
 std::string format_trial_row(const TrialRecord& record);
 
-/// The columns that a rerun of the same trial reproduces (all but time_* and wall_time_s),
+/// The columns that a rerun of the same trial reproduces (all but time_*, wall_time_s and
+/// commit),
 /// as written in the file: two records are "the same trial result" when these are equal.
 std::vector<std::string> deterministic_fields(const TrialRecord& record);
 /// Names of deterministic_fields(), in the same order.
@@ -46,7 +47,8 @@ TrialsCsv read_trials_csv(const std::filesystem::path& path);
 /// Writes records (header first) atomically: a temporary file, fsync, rename.
 void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records);
 
-/// Appends rows to a trials.csv, creating it with its header when missing or empty.
+/// Appends rows to a trials.csv, creating it with its header when missing or empty (a file
+/// from before the commit column is rewritten first with today's header, its commits empty).
 /// append() is thread-safe. Throws std::runtime_error when the file cannot be written.
 class TrialsCsvAppender {
  public:

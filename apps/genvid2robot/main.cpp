@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "apps/genvid2robot/command_registry.hpp"
+#include "core/common/build_commit.hpp"
 #include "core/common/error.hpp"
 
 int main(int argc, char** argv) {
@@ -20,7 +22,8 @@ int main(int argc, char** argv) {
       "hardware fault (the arm was stopped, or the message says to use the emergency stop), 1 "
       "internal error."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "genvid2robot 0.1.0");
+  app.set_version_flag(
+      "--version", "genvid2robot 0.1.0 (commit " + std::string(gv2r::core::build_commit()) + ")");
 
   auto& commands = gv2r::app::command_registry();
   std::sort(commands.begin(), commands.end(),

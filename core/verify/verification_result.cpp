@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/common/build_commit.hpp"
 #include "core/common/error.hpp"
 
 namespace gv2r::core {
@@ -112,6 +113,7 @@ nlohmann::json to_json(const VerificationResult& result) {
     motion.push_back(
         {{"t", m.t}, {"dT_base", pose_to_row_major(m.dT_base)}, {"verified", m.verified}});
   return {
+      {"commit", std::string(build_commit())},
       {"anchors", anchors},
       {"candidates", candidates},
       {"selected", result.selected ? nlohmann::json(*result.selected) : nlohmann::json(nullptr)},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 
 #include "core/common/error.hpp"
 #include "experiments/chart_colours.hpp"
@@ -45,6 +46,28 @@ std::string trial_count_text(const ExperimentFolder& folder) {
   return text;
 }
 
+// The builds that ran the recorded trials (trials.csv's commit column), most trials first.
+std::string commits_text(const ExperimentFolder& folder) {
+  std::map<std::string, int> count;
+  for (const ExperimentTrial& trial : folder.trials)
+    if (trial.record) ++count[trial.record->commit];
+  if (count.empty()) return "no trial recorded yet";
+  std::vector<std::pair<std::string, int>> sorted(count.begin(), count.end());
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  const auto name = [](const std::string& commit) {
+    return commit.empty() ? std::string("not recorded (a trials.csv row from before the column)")
+                          : commit;
+  };
+  if (sorted.size() == 1) return name(sorted[0].first) + " (every trial)";
+  std::string text =
+      "trials from " + std::to_string(sorted.size()) + " builds, so the tables mix them: ";
+  for (size_t i = 0; i < sorted.size(); ++i)
+    text += (i ? "; " : "") + name(sorted[i].first) + " (" + std::to_string(sorted[i].second) +
+            (sorted[i].second == 1 ? " trial)" : " trials)");
+  return text;
+}
+
 void add_summary(const ExperimentFolder& folder, HtmlPage& page) {
   const ExperimentDefinition& d = folder.definition;
   std::string t = "<table class=\"summary\">\n";
@@ -59,7 +82,7 @@ void add_summary(const ExperimentFolder& folder, HtmlPage& page) {
   t += row("Plan", escape_xml(tasks + "; " + std::to_string(d.trials_per_task) +
                               " trials per task and level; levels " + levels + "; base seed " +
                               std::to_string(d.base_seed)));
-  t += row("Commit", "<span class=\"small\">not recorded in the experiment folder</span>");
+  t += row("Commit", escape_xml(commits_text(folder)));
   t += row("Config (every variant)", escape_xml(overrides_text(d.config)));
   page.raw(t + "</table>\n");
   if (!folder.has_trials_csv) page.missing("No trials.csv in the folder: no trial ran yet.");

@@ -18,6 +18,7 @@ std::vector<std::vector<std::string>> summary_rows(const nlohmann::json& t) {
   rows.push_back({"task / method", string_or(t, "task") + " / " + string_or(t, "method")});
   rows.push_back({"seed / layout",
                   (t.contains("seed") ? t["seed"].dump() : "?") + " / " + string_or(t, "perturb")});
+  rows.push_back({"commit", string_or(t, "commit", "not recorded")});
   const bool success = bool_or(t, "success", false);
   rows.push_back({"outcome", success ? "SUCCESS"
                                      : "FAILED (" + string_or(t, "failure", "?") + ") " +

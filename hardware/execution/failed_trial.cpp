@@ -1,5 +1,6 @@
 #include "hardware/execution/failed_trial.hpp"
 
+#include "core/common/build_commit.hpp"
 #include "core/common/error.hpp"
 #include "core/common/log.hpp"
 #include "core/io/json_file.hpp"
@@ -32,6 +33,7 @@ nlohmann::json failed_trial_json(const TrialSetup& setup, const std::string& sta
           {"method", setup.method},
           {"seed", setup.seed},
           {"perturb", setup.perturb},
+          {"commit", std::string(core::build_commit())},
           {"success", false},
           {"failure", std::string(to_string(core::TrialFailure::error))},
           {"failure_detail", message},

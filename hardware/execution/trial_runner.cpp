@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/common/build_commit.hpp"
 #include "core/common/error.hpp"
 #include "core/common/log.hpp"
 #include "core/common/stage_log.hpp"
@@ -270,6 +271,7 @@ nlohmann::json trial_to_json(const TrialResult& trial, const TrialSetup& setup,
   j["method"] = setup.method;
   j["seed"] = setup.seed;
   j["perturb"] = setup.perturb;
+  j["commit"] = std::string(core::build_commit());
   j["success"] = trial.success;
   j["failure"] = failure_json(trial.failure);
   j["failure_detail"] = trial.failure_detail;

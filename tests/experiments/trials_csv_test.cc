@@ -31,6 +31,7 @@ TrialRecord sample_record(int index) {
   r.anchor_survival = 0.95;
   r.times.pnp_s = 1.0 / 3.0;
   r.wall_time_s = 12.5;
+  r.commit = "0123456789ab";
   return r;
 }
 
@@ -43,6 +44,7 @@ void expect_same(const TrialRecord& a, const TrialRecord& b) {
   EXPECT_EQ(a.reprojection_error_px, b.reprojection_error_px);  // exact
   EXPECT_EQ(a.times.pnp_s, b.times.pnp_s);
   EXPECT_EQ(a.error, b.error);
+  EXPECT_EQ(a.commit, b.commit);
 }
 
 TEST(TrialsCsv, RecordsRoundTripExactly) {
@@ -103,12 +105,43 @@ TEST(TrialsCsv, DeterministicFieldsLeaveOutTimings) {
   TrialRecord b = a;
   b.wall_time_s = 99.0;
   b.times.video_s = 3.0;
+  b.commit = "fedcba987654-dirty";
   EXPECT_EQ(deterministic_fields(a), deterministic_fields(b));
   b.candidates_drawn = 4;
   EXPECT_NE(deterministic_fields(a), deterministic_fields(b));
   EXPECT_EQ(deterministic_fields(a).size(), deterministic_columns().size());
   for (const auto& column : deterministic_columns())
     EXPECT_EQ(column.find("time"), std::string::npos);
+}
+
+// A trials.csv written before the commit column: its header and rows lack the last column.
+std::string without_commit_column(const std::vector<TrialRecord>& records) {
+  std::string text = trials_csv_header();
+  text.replace(text.rfind(",commit"), 7, "");
+  for (const TrialRecord& r : records) {
+    std::string row = format_trial_row(r);
+    text += row.substr(0, row.rfind(',')) + "\n";
+  }
+  return text;
+}
+
+TEST(TrialsCsv, AFileFromBeforeTheCommitColumnIsReadAndAppendedTo) {
+  const auto dir = fresh_dir("trials_csv_before_commit");
+  write_text(dir / "trials.csv", without_commit_column({sample_record(0), sample_record(1)}));
+  TrialsCsv csv = read_trials_csv(dir / "trials.csv");
+  ASSERT_EQ(csv.records.size(), 2u);
+  EXPECT_EQ(csv.records[1].commit, "");
+  EXPECT_EQ(deterministic_fields(csv.records[1]), deterministic_fields(sample_record(1)));
+  {
+    TrialsCsvAppender appender(dir / "trials.csv");
+    appender.append(sample_record(2));
+  }
+  EXPECT_EQ(read_text(dir / "trials.csv").substr(0, trials_csv_header().size()),
+            trials_csv_header());
+  csv = read_trials_csv(dir / "trials.csv");
+  ASSERT_EQ(csv.records.size(), 3u);
+  EXPECT_EQ(csv.records[0].commit, "");
+  EXPECT_EQ(csv.records[2].commit, "0123456789ab");
 }
 
 TEST(TrialsCsv, ConcurrentAppendsKeepEveryRowWhole) {

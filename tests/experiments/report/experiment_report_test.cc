@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -119,6 +120,7 @@ fs::path experiment_folder(const std::string& name) {
     record.perturb = trial.id.perturb;
     record.trial_index = trial.id.trial_index;
     record.seed = trial.seed;
+    record.commit = records.empty() ? "aaaaaaaaaaaa" : "bbbbbbbbbbbb";
     records.push_back(record);
   }
   write_trials_csv(dir / "trials.csv", records);
@@ -129,6 +131,21 @@ fs::path experiment_folder(const std::string& name) {
   core::write_json_file(dir / "trials/good/pouring-fixed-001/trial.json", trial);
   testing::write_text(dir / "trials/bad/lifting-fixed-000/log.txt", "not run\n");
   return dir;
+}
+
+TEST(ExperimentReport, SaysWhichBuildsRanTheTrialsAndWhenTheyAreMixed) {
+  const fs::path dir = experiment_folder("experiment_report_commits");
+  const std::string html = testing::read_text(write_experiment_report(dir, {}, std::cerr));
+  const size_t trials = read_trials_csv(dir / "trials.csv").records.size();
+  EXPECT_NE(html.find("trials from 2 builds, so the tables mix them: bbbbbbbbbbbb (" +
+                      std::to_string(trials - 1) + " trials); aaaaaaaaaaaa (1 trial)"),
+            std::string::npos);
+  std::vector<TrialRecord> records = read_trials_csv(dir / "trials.csv").records;
+  for (TrialRecord& r : records) r.commit = "cccccccccccc";
+  write_trials_csv(dir / "trials.csv", records);
+  const std::string one = testing::read_text(write_experiment_report(dir, {}, std::cerr));
+  EXPECT_NE(one.find("cccccccccccc (every trial)"), std::string::npos);
+  EXPECT_EQ(one.find("builds"), std::string::npos);
 }
 
 TEST(ExperimentReport, TablesHoldTheCellsOfTheMarkdownTables) {

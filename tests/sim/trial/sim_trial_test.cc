@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/build_commit.hpp"
 #include "core/pipeline/motion_estimator.hpp"
 
 namespace gv2r::sim {
@@ -92,6 +93,9 @@ void expect_success(const std::string& task, std::uint64_t seed,
   for (const char* key : {"video", "anchors", "tracking", "pnp", "grasp", "ik", "execution"})
     EXPECT_GT(j["timings_s"][key].get<double>(), 0.0) << key;
   EXPECT_TRUE(j["config"].is_object());
+  // The build that ran it, as --version names it.
+  EXPECT_EQ(j["commit"], std::string(core::build_commit()));
+  EXPECT_FALSE(std::string(core::build_commit()).empty());
 }
 
 }  // namespace
