@@ -263,10 +263,11 @@ class PlanExecution {
     for (size_t k = 0; k < p_base_anchors_.size(); ++k)
       expected[k] = T_camera_base_ * (motion_base * p_base_anchors_[k]);
     std::vector<std::optional<Eigen::Vector2d>> found;
+    sample.predicted_uv.resize(expected.size());
+    for (size_t k = 0; k < expected.size(); ++k) sample.predicted_uv[k] = K_.project(expected[k]);
     if (relocalizer_) {
-      std::vector<Eigen::Vector2d> predicted_uv(expected.size());
-      for (size_t k = 0; k < expected.size(); ++k) predicted_uv[k] = K_.project(expected[k]);
-      found = relocalizer_->locate(frame.rgb, predicted_uv);
+      found = relocalizer_->locate(frame.rgb, sample.predicted_uv);
+      sample.found_uv = found;
     }
     if (auto depth = measure_held_object_depth(frame.depth_m, K_, expected, options_.measurement,
                                                relocalizer_ ? &found : nullptr)) {

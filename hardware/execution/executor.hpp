@@ -60,6 +60,10 @@ struct ExecutionSample {
   double depth_error_m = 0.0;  ///< e_d = measured - expected depth of the held object (if measured)
   double correction_m = 0.0;   ///< signed step along the camera depth axis now commanded
   int anchors_used = 0;
+  /// Per held anchor: where the nominal motion puts it in the image (px), and where the
+  /// relocalizer found it (empty without relocalization; nothing for an anchor not found).
+  std::vector<Eigen::Vector2d> predicted_uv;
+  std::vector<std::optional<Eigen::Vector2d>> found_uv;
 };
 
 /// One control sample: a joint target streamed to the arm (every stream period), or the joint
