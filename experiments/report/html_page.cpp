@@ -34,6 +34,9 @@ h3 { font-size: 14px; margin: 16px 0 4px; }
 .card.accepted { border: 2px solid #2ca02c; }
 .card.selected { border: 3px solid #1f5fbf; }
 .card img { width: 174px; margin-right: 2px; }
+.film { display: flex; flex-wrap: wrap; gap: 4px; }
+.film figure { margin: 0; font-size: 11px; color: #555; text-align: center; }
+.film img { width: 232px; display: block; }
 table.terms { font-size: 11px; }
 table.terms th, table.terms td { padding: 2px 4px; }
 )";

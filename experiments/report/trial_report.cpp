@@ -6,6 +6,7 @@
 #include "core/common/error.hpp"
 #include "core/kinematics/tool_frame.hpp"
 #include "experiments/report/candidate_sheet.hpp"
+#include "experiments/report/execution_film.hpp"
 #include "experiments/report/execution_plots.hpp"
 #include "experiments/report/html_page.hpp"
 #include "experiments/report/motion_plots.hpp"
@@ -40,6 +41,8 @@ std::string render_trial_report(const TrialFolder& folder, const core::Kinematic
   add_joint_plots(folder, chain, page);
   page.section("depth", "Depth compensation");
   add_depth_plot(folder, page);
+  page.section("execution", "Execution as filmed");
+  add_execution_films(folder, page);
   return page.str();
 }
 

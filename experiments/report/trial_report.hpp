@@ -4,8 +4,9 @@
 // outcome, the first frame with masks, anchors, grasp and TCP paths, a contact sheet of the
 // candidates, the per-frame verification of each candidate, the recovered (and, in the twin,
 // true) object motion, the executed TCP and joint trajectories against the limits and the
-// depth compensation. Figures are inline SVG drawn here; images are PNG data URIs. A figure
-// whose data the folder lacks is replaced by a visible note saying what is missing.
+// depth compensation, and the execution as film strips of its videos. Figures are inline SVG
+// drawn here; images are PNG data URIs. A figure whose data the folder lacks is replaced by a
+// visible note saying what is missing.
 
 #include <filesystem>
 #include <string>

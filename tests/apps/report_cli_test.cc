@@ -13,6 +13,7 @@
 #include <set>
 #include <string>
 
+#include "experiments/report/execution_film.hpp"
 #include "tests/fixtures/cli.hpp"
 
 namespace gv2r {
@@ -111,7 +112,7 @@ void expect_figure(const std::string& dom, const std::string& id, size_t min_siz
 
 // The twin trial of the CI tests (320x240, 40 frames, the paper's verification rules).
 const char* kSmallTrial =
-    "run --task lifting --backend sim --seed 2 --no-video --set sim.image_width=320 --set "
+    "run --task lifting --backend sim --seed 2 --set sim.image_width=320 --set "
     "sim.image_height=240 --set videogen.frames=40 --set run.candidates_per_batch=3 --set "
     "run.candidate_budget=3 --set verify.pose_gate=false";
 
@@ -154,6 +155,14 @@ TEST(ReportCli, TrialReportRendersInHeadlessChromium) {
     for (const std::string id : {"fig-joint-1", "fig-joint-7", "fig-depth",
                                  "fig-motion-translation", "fig-motion-rotation"})
       EXPECT_NE(text.find("id=\"" + id + "\""), std::string::npos) << id;
+    // The execution as filmed: a strip of frames with images.
+    const size_t film = text.find("id=\"fig-film-execution\"");
+    ASSERT_NE(film, std::string::npos) << "no film strip of execution.mp4";
+    const size_t film_end = text.find("</div>", film);
+    int images = 0;
+    for (size_t at = text.find("<img", film); at < film_end; at = text.find("<img", at + 1))
+      ++images;
+    EXPECT_EQ(images, exp::kFilmFrames);
   }
 }
 
