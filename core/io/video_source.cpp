@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <string_view>
+#include <thread>
 
 #include "core/common/error.hpp"
 #include "core/io/image_file.hpp"
@@ -195,7 +200,86 @@ VideoSource::VideoSource(std::vector<cv::Mat> frames, const std::string& name, c
   open_and_validate(fit, aspect_tolerance);
 }
 
-VideoSource::~VideoSource() = default;
+// The queue between decode_ahead()'s thread and read(): a frame, the end, or the error read()
+// would have thrown at that frame.
+struct VideoSource::Ahead {
+  struct Item {
+    cv::Mat frame;
+    bool end = false;
+    std::exception_ptr error;
+  };
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<Item> queue;
+  size_t depth = 8;
+  bool stop = false;
+  bool running = false;  // the thread may still add items
+  std::thread thread;
+
+  void push(Item item) {
+    std::unique_lock lock(mutex);
+    changed.wait(lock, [&] { return stop || queue.size() < depth; });
+    queue.push_back(std::move(item));
+    changed.notify_all();
+  }
+};
+
+VideoSource::AheadHandle::AheadHandle(AheadHandle&& other) noexcept {
+  other.stop();
+  ahead = std::move(other.ahead);
+}
+
+VideoSource::AheadHandle& VideoSource::AheadHandle::operator=(AheadHandle&& other) noexcept {
+  stop();
+  other.stop();
+  ahead = std::move(other.ahead);
+  return *this;
+}
+
+VideoSource::AheadHandle::~AheadHandle() { stop(); }
+
+void VideoSource::AheadHandle::stop() noexcept {
+  if (!ahead || !ahead->thread.joinable()) return;
+  {
+    const std::lock_guard lock(ahead->mutex);
+    ahead->stop = true;
+    ahead->changed.notify_all();
+  }
+  ahead->thread.join();
+  const std::lock_guard lock(ahead->mutex);
+  ahead->running = false;
+  ahead->stop = false;
+}
+
+void VideoSource::decode_ahead(int depth) {
+  require_input(depth >= 1, "decode_ahead: depth must be >= 1");
+  if (ahead_thread_.ahead && ahead_thread_.ahead->thread.joinable()) return;
+  if (!ahead_thread_.ahead) ahead_thread_.ahead = std::make_unique<Ahead>();
+  Ahead& a = *ahead_thread_.ahead;
+  a.depth = static_cast<size_t>(depth);
+  a.running = true;
+  a.thread = std::thread([this, &a] {
+    for (;;) {
+      Ahead::Item item;
+      try {
+        item.end = !read_direct(item.frame);
+      } catch (...) {
+        item.error = std::current_exception();
+      }
+      const bool last = item.end || item.error;
+      a.push(std::move(item));  // even when stopping: the decoder has moved past this frame
+      const std::lock_guard lock(a.mutex);
+      if (last) {
+        a.running = false;
+        a.changed.notify_all();
+        return;
+      }
+      if (a.stop) return;  // stop() clears `running`; read() then decodes the rest itself
+    }
+  });
+}
+
+VideoSource::~VideoSource() { ahead_thread_.stop(); }
 VideoSource::VideoSource(VideoSource&&) noexcept = default;
 VideoSource& VideoSource::operator=(VideoSource&&) noexcept = default;
 
@@ -345,6 +429,27 @@ void VideoSource::map_to_camera(const cv::Mat& raw, cv::Mat& frame_bgr) const {
 }
 
 bool VideoSource::read(cv::Mat& frame_bgr) {
+  if (Ahead* a = ahead_thread_.ahead.get()) {
+    std::unique_lock lock(a->mutex);
+    a->changed.wait(lock, [&] { return !a->queue.empty() || !a->running || a->stop; });
+    if (!a->queue.empty()) {
+      Ahead::Item item = std::move(a->queue.front());
+      a->queue.pop_front();
+      a->changed.notify_all();
+      if (item.error) std::rethrow_exception(item.error);
+      if (item.end) return false;
+      frame_bgr = item.frame;
+      ++frames_read_;
+      return true;
+    }
+    // The thread was stopped (the source moved) and its frames are used up: decode here.
+  }
+  if (!read_direct(frame_bgr)) return false;
+  ++frames_read_;
+  return true;
+}
+
+bool VideoSource::read_direct(cv::Mat& frame_bgr) {
   if (ahead_next_ < ahead_.size()) {
     map_to_camera(ahead_[ahead_next_], frame_bgr);
     ahead_[ahead_next_++] = cv::Mat();  // hold no frame longer than needed
@@ -352,13 +457,11 @@ bool VideoSource::read(cv::Mat& frame_bgr) {
       ahead_.clear();
       ahead_next_ = 0;
     }
-    ++frames_read_;
     return true;
   }
   cv::Mat raw;
   if (!read_raw(raw)) return false;
   map_to_camera(raw, frame_bgr);
-  ++frames_read_;
   return true;
 }
 

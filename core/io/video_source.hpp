@@ -54,7 +54,8 @@ struct VideoToCamera {
 };
 
 /// One candidate opened for streaming: frames are decoded one at a time and never twice.
-/// Non-copyable (owns the decoder); movable. Not thread-safe.
+/// Non-copyable (owns the decoder); movable. Not thread-safe (decode_ahead()'s thread is its
+/// own business).
 class VideoSource {
  public:
   /// Opens a video file or frame folder and decodes its first two frames (to validate it).
@@ -89,6 +90,11 @@ class VideoSource {
   /// precedes the previous frame's (non-monotone timestamps: the frame order is not the time
   /// order). Each frame is decoded once: the damage check costs no second decode.
   bool read(cv::Mat& frame_bgr);
+  /// From now on a background thread decodes (and maps to the camera size) up to `depth`
+  /// frames ahead of read(), so that decoding runs beside the caller's work on each frame.
+  /// read() returns the same frames and throws the same errors at the same frame as without.
+  /// Moving the source stops the thread; the frames it decoded are still returned first.
+  void decode_ahead(int depth = 8);
 
   /// Number of frames when known before reading to the end: exact for frame folders and
   /// in-memory frames, the container's count for video files (normally exact for mp4; may be
@@ -109,6 +115,19 @@ class VideoSource {
 
  private:
   enum class Kind { video_file, frame_folder, memory };
+  struct Ahead;  // decode_ahead()'s thread and its queue (video_source.cpp)
+  // Owns it; moving stops the moved-from thread first (declared first: moved first).
+  class AheadHandle {
+   public:
+    AheadHandle() = default;
+    AheadHandle(AheadHandle&& other) noexcept;
+    AheadHandle& operator=(AheadHandle&& other) noexcept;
+    ~AheadHandle();
+    void stop() noexcept;
+    std::unique_ptr<Ahead> ahead;
+  };
+  /// read() without the decode-ahead queue.
+  bool read_direct(cv::Mat& frame_bgr);
   void open_and_validate(FitMode fit, double aspect_tolerance);
   bool read_raw(cv::Mat& raw);
   /// Video files: the next frame from the decoder; false at the end. Throws InputError at a
@@ -118,6 +137,7 @@ class VideoSource {
   void check_timestamp(double t_ms);
   void map_to_camera(const cv::Mat& raw, cv::Mat& frame_bgr) const;
 
+  AheadHandle ahead_thread_;  // first: stopped before the members it decodes with move
   Kind kind_ = Kind::video_file;
   std::string name_;
   std::filesystem::path path_;

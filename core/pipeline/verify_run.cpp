@@ -178,6 +178,7 @@ class VerifyBatch {
     auto t0 = std::chrono::steady_clock::now();
     set_current_stage("tracking");  // opening decodes the video: bad input is found here
     VideoSource video = open(i);
+    video.decode_ahead();  // decoding runs beside the tracking of the frames before
     std::string of = "(";  // (not "(" + ...: GCC 12 warns falsely, -Wrestrict)
     of += std::to_string(i + 1) + "/" + std::to_string(count) + ")";
     StageLog tracking_stage("tracking", video.name() + " " + of);

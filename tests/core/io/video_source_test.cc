@@ -115,10 +115,13 @@ void overwrite(const fs::path& path, const std::string& bytes) {
 }
 
 // Reads `path` to its end; returns the InputError message ("" when none) and the frames read.
-std::pair<std::string, int> read_to_end(const fs::path& path) {
+// The error reading `path` to its end gives (or "") and the frames read before it; `ahead`:
+// with decode_ahead().
+std::pair<std::string, int> read_to_end(const fs::path& path, bool ahead = false) {
   int frames = 0;
   const std::string message = error_of([&] {
     VideoSource video(path, cv::Size(160, 120), FitMode::none);
+    if (ahead) video.decode_ahead(3);
     cv::Mat frame;
     while (video.read(frame)) ++frames;
   });
@@ -168,6 +171,57 @@ TEST(VideoSource, NonMonotoneFrameTimestampsAreRefused) {
       << message;
   EXPECT_NE(message.find("non-monotone"), std::string::npos) << message;
   EXPECT_LE(read, 5);  // frames 0-4 at most (decoding runs one frame ahead)
+}
+
+TEST(VideoSource, DecodingAheadGivesTheSameFramesAndTheSameErrorsAtTheSameFrame) {
+  const fs::path dir = fresh_dir("ahead");
+  const auto frames = dot_frames(20, cv::Size(160, 120));
+  write_mp4(dir / "c0.mp4", frames);
+  VideoSource direct(dir / "c0.mp4", cv::Size(160, 120), FitMode::none);
+  VideoSource ahead(dir / "c0.mp4", cv::Size(160, 120), FitMode::none);
+  ahead.decode_ahead(4);
+  cv::Mat a, b;
+  int t = 0;
+  while (direct.read(a)) {
+    ASSERT_TRUE(ahead.read(b)) << "frame " << t;
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "frame " << t;
+    EXPECT_EQ(ahead.frames_read(), ++t);
+  }
+  EXPECT_FALSE(ahead.read(b));
+  EXPECT_EQ(t, 20);
+
+  // A damaged file: the same message after the same clean frames.
+  std::string bytes = write_mjpg_avi(dir / "c1.avi", dot_frames(30, cv::Size(160, 120)));
+  cv::RNG rng(7);
+  const size_t begin = bytes.size() / 2 - 10000;
+  for (size_t i = begin; i < begin + 20000; ++i) bytes[i] = static_cast<char>(rng.uniform(0, 256));
+  overwrite(dir / "c1.avi", bytes);
+  const auto damaged = read_to_end(dir / "c1.avi");
+  ASSERT_FALSE(damaged.first.empty());
+  EXPECT_EQ(read_to_end(dir / "c1.avi", true), damaged);
+  overwrite(dir / "c2.avi", bytes.substr(0, bytes.size() * 6 / 10));
+  EXPECT_EQ(read_to_end(dir / "c2.avi", true), read_to_end(dir / "c2.avi"));
+}
+
+TEST(VideoSource, AMovedSourceThatDecodedAheadGoesOnWithTheNextFrame) {
+  const fs::path path = fresh_dir("ahead_moved") / "c0.mp4";
+  write_mp4(path, dot_frames(20, cv::Size(160, 120)));
+  VideoSource reference(path, cv::Size(160, 120), FitMode::none);
+  std::vector<cv::Mat> expected;
+  for (cv::Mat f; reference.read(f);) expected.push_back(f);
+  VideoSource first(path, cv::Size(160, 120), FitMode::none);
+  first.decode_ahead(5);
+  cv::Mat frame;
+  for (int t = 0; t < 7; ++t) ASSERT_TRUE(first.read(frame));
+  VideoSource moved = std::move(first);  // stops the thread; its decoded frames come first
+  int t = 7;
+  while (moved.read(frame)) {
+    ASSERT_LT(t, 20);
+    EXPECT_EQ(cv::norm(frame, expected[static_cast<size_t>(t)], cv::NORM_INF), 0.0) << t;
+    ++t;
+  }
+  EXPECT_EQ(t, 20);
+  EXPECT_EQ(moved.frames_read(), 20);
 }
 
 TEST(VideoSource, ReadsAFrameFolderInOrderExactly) {
