@@ -168,20 +168,17 @@ std::optional<TableAxis> parse_axis(const std::string& text) {
   return std::nullopt;
 }
 
-TableSpec read_table(const YAML::Node& node, const std::string& key,
-                     const ExperimentDefinition& definition, Problems& problems) {
-  TableSpec table;
-  if (!check_map(node, key,
-                 {"name", "caption", "rows", "columns", "metric", "metrics", "total_row",
-                  "total_column", "bold_best", "labels", "paper_values"},
-                 problems))
-    return table;
-  if (node["name"])
-    read_identifier(node["name"], child_key(key, "name"), table.name, problems);
-  else
-    problems.add(key, "missing key 'name'");
-  if (node["caption"])
-    read_string(node["caption"], child_key(key, "caption"), table.caption, problems);
+bool has_axis(const TableSpec& table, TableAxis axis) {
+  return table.rows == axis || table.columns == axis;
+}
+
+bool contains_id(const std::vector<std::string>& ids, const std::string& id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+// Reads `rows` and `columns`; returns false when either is missing or unknown.
+bool read_table_axes(const YAML::Node& node, const std::string& key, TableSpec& table,
+                     Problems& problems) {
   bool axes_ok = true;
   for (const auto& [field, axis] :
        {std::pair<const char*, TableAxis*>{"rows", &table.rows}, {"columns", &table.columns}}) {
@@ -205,12 +202,16 @@ TableSpec read_table(const YAML::Node& node, const std::string& key,
   }
   if (axes_ok && table.rows == table.columns)
     problems.add(key, "rows and columns are both '" + std::string(to_string(table.rows)) + "'");
-  const bool has_metric_axis =
-      table.rows == TableAxis::metric || table.columns == TableAxis::metric;
-  const bool has_failure_axis =
-      table.rows == TableAxis::failure || table.columns == TableAxis::failure;
-  if (axes_ok && has_metric_axis && has_failure_axis)
+  if (axes_ok && has_axis(table, TableAxis::metric) && has_axis(table, TableAxis::failure))
     problems.add(key, "a failure axis shows counts; it cannot be combined with a metric axis");
+  return axes_ok;
+}
+
+// Reads `metric` (the value of every cell) and `metrics` (the entries of a metric axis).
+void read_table_metrics(const YAML::Node& node, const std::string& key, bool axes_ok,
+                        TableSpec& table, Problems& problems) {
+  const bool has_metric_axis = has_axis(table, TableAxis::metric);
+  const bool has_failure_axis = has_axis(table, TableAxis::failure);
   if (node["metric"]) {
     const std::string metric_key = child_key(key, "metric");
     if (read_string(node["metric"], metric_key, table.metric, problems) &&
@@ -231,6 +232,11 @@ TableSpec read_table(const YAML::Node& node, const std::string& key,
   } else if (axes_ok && has_metric_axis) {
     problems.add(key, "missing key 'metrics' (the entries of the metric axis)");
   }
+}
+
+// Reads `total_row`, `total_column` and `bold_best`.
+void read_table_flags(const YAML::Node& node, const std::string& key, TableSpec& table,
+                      Problems& problems) {
   if (node["total_row"])
     read_bool(node["total_row"], child_key(key, "total_row"), table.total_row, problems);
   if (node["total_column"])
@@ -241,60 +247,91 @@ TableSpec read_table(const YAML::Node& node, const std::string& key,
     problems.add(child_key(key, "total_column"), "columns are metrics; there is nothing to pool");
   if (node["bold_best"])
     read_bool(node["bold_best"], child_key(key, "bold_best"), table.bold_best, problems);
+}
+
+// The entry ids of one axis of `table`, with the pooled total when the table has one.
+std::vector<std::string> known_axis_ids(const ExperimentDefinition& definition,
+                                        const TableSpec& table, TableAxis axis, bool with_total) {
+  auto ids = axis_entries(definition, table, axis);
+  if (with_total) ids.push_back(kTotalId);
+  return ids;
+}
+
+void read_table_labels(const YAML::Node& labels, const std::string& labels_key,
+                       const std::vector<std::string>& row_ids,
+                       const std::vector<std::string>& column_ids, TableSpec& table,
+                       Problems& problems) {
+  if (!labels.IsMap()) {
+    problems.add(labels_key, "must be a mapping of id: label");
+    return;
+  }
+  for (const auto& item : labels) {
+    const std::string id = item.first.as<std::string>();
+    const std::string entry_key = child_key(labels_key, id);
+    if (!contains_id(row_ids, id) && !contains_id(column_ids, id)) {
+      problems.add(entry_key, "no row or column has this id");
+      continue;
+    }
+    std::string label;
+    if (read_string(item.second, entry_key, label, problems)) table.labels[id] = label;
+  }
+}
+
+void read_table_paper_values(const YAML::Node& values, const std::string& values_key,
+                             const std::vector<std::string>& row_ids,
+                             const std::vector<std::string>& column_ids, TableSpec& table,
+                             Problems& problems) {
+  if (!values.IsMap()) {
+    problems.add(values_key, "must be a mapping of row id: {column id: text}");
+    return;
+  }
+  for (const auto& row : values) {
+    const std::string row_id = row.first.as<std::string>();
+    const std::string row_key = child_key(values_key, row_id);
+    if (!contains_id(row_ids, row_id)) problems.add(row_key, "no row has this id");
+    if (!row.second.IsMap()) {
+      problems.add(row_key, "must be a mapping of column id: text");
+      continue;
+    }
+    for (const auto& cell : row.second) {
+      const std::string column_id = cell.first.as<std::string>();
+      const std::string cell_key = child_key(row_key, column_id);
+      if (!contains_id(column_ids, column_id)) problems.add(cell_key, "no column has this id");
+      std::string text;
+      if (read_string(cell.second, cell_key, text, problems))
+        table.paper_values[row_id][column_id] = text;
+    }
+  }
+}
+
+TableSpec read_table(const YAML::Node& node, const std::string& key,
+                     const ExperimentDefinition& definition, Problems& problems) {
+  TableSpec table;
+  if (!check_map(node, key,
+                 {"name", "caption", "rows", "columns", "metric", "metrics", "total_row",
+                  "total_column", "bold_best", "labels", "paper_values"},
+                 problems))
+    return table;
+  if (node["name"])
+    read_identifier(node["name"], child_key(key, "name"), table.name, problems);
+  else
+    problems.add(key, "missing key 'name'");
+  if (node["caption"])
+    read_string(node["caption"], child_key(key, "caption"), table.caption, problems);
+  const bool axes_ok = read_table_axes(node, key, table, problems);
+  read_table_metrics(node, key, axes_ok, table, problems);
+  read_table_flags(node, key, table, problems);
   if (!axes_ok || !problems.empty()) return table;
 
   // Labels and paper values must name entries that exist on the table's axes.
-  auto known_ids = [&](TableAxis axis, bool with_total) {
-    auto ids = axis_entries(definition, table, axis);
-    if (with_total) ids.push_back(kTotalId);
-    return ids;
-  };
-  const auto row_ids = known_ids(table.rows, table.total_row);
-  const auto column_ids = known_ids(table.columns, table.total_column);
-  auto contains = [](const std::vector<std::string>& ids, const std::string& id) {
-    return std::find(ids.begin(), ids.end(), id) != ids.end();
-  };
-  if (node["labels"]) {
-    const std::string labels_key = child_key(key, "labels");
-    if (!node["labels"].IsMap()) {
-      problems.add(labels_key, "must be a mapping of id: label");
-    } else {
-      for (const auto& item : node["labels"]) {
-        const std::string id = item.first.as<std::string>();
-        const std::string entry_key = child_key(labels_key, id);
-        if (!contains(row_ids, id) && !contains(column_ids, id)) {
-          problems.add(entry_key, "no row or column has this id");
-          continue;
-        }
-        std::string label;
-        if (read_string(item.second, entry_key, label, problems)) table.labels[id] = label;
-      }
-    }
-  }
-  if (node["paper_values"]) {
-    const std::string values_key = child_key(key, "paper_values");
-    if (!node["paper_values"].IsMap()) {
-      problems.add(values_key, "must be a mapping of row id: {column id: text}");
-    } else {
-      for (const auto& row : node["paper_values"]) {
-        const std::string row_id = row.first.as<std::string>();
-        const std::string row_key = child_key(values_key, row_id);
-        if (!contains(row_ids, row_id)) problems.add(row_key, "no row has this id");
-        if (!row.second.IsMap()) {
-          problems.add(row_key, "must be a mapping of column id: text");
-          continue;
-        }
-        for (const auto& cell : row.second) {
-          const std::string column_id = cell.first.as<std::string>();
-          const std::string cell_key = child_key(row_key, column_id);
-          if (!contains(column_ids, column_id)) problems.add(cell_key, "no column has this id");
-          std::string text;
-          if (read_string(cell.second, cell_key, text, problems))
-            table.paper_values[row_id][column_id] = text;
-        }
-      }
-    }
-  }
+  const auto row_ids = known_axis_ids(definition, table, table.rows, table.total_row);
+  const auto column_ids = known_axis_ids(definition, table, table.columns, table.total_column);
+  if (node["labels"])
+    read_table_labels(node["labels"], child_key(key, "labels"), row_ids, column_ids, table,
+                      problems);
+  if (node["paper_values"])
+    read_table_paper_values(node["paper_values"], child_key(key, "paper_values"), row_ids,
+                            column_ids, table, problems);
   return table;
 }
 
@@ -353,8 +390,9 @@ int ExperimentDefinition::planned_trial_count() const {
   return static_cast<int>(variants.size() * tasks.size() * perturb.size()) * trials_per_task;
 }
 
-ExperimentDefinition parse_definition(const std::string& yaml_text, const std::string& origin,
-                                      const DefinitionChecks& checks) {
+namespace {
+
+YAML::Node load_definition_yaml(const std::string& yaml_text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -363,14 +401,11 @@ ExperimentDefinition parse_definition(const std::string& yaml_text, const std::s
                            ": " + e.msg + ")");
   }
   core::require_unique_keys(root, origin);
-  Problems problems;
-  ExperimentDefinition definition;
-  if (!check_map(root, "",
-                 {"name", "description", "paper", "tasks", "trials_per_task", "base_seed",
-                  "perturb", "config", "variants", "tables", "chart"},
-                 problems))
-    throw core::InputError(origin + ": the definition must be a mapping of keys to values");
+  return root;
+}
 
+// Reads `name`, `description` and `paper`.
+void read_identity(const YAML::Node& root, ExperimentDefinition& definition, Problems& problems) {
   if (root["name"])
     read_identifier(root["name"], "name", definition.name, problems);
   else
@@ -378,7 +413,10 @@ ExperimentDefinition parse_definition(const std::string& yaml_text, const std::s
   if (root["description"])
     read_string(root["description"], "description", definition.description, problems);
   if (root["paper"]) read_string(root["paper"], "paper", definition.paper, problems);
+}
 
+// Reads what is run: `tasks`, `trials_per_task`, `base_seed` and `perturb`.
+void read_trial_plan(const YAML::Node& root, ExperimentDefinition& definition, Problems& problems) {
   if (root["tasks"]) {
     definition.tasks = read_string_list(root["tasks"], "tasks", problems);
     check_choices(definition.tasks, known_tasks(), "tasks", "task", problems);
@@ -411,52 +449,78 @@ ExperimentDefinition parse_definition(const std::string& yaml_text, const std::s
                   problems);
     if (definition.perturb.empty()) problems.add("perturb", "lists no level");
   }
+}
 
-  const core::Config reference;
-  if (root["config"])
-    definition.config =
-        read_overrides(root["config"], "config", checks.validate_config, reference, problems);
-
-  if (root["variants"]) {
-    const YAML::Node variants = root["variants"];
-    if (!variants.IsSequence() || variants.size() == 0) {
-      problems.add("variants", "must be a non-empty list");
-    } else {
-      std::set<std::string> names;
-      for (std::size_t i = 0; i < variants.size(); ++i) {
-        const std::string key = index_key("variants", i);
-        Variant variant = read_variant(variants[i], key, checks, reference, problems);
-        if (!variant.name.empty() && !names.insert(variant.name).second)
-          problems.add(child_key(key, "name"), "variant '" + variant.name + "' defined twice");
-        definition.variants.push_back(std::move(variant));
-      }
-    }
-  } else {
+void read_variants(const YAML::Node& root, const DefinitionChecks& checks,
+                   const core::Config& reference, ExperimentDefinition& definition,
+                   Problems& problems) {
+  if (!root["variants"]) {
     problems.add_plain("missing key 'variants'");
+    return;
   }
-  if (root["chart"]) read_bool(root["chart"], "chart", definition.chart, problems);
+  const YAML::Node variants = root["variants"];
+  if (!variants.IsSequence() || variants.size() == 0) {
+    problems.add("variants", "must be a non-empty list");
+    return;
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const std::string key = index_key("variants", i);
+    Variant variant = read_variant(variants[i], key, checks, reference, problems);
+    if (!variant.name.empty() && !names.insert(variant.name).second)
+      problems.add(child_key(key, "name"), "variant '" + variant.name + "' defined twice");
+    definition.variants.push_back(std::move(variant));
+  }
+}
 
-  // Tables refer to variants and tasks: check them once those are valid.
-  if (root["tables"] && problems.empty()) {
-    const YAML::Node tables = root["tables"];
-    if (!tables.IsSequence() || tables.size() == 0) {
-      problems.add("tables", "must be a non-empty list");
-    } else {
-      std::set<std::string> names;
-      for (std::size_t i = 0; i < tables.size(); ++i) {
-        const std::string key = index_key("tables", i);
-        TableSpec table = read_table(tables[i], key, definition, problems);
-        if (!table.name.empty() && !names.insert(table.name).second)
-          problems.add(child_key(key, "name"), "table '" + table.name + "' defined twice");
-        definition.tables.push_back(std::move(table));
-      }
-    }
-  } else if (!root["tables"]) {
+// Tables refer to variants and tasks: they are read once those are valid. Without `tables`
+// the definition has one table, the success rate per task.
+void read_tables(const YAML::Node& root, ExperimentDefinition& definition, Problems& problems) {
+  if (!root["tables"]) {
     TableSpec table;
     table.name = "success";
     table.caption = "Success rate per task";
     definition.tables.push_back(table);
+    return;
   }
+  if (!problems.empty()) return;
+  const YAML::Node tables = root["tables"];
+  if (!tables.IsSequence() || tables.size() == 0) {
+    problems.add("tables", "must be a non-empty list");
+    return;
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const std::string key = index_key("tables", i);
+    TableSpec table = read_table(tables[i], key, definition, problems);
+    if (!table.name.empty() && !names.insert(table.name).second)
+      problems.add(child_key(key, "name"), "table '" + table.name + "' defined twice");
+    definition.tables.push_back(std::move(table));
+  }
+}
+
+}  // namespace
+
+ExperimentDefinition parse_definition(const std::string& yaml_text, const std::string& origin,
+                                      const DefinitionChecks& checks) {
+  const YAML::Node root = load_definition_yaml(yaml_text, origin);
+  Problems problems;
+  ExperimentDefinition definition;
+  if (!check_map(root, "",
+                 {"name", "description", "paper", "tasks", "trials_per_task", "base_seed",
+                  "perturb", "config", "variants", "tables", "chart"},
+                 problems))
+    throw core::InputError(origin + ": the definition must be a mapping of keys to values");
+
+  read_identity(root, definition, problems);
+  read_trial_plan(root, definition, problems);
+  const core::Config reference;
+  if (root["config"])
+    definition.config =
+        read_overrides(root["config"], "config", checks.validate_config, reference, problems);
+  read_variants(root, checks, reference, definition, problems);
+  if (root["chart"]) read_bool(root["chart"], "chart", definition.chart, problems);
+  read_tables(root, definition, problems);
   if (!problems.empty()) throw core::InputError(origin + ": " + problems.joined());
   return definition;
 }
