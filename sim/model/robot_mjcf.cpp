@@ -2,7 +2,6 @@
 
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Geometry>
-#include <functional>
 #include <stdexcept>
 
 namespace gv2r::sim {
@@ -66,6 +65,150 @@ std::string colour_of(const urdf::Link& link, size_t index) {
     return format_numbers({c.r, c.g, c.b, c.a});
   }
   return "0.7 0.7 0.7 1";
+}
+
+void check_dynamics_options(const RobotDynamicsOptions& options,
+                            const RobotDescription& description) {
+  if (options.kp_nm_per_rad.size() != description.arm_joints.size() ||
+      options.damping_nm_s_per_rad.size() != description.arm_joints.size() ||
+      options.armature_kg_m2.size() != description.arm_joints.size())
+    throw std::runtime_error(
+        "robot dynamics options need one gain, damping and armature per arm joint");
+}
+
+void add_inertial(const urdf::Inertial& in, XmlNode& body) {
+  // Inertia is rotated into the link frame so that no inertial quat is needed.
+  const Eigen::Matrix3d R = to_eigen(in.origin.rotation).toRotationMatrix();
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Eigen::Matrix3d I_link = R * I * R.transpose();
+  body.add("inertial")
+      .set("pos", to_eigen(in.origin.position))
+      .set("mass", in.mass)
+      .set("fullinertia", std::vector<double>{I_link(0, 0), I_link(1, 1), I_link(2, 2),
+                                              I_link(0, 1), I_link(0, 2), I_link(1, 2)});
+}
+
+// Builds the MJCF body tree of the URDF, link by link from the root.
+class BodyTreeBuilder {
+ public:
+  BodyTreeBuilder(const urdf::ModelInterface& model, const RobotDescription& description,
+                  const RobotDynamicsOptions& options, const std::string& where)
+      : model_(model), description_(description), options_(options), where_(where) {}
+
+  // Builds the body of `link` (pose relative to its parent already set by the caller).
+  void build(const urdf::LinkConstSharedPtr& link, XmlNode& body) const {
+    body.set("name", link->name);
+    if (link->inertial) add_inertial(*link->inertial, body);
+    add_geoms(*link, body);
+    if (link->name == description_.gripper.tcp_link)
+      body.add("site").set("name", "tcp").set("size", std::vector<double>{0.005}).set("group", 5);
+    for (const auto& joint : link->child_joints) {
+      const auto child = model_.getLink(joint->child_link_name);
+      XmlNode& child_body = body.add("body");
+      set_pose(child_body, joint->parent_to_joint_origin_transform);
+      if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC) {
+        add_joint(*joint, child_body);
+      } else if (joint->type != urdf::Joint::FIXED) {
+        throw std::runtime_error(where_ + ": joint " + joint->name +
+                                 " has an unsupported type (revolute, prismatic, fixed only)");
+      }
+      build(child, child_body);
+    }
+  }
+
+ private:
+  bool is_finger(const std::string& link) const {
+    for (const auto& f : description_.gripper.finger_links)
+      if (f == link) return true;
+    return false;
+  }
+
+  void add_geoms(const urdf::Link& link, XmlNode& body) const {
+    const bool finger = is_finger(link.name);
+    for (size_t i = 0; i < link.collision_array.size(); ++i) {
+      const auto& collision = *link.collision_array[i];
+      XmlNode& geom = body.add("geom");
+      geom.set("name", "robot/" + link.name + "/" + std::to_string(i));
+      set_geometry(geom, *collision.geometry, where_ + ": link " + link.name);
+      set_pose(geom, collision.origin);
+      // Robot geoms touch the scene but not each other (contype 2 / conaffinity 1).
+      geom.set("group", kRobotGeomGroup).set("contype", 2).set("conaffinity", 1);
+      geom.set("rgba", colour_of(link, i));
+      if (finger) geom.set("condim", 4).set("friction", options_.finger_friction);
+    }
+    // Visuals without a matching collision element are drawn but never collide.
+    for (size_t i = link.collision_array.size(); i < link.visual_array.size(); ++i) {
+      const auto& visual = *link.visual_array[i];
+      XmlNode& geom = body.add("geom");
+      geom.set("name", "robot/" + link.name + "/" + std::to_string(i));
+      set_geometry(geom, *visual.geometry, where_ + ": link " + link.name);
+      set_pose(geom, visual.origin);
+      geom.set("group", kRobotGeomGroup).set("contype", 0).set("conaffinity", 0);
+      geom.set("rgba", colour_of(link, i));
+    }
+  }
+
+  // A revolute (arm) or prismatic (finger) joint with its damping and armature.
+  void add_joint(const urdf::Joint& joint, XmlNode& child_body) const {
+    XmlNode& j = child_body.add("joint");
+    j.set("name", joint.name)
+        .set("type", joint.type == urdf::Joint::REVOLUTE ? "hinge" : "slide")
+        .set("axis", to_eigen(joint.axis))
+        .set("range", std::vector<double>{joint.limits->lower, joint.limits->upper});
+    if (joint.type == urdf::Joint::REVOLUTE) {
+      size_t index = 0;
+      while (description_.arm_joints[index].name != joint.name) ++index;
+      j.set("damping", options_.damping_nm_s_per_rad[index])
+          .set("armature", options_.armature_kg_m2[index]);
+    } else {
+      j.set("damping", options_.finger_damping_n_s_per_m)
+          .set("armature", options_.finger_armature_kg);
+    }
+  }
+
+  const urdf::ModelInterface& model_;
+  const RobotDescription& description_;
+  const RobotDynamicsOptions& options_;
+  const std::string& where_;
+};
+
+// One PD position actuator per arm joint.
+void add_arm_actuators(const RobotDescription& description, const RobotDynamicsOptions& options,
+                       RobotMjcf& robot) {
+  for (size_t i = 0; i < description.arm_joints.size(); ++i) {
+    const auto& joint = description.arm_joints[i];
+    const double kp = options.kp_nm_per_rad[i];
+    XmlNode actuator("general");
+    actuator.set("name", joint.name)
+        .set("joint", joint.name)
+        .set("gaintype", "fixed")
+        .set("gainprm", std::vector<double>{kp})
+        .set("biastype", "affine")
+        .set("biasprm", std::vector<double>{0.0, -kp, 0.0})
+        .set("forcerange", std::vector<double>{-joint.effort_nm, joint.effort_nm});
+    robot.actuators.push_back(actuator);
+  }
+}
+
+// One force motor per finger, and the equality that makes the mimic finger follow.
+void add_gripper_actuation(const urdf::ModelInterface& model, const GripperDescription& gripper,
+                           RobotMjcf& robot) {
+  for (const auto& finger : {gripper.finger_joint, gripper.mimic_finger_joint}) {
+    XmlNode motor("motor");
+    motor.set("name", finger)
+        .set("joint", finger)
+        .set("forcerange", std::vector<double>{-gripper.max_force_n, gripper.max_force_n});
+    robot.actuators.push_back(motor);
+  }
+  const auto mimic = model.getJoint(gripper.mimic_finger_joint)->mimic;
+  XmlNode equality("joint");
+  equality.set("name", gripper.mimic_finger_joint + "_mimic")
+      .set("joint1", gripper.mimic_finger_joint)
+      .set("joint2", mimic->joint_name)
+      .set("polycoef", std::vector<double>{mimic->offset, mimic->multiplier, 0, 0, 0})
+      .set("solref", std::vector<double>{0.005, 1.0});
+  robot.equalities.push_back(equality);
 }
 
 }  // namespace
@@ -135,120 +278,11 @@ RobotMjcf robot_mjcf_from_urdf(const std::filesystem::path& urdf_path,
   const auto model = parse(urdf_path);
   const RobotDescription description = read_robot_description(urdf_path);
   const std::string where = urdf_path.string();
-  if (options.kp_nm_per_rad.size() != description.arm_joints.size() ||
-      options.damping_nm_s_per_rad.size() != description.arm_joints.size() ||
-      options.armature_kg_m2.size() != description.arm_joints.size())
-    throw std::runtime_error(
-        "robot dynamics options need one gain, damping and armature per arm joint");
-
-  const auto is_finger = [&](const std::string& link) {
-    for (const auto& f : description.gripper.finger_links)
-      if (f == link) return true;
-    return false;
-  };
-
-  // Builds the body of `link` (pose relative to its parent already set by the caller).
-  std::function<void(const urdf::LinkConstSharedPtr&, XmlNode&)> build =
-      [&](const urdf::LinkConstSharedPtr& link, XmlNode& body) {
-        body.set("name", link->name);
-        if (link->inertial) {
-          const auto& in = *link->inertial;
-          // Inertia is rotated into the link frame so that no inertial quat is needed.
-          const Eigen::Matrix3d R = to_eigen(in.origin.rotation).toRotationMatrix();
-          Eigen::Matrix3d I;
-          I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-          const Eigen::Matrix3d I_link = R * I * R.transpose();
-          body.add("inertial")
-              .set("pos", to_eigen(in.origin.position))
-              .set("mass", in.mass)
-              .set("fullinertia", std::vector<double>{I_link(0, 0), I_link(1, 1), I_link(2, 2),
-                                                      I_link(0, 1), I_link(0, 2), I_link(1, 2)});
-        }
-        const bool finger = is_finger(link->name);
-        for (size_t i = 0; i < link->collision_array.size(); ++i) {
-          const auto& collision = *link->collision_array[i];
-          XmlNode& geom = body.add("geom");
-          geom.set("name", "robot/" + link->name + "/" + std::to_string(i));
-          set_geometry(geom, *collision.geometry, where + ": link " + link->name);
-          set_pose(geom, collision.origin);
-          // Robot geoms touch the scene but not each other (contype 2 / conaffinity 1).
-          geom.set("group", kRobotGeomGroup).set("contype", 2).set("conaffinity", 1);
-          geom.set("rgba", colour_of(*link, i));
-          if (finger) geom.set("condim", 4).set("friction", options.finger_friction);
-        }
-        // Visuals without a matching collision element are drawn but never collide.
-        for (size_t i = link->collision_array.size(); i < link->visual_array.size(); ++i) {
-          const auto& visual = *link->visual_array[i];
-          XmlNode& geom = body.add("geom");
-          geom.set("name", "robot/" + link->name + "/" + std::to_string(i));
-          set_geometry(geom, *visual.geometry, where + ": link " + link->name);
-          set_pose(geom, visual.origin);
-          geom.set("group", kRobotGeomGroup).set("contype", 0).set("conaffinity", 0);
-          geom.set("rgba", colour_of(*link, i));
-        }
-        if (link->name == description.gripper.tcp_link)
-          body.add("site")
-              .set("name", "tcp")
-              .set("size", std::vector<double>{0.005})
-              .set("group", 5);
-        for (const auto& joint : link->child_joints) {
-          const auto child = model->getLink(joint->child_link_name);
-          XmlNode& child_body = body.add("body");
-          set_pose(child_body, joint->parent_to_joint_origin_transform);
-          if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC) {
-            XmlNode& j = child_body.add("joint");
-            j.set("name", joint->name)
-                .set("type", joint->type == urdf::Joint::REVOLUTE ? "hinge" : "slide")
-                .set("axis", to_eigen(joint->axis))
-                .set("range", std::vector<double>{joint->limits->lower, joint->limits->upper});
-            if (joint->type == urdf::Joint::REVOLUTE) {
-              size_t index = 0;
-              while (description.arm_joints[index].name != joint->name) ++index;
-              j.set("damping", options.damping_nm_s_per_rad[index])
-                  .set("armature", options.armature_kg_m2[index]);
-            } else {
-              j.set("damping", options.finger_damping_n_s_per_m)
-                  .set("armature", options.finger_armature_kg);
-            }
-          } else if (joint->type != urdf::Joint::FIXED) {
-            throw std::runtime_error(where + ": joint " + joint->name +
-                                     " has an unsupported type (revolute, prismatic, fixed only)");
-          }
-          build(child, child_body);
-        }
-      };
-
+  check_dynamics_options(options, description);
   RobotMjcf robot;
-  build(model->getRoot(), robot.root_body);
-  for (size_t i = 0; i < description.arm_joints.size(); ++i) {
-    const auto& joint = description.arm_joints[i];
-    const double kp = options.kp_nm_per_rad[i];
-    XmlNode actuator("general");
-    actuator.set("name", joint.name)
-        .set("joint", joint.name)
-        .set("gaintype", "fixed")
-        .set("gainprm", std::vector<double>{kp})
-        .set("biastype", "affine")
-        .set("biasprm", std::vector<double>{0.0, -kp, 0.0})
-        .set("forcerange", std::vector<double>{-joint.effort_nm, joint.effort_nm});
-    robot.actuators.push_back(actuator);
-  }
-  const auto& gripper = description.gripper;
-  for (const auto& finger : {gripper.finger_joint, gripper.mimic_finger_joint}) {
-    XmlNode motor("motor");
-    motor.set("name", finger)
-        .set("joint", finger)
-        .set("forcerange", std::vector<double>{-gripper.max_force_n, gripper.max_force_n});
-    robot.actuators.push_back(motor);
-  }
-  const auto mimic = model->getJoint(gripper.mimic_finger_joint)->mimic;
-  XmlNode equality("joint");
-  equality.set("name", gripper.mimic_finger_joint + "_mimic")
-      .set("joint1", gripper.mimic_finger_joint)
-      .set("joint2", mimic->joint_name)
-      .set("polycoef", std::vector<double>{mimic->offset, mimic->multiplier, 0, 0, 0})
-      .set("solref", std::vector<double>{0.005, 1.0});
-  robot.equalities.push_back(equality);
+  BodyTreeBuilder(*model, description, options, where).build(model->getRoot(), robot.root_body);
+  add_arm_actuators(description, options, robot);
+  add_gripper_actuation(*model, description.gripper, robot);
   return robot;
 }
 
