@@ -45,78 +45,141 @@ nlohmann::json candidate_truths(const hw::TrialResult& result, const fs::path& g
   return out;
 }
 
-// The trial itself; run_sim_trial records its failure when it throws.
-SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Config& config,
-                                  core::MotionEstimator& estimator,
-                                  const core::KinematicChain& chain,
-                                  const core::GripperModel& gripper) {
-  const LayoutLevel level = parse_layout_level(request.perturb);
+hw::TrialSetup trial_setup(const SimTrialRequest& request, const core::Config& config,
+                           LayoutLevel level) {
   hw::TrialSetup setup = hw::TrialSetup::from_config(config);
   setup.task = request.task;
   setup.method = request.method;
   setup.seed = request.seed;
   setup.perturb = layout_level_name(level);
   setup.out_dir = request.out_dir;
+  return setup;
+}
 
-  auto twin =
-      std::make_shared<Twin>(twin_options_from_config(config, request.task, level, request.seed));
-  hw::Backend backend = make_sim_backend(twin);
-
-  // Phase 2 inputs: the stand-in (seeded by the scene) or the user's videos.
+// Phase 2 inputs: the stand-in (seeded by the scene) or the user's videos.
+struct CandidateInputs {
   std::unique_ptr<core::CandidateSource> candidates;
   std::unique_ptr<core::SemanticScreen> screen;
-  fs::path videogen_dir = request.out_dir / "videogen";
-  const bool stand_in = request.candidates_dir.empty();
+  fs::path videogen_dir;
+  bool stand_in = false;
   SimVideoGenerator* own_generator = nullptr;
   SharedVideoGenerator* shared_generator = nullptr;
-  if (stand_in && request.shared_candidates) {
-    const std::string key =
-        candidate_cache_key(config, request.task, layout_level_name(level), request.seed);
-    std::shared_ptr<CandidateCache> cache = request.shared_candidates(key);
-    core::require_input(cache != nullptr && cache->key() == key,
-                        "run: the shared candidate cache does not match this trial's "
-                        "scene and videogen configuration (" +
-                            key + ")");
-    videogen_dir = cache->dir();
-    auto generator = std::make_unique<SharedVideoGenerator>(
-        twin, VideoGenOptions::from_config(config), std::move(cache));
-    shared_generator = generator.get();
-    candidates = std::move(generator);
-  } else if (stand_in) {
-    auto generator = std::make_unique<SimVideoGenerator>(twin, VideoGenOptions::from_config(config),
-                                                         videogen_dir);
-    own_generator = generator.get();
-    candidates = std::move(generator);
-  }
-  if (stand_in) {
-    const std::string screen_kind = config.get<std::string>("run.semantic_screen");
-    core::require_input(
-        screen_kind == "oracle" || screen_kind == "none",
-        "config: run.semantic_screen must be oracle or none, got '" + screen_kind + "'");
-    if (screen_kind == "oracle")
-      screen = std::make_unique<OracleSemanticScreen>(videogen_dir / "ground_truth",
-                                                      OracleScreenOptions::from_config(config));
-    else
-      screen = std::make_unique<core::AcceptAllScreen>();
-  } else {
-    candidates = std::make_unique<core::DirectoryCandidateSource>(request.candidates_dir);
-    screen = std::make_unique<core::AcceptAllScreen>();
-  }
+};
 
-  // Evaluation observers hold the twin; the pipeline only ever sees `backend`.
-  const std::string object = twin->task().scene().manipulated_object;
-  ExecutionTruthRecorder truth(twin, object);
-  std::optional<hw::ExecutionVideo> video;
+void add_shared_generator(const SimTrialRequest& request, const core::Config& config,
+                          const std::shared_ptr<Twin>& twin, LayoutLevel level,
+                          CandidateInputs& inputs) {
+  const std::string key =
+      candidate_cache_key(config, request.task, layout_level_name(level), request.seed);
+  std::shared_ptr<CandidateCache> cache = request.shared_candidates(key);
+  core::require_input(cache != nullptr && cache->key() == key,
+                      "run: the shared candidate cache does not match this trial's "
+                      "scene and videogen configuration (" +
+                          key + ")");
+  inputs.videogen_dir = cache->dir();
+  auto generator = std::make_unique<SharedVideoGenerator>(
+      twin, VideoGenOptions::from_config(config), std::move(cache));
+  inputs.shared_generator = generator.get();
+  inputs.candidates = std::move(generator);
+}
+
+std::unique_ptr<core::SemanticScreen> stand_in_screen(const core::Config& config,
+                                                      const fs::path& videogen_dir) {
+  const std::string screen_kind = config.get<std::string>("run.semantic_screen");
+  core::require_input(
+      screen_kind == "oracle" || screen_kind == "none",
+      "config: run.semantic_screen must be oracle or none, got '" + screen_kind + "'");
+  if (screen_kind == "oracle")
+    return std::make_unique<OracleSemanticScreen>(videogen_dir / "ground_truth",
+                                                  OracleScreenOptions::from_config(config));
+  return std::make_unique<core::AcceptAllScreen>();
+}
+
+CandidateInputs candidate_inputs(const SimTrialRequest& request, const core::Config& config,
+                                 const std::shared_ptr<Twin>& twin, LayoutLevel level) {
+  CandidateInputs inputs;
+  inputs.videogen_dir = request.out_dir / "videogen";
+  inputs.stand_in = request.candidates_dir.empty();
+  if (!inputs.stand_in) {
+    inputs.candidates = std::make_unique<core::DirectoryCandidateSource>(request.candidates_dir);
+    inputs.screen = std::make_unique<core::AcceptAllScreen>();
+    return inputs;
+  }
+  if (request.shared_candidates) {
+    add_shared_generator(request, config, twin, level, inputs);
+  } else {
+    auto generator = std::make_unique<SimVideoGenerator>(twin, VideoGenOptions::from_config(config),
+                                                         inputs.videogen_dir);
+    inputs.own_generator = generator.get();
+    inputs.candidates = std::move(generator);
+  }
+  inputs.screen = stand_in_screen(config, inputs.videogen_dir);
+  return inputs;
+}
+
+// What the pipeline sees: the backend and the candidate inputs, never the twin itself.
+hw::TrialInterfaces trial_interfaces(hw::Backend& backend, const std::shared_ptr<Twin>& twin,
+                                     const CandidateInputs& inputs,
+                                     core::MotionEstimator& estimator) {
   hw::TrialInterfaces interfaces;
   interfaces.backend = &backend;
   interfaces.snapshot = [twin] { return twin->observation(); };
-  interfaces.candidates = candidates.get();
-  interfaces.screen = screen.get();
+  interfaces.candidates = inputs.candidates.get();
+  interfaces.screen = inputs.screen.get();
   interfaces.estimator = &estimator;
   interfaces.task_check = [twin]() -> std::optional<hw::TaskCheckResult> {
     const TaskOutcome outcome = twin->task_outcome();
     return hw::TaskCheckResult{outcome.success, outcome.summary, outcome.metrics};
   };
+  return interfaces;
+}
+
+void count_candidates(const CandidateInputs& inputs, SimTrialOutcome& outcome) {
+  if (inputs.own_generator)
+    outcome.candidates_rendered = static_cast<int>(inputs.own_generator->drawn());
+  if (inputs.shared_generator) {
+    outcome.candidates_rendered = static_cast<int>(inputs.shared_generator->rendered());
+    outcome.candidates_reused =
+        static_cast<int>(inputs.shared_generator->drawn() - inputs.shared_generator->rendered());
+  }
+}
+
+// The stand-in's part of the evaluation: what was drawn and the motion error of the selection.
+void evaluate_stand_in(const CandidateInputs& inputs, const SimTrialOutcome& outcome,
+                       nlohmann::json& evaluation) {
+  const hw::TrialResult& r = outcome.result;
+  const fs::path& videogen_dir = inputs.videogen_dir;
+  evaluation["videogen"] = {{"dir", videogen_dir.string()},
+                            {"shared", inputs.shared_generator != nullptr},
+                            {"rendered", outcome.candidates_rendered},
+                            {"reused", outcome.candidates_reused}};
+  evaluation["candidates"] = candidate_truths(r, videogen_dir / "ground_truth");
+  if (r.verification.selected && !r.verification.motion.empty()) {
+    const nlohmann::json gt =
+        read_ground_truth(videogen_dir / "ground_truth", *r.verification.selected);
+    evaluation["motion_error"] = motion_error(r.verification.motion, r.observation.T_base_camera,
+                                              gt, anchor_centroid(r.verification.anchors))
+                                     .to_json();
+  }
+}
+
+// The trial itself; run_sim_trial records its failure when it throws.
+SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Config& config,
+                                  core::MotionEstimator& estimator,
+                                  const core::KinematicChain& chain,
+                                  const core::GripperModel& gripper) {
+  const LayoutLevel level = parse_layout_level(request.perturb);
+  const hw::TrialSetup setup = trial_setup(request, config, level);
+  auto twin =
+      std::make_shared<Twin>(twin_options_from_config(config, request.task, level, request.seed));
+  hw::Backend backend = make_sim_backend(twin);
+  const CandidateInputs inputs = candidate_inputs(request, config, twin, level);
+
+  // Evaluation observers hold the twin; the pipeline only ever sees `backend`.
+  const std::string object = twin->task().scene().manipulated_object;
+  ExecutionTruthRecorder truth(twin, object);
+  std::optional<hw::ExecutionVideo> video;
+  hw::TrialInterfaces interfaces = trial_interfaces(backend, twin, inputs, estimator);
   interfaces.observers.push_back(&truth);
   if (request.write_execution_video) {
     const double period = config.get<double>("depth_compensation.measure_period_s");
@@ -131,26 +194,8 @@ SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Co
   const hw::TrialResult& r = outcome.result;
   nlohmann::json& evaluation = outcome.evaluation;
   evaluation = nlohmann::json::object();
-  if (own_generator) outcome.candidates_rendered = static_cast<int>(own_generator->drawn());
-  if (shared_generator) {
-    outcome.candidates_rendered = static_cast<int>(shared_generator->rendered());
-    outcome.candidates_reused =
-        static_cast<int>(shared_generator->drawn() - shared_generator->rendered());
-  }
-  if (stand_in) {
-    evaluation["videogen"] = {{"dir", videogen_dir.string()},
-                              {"shared", shared_generator != nullptr},
-                              {"rendered", outcome.candidates_rendered},
-                              {"reused", outcome.candidates_reused}};
-    evaluation["candidates"] = candidate_truths(r, videogen_dir / "ground_truth");
-    if (r.verification.selected && !r.verification.motion.empty()) {
-      const nlohmann::json gt =
-          read_ground_truth(videogen_dir / "ground_truth", *r.verification.selected);
-      evaluation["motion_error"] = motion_error(r.verification.motion, r.observation.T_base_camera,
-                                                gt, anchor_centroid(r.verification.anchors))
-                                       .to_json();
-    }
-  }
+  count_candidates(inputs, outcome);
+  if (inputs.stand_in) evaluate_stand_in(inputs, outcome, evaluation);
   const ExecutionError execution_error =
       r.verification.anchors.empty() ? truth.result()
                                      : truth.result(anchor_centroid(r.verification.anchors));
