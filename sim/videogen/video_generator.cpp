@@ -63,6 +63,105 @@ void apply_image_artifacts(const std::vector<Artifact>& artifacts, int t, int fr
     if (a.kind == ArtifactKind::kShake) apply_image_artifact(a, t, frames, region, background, rgb);
 }
 
+/// What one candidate shows: the scripted motion with its artifacts, and the affine distortion
+/// of its mono depth.
+struct CandidatePlan {
+  MotionScript script;
+  std::vector<Artifact> artifacts;
+  std::vector<core::Pose> T_base_object;  ///< per frame, after the script artifacts
+  double a_depth = 1.0;
+  double b_depth = 0.0;
+};
+
+CandidatePlan plan_candidate(const Twin& twin, const VideoGenOptions& options,
+                             std::uint64_t candidate_seed) {
+  Random random(candidate_seed);
+  CandidatePlan plan;
+  plan.script = make_motion_script(twin, options.script, candidate_seed);
+  plan.artifacts = candidate_artifacts(options, options.script.frames, random);
+  plan.T_base_object = plan.script.T_base_object;
+  for (const Artifact& a : plan.artifacts)
+    plan.T_base_object = apply_script_artifact(a, plan.T_base_object);
+  plan.a_depth = random.uniform(options.mono_depth.scale_min, options.mono_depth.scale_max);
+  plan.b_depth = random.uniform(options.mono_depth.offset_min_m, options.mono_depth.offset_max_m);
+  return plan;
+}
+
+/// Renders the frames of one candidate in the twin: the object (and what rides along) moved
+/// along the plan, the image artifacts applied. Changes the twin's state; the caller restores it.
+class FrameRenderer {
+ public:
+  FrameRenderer(Twin& twin, const VideoGenOptions& options, const CandidatePlan& plan,
+                std::uint64_t candidate_seed)
+      : twin_(twin),
+        options_(options),
+        plan_(plan),
+        depth_rng_(candidate_seed),
+        T_base_camera_(twin.T_base_camera_true()),
+        riders_(companions(twin, plan.script.object)),
+        T0_inverse_(plan.T_base_object.front().inverse()) {
+    for (const auto& rider : riders_) T_base_rider0_.push_back(twin.object_pose(rider));
+    with_depth_.show_robot = false;
+    rgb_only_ = with_depth_;
+    rgb_only_.depth = false;
+    rgb_only_.segmentation = false;
+  }
+
+  const core::Pose& T_base_camera() const { return T_base_camera_; }
+
+  /// Writes frame t to `writer` and its mono depth into `mono_depth_dir`; returns its motion.
+  nlohmann::json render(int t, cv::VideoWriter& writer,
+                        const std::filesystem::path& mono_depth_dir) {
+    const int frames = options_.script.frames;
+    const core::Pose dT_base = plan_.T_base_object[t] * T0_inverse_;
+    place(dT_base, false);
+    RenderedFrame frame = twin_.render(with_depth_);
+    const ObjectRegion region = object_region(twin_.part_masks(frame, plan_.script.object));
+    cv::Mat background;
+    for (const Artifact& a : plan_.artifacts)
+      if (needs_background(a, t) && background.empty()) {
+        place(dT_base, true);
+        background = twin_.render(rgb_only_).rgb;
+        place(dT_base, false);
+      }
+    apply_image_artifacts(plan_.artifacts, t, frames, region, background, frame.rgb);
+    writer.write(frame.rgb);
+    char file[32];
+    std::snprintf(file, sizeof(file), "%04d.png", t);
+    write_mono_depth(frame.depth_m, plan_.a_depth, plan_.b_depth, options_.mono_depth, depth_rng_,
+                     mono_depth_dir / file);
+    const core::Pose dT_camera = T_base_camera_.inverse() * dT_base * T_base_camera_;
+    return {{"t", t},
+            {"T_base_object", pose_json(plan_.T_base_object[t])},
+            {"dT_base", pose_json(dT_base)},
+            {"dT_camera", pose_json(dT_camera)}};
+  }
+
+ private:
+  /// Moves the object and its riders by dT_base from their first poses, or out of view.
+  void place(const core::Pose& dT_base, bool hidden) {
+    core::Pose away = core::Pose::Identity();
+    away.translation() = Eigen::Vector3d(0, 0, -5.0);
+    twin_.set_object_pose(plan_.script.object,
+                          hidden ? away : dT_base * plan_.T_base_object.front());
+    for (size_t r = 0; r < riders_.size(); ++r)
+      twin_.set_object_pose(riders_[r],
+                            hidden ? away * core::Pose(Eigen::Translation3d(0.02 * r, 0, 0))
+                                   : dT_base * T_base_rider0_[r]);
+  }
+
+  Twin& twin_;
+  const VideoGenOptions& options_;
+  const CandidatePlan& plan_;
+  cv::RNG depth_rng_;
+  const core::Pose T_base_camera_;
+  const std::vector<std::string> riders_;
+  std::vector<core::Pose> T_base_rider0_;
+  const core::Pose T0_inverse_;
+  RenderOptions with_depth_;
+  RenderOptions rgb_only_;
+};
+
 }  // namespace
 
 VideoGenOptions VideoGenOptions::from_config(const core::Config& config) {
@@ -151,18 +250,7 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
   const std::string& name = video.name;
   const std::uint64_t candidate_seed =
       Random::derive(Random::derive(options_.seed, twin.options().task_params.seed), index);
-  Random random(candidate_seed);
-  const int frames = options_.script.frames;
-
-  const MotionScript script = make_motion_script(twin, options_.script, candidate_seed);
-  const std::vector<Artifact> artifacts = candidate_artifacts(options_, frames, random);
-  std::vector<core::Pose> T_base_object = script.T_base_object;
-  for (const Artifact& a : artifacts) T_base_object = apply_script_artifact(a, T_base_object);
-  const double a_depth =
-      random.uniform(options_.mono_depth.scale_min, options_.mono_depth.scale_max);
-  const double b_depth =
-      random.uniform(options_.mono_depth.offset_min_m, options_.mono_depth.offset_max_m);
-  cv::RNG depth_rng(candidate_seed);
+  const CandidatePlan plan = plan_candidate(twin, options_, candidate_seed);
 
   std::filesystem::create_directories(video.mono_depth);
   const core::Intrinsics K = twin.intrinsics();
@@ -170,54 +258,12 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
                          options_.fps, cv::Size(K.width, K.height));
   if (!writer.isOpened())
     throw core::InputError(video.video.string() + ": cannot open the video writer");
-
-  const core::Pose T_base_camera = twin.T_base_camera_true();
-  const std::vector<std::string> riders = companions(twin, script.object);
-  std::vector<core::Pose> T_base_rider0;
-  for (const auto& rider : riders) T_base_rider0.push_back(twin.object_pose(rider));
-
+  FrameRenderer renderer(twin, options_, plan, candidate_seed);
   const TwinState saved = twin.save_state();
-  RenderOptions with_depth;
-  with_depth.show_robot = false;
-  RenderOptions rgb_only = with_depth;
-  rgb_only.depth = false;
-  rgb_only.segmentation = false;
   nlohmann::json motion = nlohmann::json::array();
-  const core::Pose T0_inverse = T_base_object.front().inverse();
-  auto place = [&](const core::Pose& dT_base, bool hidden) {
-    core::Pose away = core::Pose::Identity();
-    away.translation() = Eigen::Vector3d(0, 0, -5.0);
-    twin.set_object_pose(script.object, hidden ? away : dT_base * T_base_object.front());
-    for (size_t r = 0; r < riders.size(); ++r)
-      twin.set_object_pose(riders[r], hidden
-                                          ? away * core::Pose(Eigen::Translation3d(0.02 * r, 0, 0))
-                                          : dT_base * T_base_rider0[r]);
-  };
   try {
-    for (int t = 0; t < frames; ++t) {
-      const core::Pose dT_base = T_base_object[t] * T0_inverse;
-      place(dT_base, false);
-      RenderedFrame frame = twin.render(with_depth);
-      const ObjectRegion region = object_region(twin.part_masks(frame, script.object));
-      cv::Mat background;
-      for (const Artifact& a : artifacts)
-        if (needs_background(a, t) && background.empty()) {
-          place(dT_base, true);
-          background = twin.render(rgb_only).rgb;
-          place(dT_base, false);
-        }
-      apply_image_artifacts(artifacts, t, frames, region, background, frame.rgb);
-      writer.write(frame.rgb);
-      char file[32];
-      std::snprintf(file, sizeof(file), "%04d.png", t);
-      write_mono_depth(frame.depth_m, a_depth, b_depth, options_.mono_depth, depth_rng,
-                       video.mono_depth / file);
-      const core::Pose dT_camera = T_base_camera.inverse() * dT_base * T_base_camera;
-      motion.push_back({{"t", t},
-                        {"T_base_object", pose_json(T_base_object[t])},
-                        {"dT_base", pose_json(dT_base)},
-                        {"dT_camera", pose_json(dT_camera)}});
-    }
+    for (int t = 0; t < options_.script.frames; ++t)
+      motion.push_back(renderer.render(t, writer, video.mono_depth));
   } catch (...) {
     twin.restore_state(saved);
     throw;
@@ -225,9 +271,10 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
   twin.restore_state(saved);
   writer.release();
 
-  core::write_json_file(ground_truth_dir() / (name + ".json"),
-                        ground_truth(name, script, candidate_seed, artifacts, T_base_camera,
-                                     a_depth, b_depth, std::move(motion)));
+  core::write_json_file(
+      ground_truth_dir() / (name + ".json"),
+      ground_truth(name, plan.script, candidate_seed, plan.artifacts, renderer.T_base_camera(),
+                   plan.a_depth, plan.b_depth, std::move(motion)));
   return video;
 }
 
