@@ -207,7 +207,9 @@ const bool kRegistered = register_command(
                        "Directory of candidate videos from a real video model "
                        "(docs/architecture.md) instead of the twin's generated-video stand-in");
        cmd->add_option("--urdf", args->urdf, "Robot description")->capture_default_str();
-       cmd->add_flag("--no-video", args->no_video, "Do not write execution.mp4");
+       cmd->add_flag("--no-video", args->no_video,
+                     "Do not write the execution videos (execution.mp4 and, in the twin, "
+                     "execution_witness.mp4)");
        cmd->add_option("--robot-host", args->robot_host, "real: RM75 controller address");
        cmd->add_option("--robot-port", args->robot_port, "real: controller port (realman.port)");
        cmd->add_option("--camera", args->camera,

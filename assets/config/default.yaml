@@ -379,6 +379,11 @@ sim:                          # the MuJoCo twin (sim/); base frame = table frame
                               # the cup in the image (an in-plane turn a template tracker follows)
       position_m: [-0.004, -0.568, 0.34]
       target_m: [0.51, -0.01, 0.10]
+  witness_position_m: [0.40, 1.10, 0.70]  # third-person camera of the execution videos
+                              # (execution_witness.mp4; evaluation only, the pipeline never sees it):
+                              # on the robot's left, seeing arm, object and table from the side
+  witness_target_m: [0.35, 0.0, 0.12]     # point on its optical axis
+  witness_fovy_deg: 50.0      # its vertical field of view, degrees
   timestep_s: 0.002           # physics step
   noslip_iterations: 0        # MuJoCo noslip solver passes (friction grasps slip less; 0.3 kg hold
                               # drift 0.2 mm vs 0.7 mm at 0); costs ~40% of the pouring physics

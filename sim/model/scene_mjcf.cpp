@@ -99,11 +99,11 @@ void add_light_floor_and_table(XmlNode& world, const std::string& table_material
       .set("conaffinity", 3);
 }
 
-void add_camera(XmlNode& world, const CameraMount& camera) {
+void add_camera(XmlNode& world, const char* name, const CameraMount& camera) {
   const core::Pose T_base_camera = look_at(camera.position_m, camera.target_m);
   const Eigen::Matrix3d R_base_mjcam = T_base_camera.linear() * R_mujoco_camera_opencv();
   world.add("camera")
-      .set("name", kCameraName)
+      .set("name", name)
       .set("mode", "fixed")
       .set("pos", camera.position_m)
       .set("xyaxes", format_numbers({R_base_mjcam(0, 0), R_base_mjcam(1, 0), R_base_mjcam(2, 0),
@@ -126,7 +126,8 @@ SceneMjcf build_scene_mjcf(const SceneMjcfOptions& options, const TaskScene& tas
 
   XmlNode& world = root.add("worldbody");
   add_light_floor_and_table(world, table_texture.name);
-  add_camera(world, options.camera);
+  add_camera(world, kCameraName, options.camera);
+  add_camera(world, kWitnessCameraName, options.witness);
   const RobotMjcf robot = robot_mjcf_from_urdf(options.urdf, options.robot);
   world.add(robot.root_body);
   for (const auto& body : task.bodies) world.add(body);

@@ -17,6 +17,8 @@ namespace gv2r::sim {
 
 /// Name of the RGB-D camera in the MJCF.
 inline constexpr const char* kCameraName = "rgbd";
+/// Name of the third-person witness camera (evaluation views only, never the pipeline's).
+inline constexpr const char* kWitnessCameraName = "witness";
 
 struct PhysicsOptions {
   double timestep_s = 0.002;
@@ -33,6 +35,8 @@ struct CameraMount {
 struct SceneMjcfOptions {
   PhysicsOptions physics;
   CameraMount camera;
+  /// The third-person witness camera (kWitnessCameraName), rendered at the image size.
+  CameraMount witness{{0.40, 1.10, 0.70}, {0.35, 0.0, 0.12}, 50.0};
   int image_width = 640;  ///< offscreen buffer size
   int image_height = 480;
   RobotDynamicsOptions robot;

@@ -12,6 +12,7 @@
 #include "sim/backend/sim_backend.hpp"
 #include "sim/evaluation/execution_truth.hpp"
 #include "sim/evaluation/motion_error.hpp"
+#include "sim/evaluation/witness_video.hpp"
 #include "sim/tasks/layout.hpp"
 #include "sim/twin/twin_options.hpp"
 #include "sim/videogen/semantic_oracle.hpp"
@@ -163,6 +164,32 @@ void evaluate_stand_in(const CandidateInputs& inputs, const SimTrialOutcome& out
   }
 }
 
+// The execution as filmed: the camera the pipeline reads (execution.mp4) and the twin's
+// third-person witness camera (execution_witness.mp4), at every camera read.
+struct ExecutionVideos {
+  ExecutionVideos(const SimTrialRequest& request, const core::Config& config,
+                  const std::shared_ptr<Twin>& twin) {
+    if (!request.write_execution_video) return;
+    const double fps = 1.0 / config.get<double>("depth_compensation.measure_period_s");
+    camera.emplace(request.out_dir / "execution.mp4", fps);
+    witness.emplace(twin, request.out_dir / "execution_witness.mp4", fps);
+  }
+  void attach(hw::TrialInterfaces& interfaces) {
+    if (camera) interfaces.observers.push_back(&*camera);
+    if (witness) interfaces.observers.push_back(&*witness);
+  }
+  // Writes the last frames and names the videos written in the evaluation.
+  void finish(nlohmann::json& evaluation) {
+    if (!camera) return;
+    camera->flush();
+    witness->flush();
+    evaluation["execution_video"] = camera->frames() > 0 ? "execution.mp4" : "";
+    evaluation["witness_video"] = witness->frames() > 0 ? "execution_witness.mp4" : "";
+  }
+  std::optional<hw::ExecutionVideo> camera;
+  std::optional<WitnessVideo> witness;
+};
+
 // The trial itself; run_sim_trial records its failure when it throws.
 SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Config& config,
                                   core::MotionEstimator& estimator,
@@ -178,14 +205,10 @@ SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Co
   // Evaluation observers hold the twin; the pipeline only ever sees `backend`.
   const std::string object = twin->task().scene().manipulated_object;
   ExecutionTruthRecorder truth(twin, object);
-  std::optional<hw::ExecutionVideo> video;
+  ExecutionVideos videos(request, config, twin);
   hw::TrialInterfaces interfaces = trial_interfaces(backend, twin, inputs, estimator);
   interfaces.observers.push_back(&truth);
-  if (request.write_execution_video) {
-    const double period = config.get<double>("depth_compensation.measure_period_s");
-    video.emplace(request.out_dir / "execution.mp4", 1.0 / period);
-    interfaces.observers.push_back(&*video);
-  }
+  videos.attach(interfaces);
 
   SimTrialOutcome outcome;
   outcome.result = hw::run_trial(interfaces, chain, gripper, config, setup);
@@ -202,7 +225,7 @@ SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Co
   if (execution_error.samples > 0)
     evaluation["execution_error"] =
         execution_error.to_json(config.get<bool>("depth_compensation.enabled"));
-  if (video) evaluation["execution_video"] = video->frames() > 0 ? "execution.mp4" : "";
+  videos.finish(evaluation);
   outcome.trial_json = hw::trial_to_json(r, setup, config, evaluation);
   core::write_json_file(request.out_dir / "trial.json", outcome.trial_json);
   return outcome;

@@ -39,7 +39,7 @@ struct SimTrialRequest {
   /// Real candidate videos instead of the stand-in (docs/architecture.md "Candidates"); then the
   /// screen is none and no motion error can be measured.
   std::filesystem::path candidates_dir;
-  bool write_execution_video = true;  ///< out_dir/execution.mp4
+  bool write_execution_video = true;  ///< out_dir/execution.mp4 and execution_witness.mp4
   /// The stand-in's candidates shared with other trials that judge the same ones (the variants
   /// of one experiment trial): called once with candidate_cache_key(config, task, perturb,
   /// seed) and returns the cache of that key, whose folder then replaces out_dir/videogen.

@@ -48,6 +48,7 @@ Twin::Twin(const TwinOptions& options)
   SceneMjcfOptions scene;
   scene.physics = options.physics;
   scene.camera = options.camera;
+  scene.witness = options.witness;
   scene.image_width = options.image_width;
   scene.image_height = options.image_height;
   scene.robot.kp_nm_per_rad = options.arm.kp_nm_per_rad;
@@ -388,6 +389,18 @@ RenderedFrame Twin::render(const RenderOptions& options) {
   mj_kinematics(model_.get(), data_.get());
   mj_camlight(model_.get(), data_.get());
   return renderer_->render(data_.get(), options);
+}
+
+cv::Mat Twin::render_witness() {
+  if (!witness_renderer_)
+    witness_renderer_ = std::make_unique<Renderer>(model_.get(), kWitnessCameraName,
+                                                   options_.image_width, options_.image_height);
+  mj_kinematics(model_.get(), data_.get());
+  mj_camlight(model_.get(), data_.get());
+  RenderOptions options;
+  options.depth = false;
+  options.segmentation = false;
+  return witness_renderer_->render(data_.get(), options).rgb;
 }
 
 hw::RgbdFrame Twin::capture() {

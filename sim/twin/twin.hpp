@@ -113,6 +113,9 @@ class Twin {
   core::Pose T_base_camera_reported() const;
   /// Ground-truth render of the current state (no sensor noise). Reuses one OSMesa context.
   RenderedFrame render(const RenderOptions& options = {});
+  /// The third-person witness camera (kWitnessCameraName) of the current state, colour only,
+  /// at the image size: for looking at a trial, never given to the pipeline.
+  cv::Mat render_witness();
   /// What the RealSense-like sensor delivers now: render + depth degradation (seeded).
   hw::RgbdFrame capture();
   /// Part masks (CV_8U 0/255) of `object` in a rendered frame, in part order.
@@ -144,6 +147,7 @@ class Twin {
   ModelPtr model_;
   DataPtr data_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<Renderer> witness_renderer_;
 
   std::vector<int> arm_qpos_, arm_dof_, arm_actuator_;
   std::vector<int> finger_qpos_, finger_dof_, finger_actuator_;

@@ -53,6 +53,13 @@ void read_camera(const core::Config& config, const std::string& task, TwinOption
   o.camera.target_m = point_of(config, target_key);
   core::require_input((o.camera.target_m - o.camera.position_m).head<2>().norm() > 1e-3,
                       "config: " + target_key + " must not be straight below or above the camera");
+  o.witness.position_m = point_of(config, "sim.witness_position_m");
+  o.witness.target_m = point_of(config, "sim.witness_target_m");
+  o.witness.fovy_deg = positive(config, "sim.witness_fovy_deg");
+  core::require_input((o.witness.target_m - o.witness.position_m).head<2>().norm() > 1e-3 &&
+                          o.witness.fovy_deg < 170.0,
+                      "config: sim.witness_target_m must not be straight below or above "
+                      "sim.witness_position_m, and sim.witness_fovy_deg must be below 170");
 }
 
 void read_physics(const core::Config& config, PhysicsOptions& physics) {

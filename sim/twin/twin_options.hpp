@@ -44,6 +44,7 @@ struct TwinOptions {
   TaskParams task_params;
   PhysicsOptions physics;
   CameraMount camera;
+  CameraMount witness{{0.40, 1.10, 0.70}, {0.35, 0.0, 0.12}, 50.0};  ///< third-person view
   int image_width = 640;
   int image_height = 480;
   ArmControlOptions arm;

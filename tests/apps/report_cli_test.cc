@@ -155,14 +155,16 @@ TEST(ReportCli, TrialReportRendersInHeadlessChromium) {
     for (const std::string id : {"fig-joint-1", "fig-joint-7", "fig-depth",
                                  "fig-motion-translation", "fig-motion-rotation"})
       EXPECT_NE(text.find("id=\"" + id + "\""), std::string::npos) << id;
-    // The execution as filmed: a strip of frames with images.
-    const size_t film = text.find("id=\"fig-film-execution\"");
-    ASSERT_NE(film, std::string::npos) << "no film strip of execution.mp4";
-    const size_t film_end = text.find("</div>", film);
-    int images = 0;
-    for (size_t at = text.find("<img", film); at < film_end; at = text.find("<img", at + 1))
-      ++images;
-    EXPECT_EQ(images, exp::kFilmFrames);
+    // The execution as filmed, by the camera and by the twin's third-person camera.
+    for (const std::string id : {"fig-film-execution", "fig-film-witness"}) {
+      const size_t film = text.find("id=\"" + id + "\"");
+      ASSERT_NE(film, std::string::npos) << id;
+      const size_t film_end = text.find("</div>", film);
+      int images = 0;
+      for (size_t at = text.find("<img", film); at < film_end; at = text.find("<img", at + 1))
+        ++images;
+      EXPECT_EQ(images, exp::kFilmFrames) << id;
+    }
   }
 }
 

@@ -162,6 +162,27 @@ TEST(Twin, ObjectsCanBePlacedKinematicallyForRendering) {
   EXPECT_THROW(twin.object_pose("teapot"), core::InputError);
 }
 
+TEST(Twin, TheWitnessCameraSeesTheArmMoveAndLeavesTheObservationAlone) {
+  Twin twin(test_options("lifting"));
+  const cv::Mat camera_before = twin.render().rgb;
+  const cv::Mat before = twin.render_witness();
+  ASSERT_EQ(before.size(), camera_before.size());
+  ASSERT_EQ(before.type(), CV_8UC3);
+  EXPECT_GT(cv::norm(before, camera_before, cv::NORM_L1) / before.total(), 10.0)
+      << "the witness looks from elsewhere";
+  Eigen::VectorXd q = twin.arm_position();
+  q[0] += 0.6;  // swing the arm about its base
+  twin.reset_arm(q);
+  const cv::Mat after = twin.render_witness();
+  cv::Mat moved;
+  cv::absdiff(before, after, moved);
+  cv::cvtColor(moved, moved, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(moved > 30), 500) << "the arm is in the witness's view";
+  // Rendering the witness changes nothing the pipeline's camera sees of a still scene.
+  twin.reset_arm(twin.arm_position() - Eigen::VectorXd::Unit(q.size(), 0) * 0.6);
+  EXPECT_EQ(cv::norm(twin.render().rgb, camera_before, cv::NORM_INF), 0.0);
+}
+
 TEST(Twin, RestoringAStateReproducesTheSimulation) {
   Twin twin(test_options("pouring", LayoutLevel::kMild, 3));
   twin.advance(0.1);
