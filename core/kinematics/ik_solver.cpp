@@ -16,6 +16,9 @@
 namespace gv2r::core {
 namespace {
 
+// A joint this close to a limit is at it (for freezing joints the step pushes out).
+constexpr double kAtLimit = 1e-9;
+
 // Position error and rotation-vector error (both in the base frame) of T against the target.
 void pose_error(const Pose& T_target, const Pose& T, Eigen::Matrix<double, 6, 1>& error) {
   error.head<3>() = T_target.translation() - T.translation();
@@ -101,6 +104,7 @@ IkOptions IkOptions::from_config(const Config& config) {
 
 IkWorkspace::IkWorkspace(const KinematicChain& chain)
     : frames(static_cast<size_t>(chain.dof())),
+      frozen(static_cast<size_t>(chain.dof())),
       J(6, chain.dof()),
       q(chain.dof()),
       dq(chain.dof()),
@@ -111,6 +115,56 @@ IkWorkspace::IkWorkspace(const KinematicChain& chain)
       half_range(0.5 * (chain.upper_limits() - chain.lower_limits())),
       J_pinv(chain.dof(), 6),
       N(chain.dof(), chain.dof()) {}
+
+void IkWorkspace::limit_aware_step(double lambda2, double pull, double max_step_rad) {
+  const int n = static_cast<int>(q.size());
+  std::fill(frozen.begin(), frozen.end(), false);
+  // Up to three passes: joints at a limit that the step pushes further out are frozen and
+  // re-solved.
+  for (int pass = 0; pass < 3; ++pass) {
+    damped_step(lambda2, pull);
+    if (!freeze_joints_pushed_out()) break;
+  }
+  for (int i = 0; i < n; ++i)
+    if (frozen[static_cast<size_t>(i)]) dq[i] = 0.0;
+  const double largest = dq.cwiseAbs().maxCoeff();
+  if (largest > max_step_rad) dq *= max_step_rad / largest;
+}
+
+void IkWorkspace::damped_step(double lambda2, double pull) {
+  const int n = static_cast<int>(q.size());
+  JJt.noalias() = J * J.transpose();
+  JJt.diagonal().array() += lambda2;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(JJt);
+  y = ldlt.solve(error);
+  dq.noalias() = J.transpose() * y;
+  // Null-space pull to mid-range. The projector uses an (almost) undamped pseudo-inverse:
+  // with the DLS damping it would leak into the task and stall convergence.
+  JJt.diagonal().array() += 1e-9 - lambda2;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> exact(JJt);
+  J_pinv.noalias() = exact.solve(J).transpose();
+  N.setIdentity();
+  N.noalias() -= J_pinv * J;
+  for (int i = 0; i < n; ++i)
+    null_step[i] = frozen[static_cast<size_t>(i)] ? 0.0 : pull * (mid[i] - q[i]);
+  dq.noalias() += N * null_step;
+}
+
+bool IkWorkspace::freeze_joints_pushed_out() {
+  const int n = static_cast<int>(q.size());
+  bool newly_frozen = false;
+  for (int i = 0; i < n; ++i) {
+    if (frozen[static_cast<size_t>(i)]) continue;
+    const bool pushes_out = (q[i] <= lower[i] + kAtLimit && dq[i] < 0.0) ||
+                            (q[i] >= upper[i] - kAtLimit && dq[i] > 0.0);
+    if (pushes_out) {
+      frozen[static_cast<size_t>(i)] = true;
+      J.col(i).setZero();
+      newly_frozen = true;
+    }
+  }
+  return newly_frozen;
+}
 
 IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
                   const Eigen::VectorXd& q_seed, const IkOptions& options, IkWorkspace& ws) {
@@ -125,11 +179,9 @@ IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
   double best_cost = std::numeric_limits<double>::infinity();
   const double w = options.rotation_weight_m;
   const double lambda2_max = options.damping * options.damping;
-  constexpr double kAtLimit = 1e-9;
   constexpr int kStallIterations = 20;
   int last_progress = 0;
   Pose T_tip;
-  std::vector<bool> frozen(static_cast<size_t>(n));
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     chain.fk_all(ws.q, ws.frames, T_tip);
     pose_error(T_base_tip_target, T_tip, ws.error);
@@ -161,42 +213,7 @@ IkResult solve_ik(const KinematicChain& chain, const Pose& T_base_tip_target,
     // The null-space pull fades with the error: a full pull would keep disturbing the task at
     // second order and prevent convergence to the tight tolerances.
     const double pull = options.nullspace_gain * std::min(1.0, ws.error.norm() / 0.01);
-    std::fill(frozen.begin(), frozen.end(), false);
-    // Up to three passes: joints at a limit that the step pushes further out are frozen and
-    // re-solved.
-    for (int pass = 0; pass < 3; ++pass) {
-      ws.JJt.noalias() = ws.J * ws.J.transpose();
-      ws.JJt.diagonal().array() += lambda2;
-      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(ws.JJt);
-      ws.y = ldlt.solve(ws.error);
-      ws.dq.noalias() = ws.J.transpose() * ws.y;
-      // Null-space pull to mid-range. The projector uses an (almost) undamped pseudo-inverse:
-      // with the DLS damping it would leak into the task and stall convergence.
-      ws.JJt.diagonal().array() += 1e-9 - lambda2;
-      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> exact(ws.JJt);
-      ws.J_pinv.noalias() = exact.solve(ws.J).transpose();
-      ws.N.setIdentity();
-      ws.N.noalias() -= ws.J_pinv * ws.J;
-      for (int i = 0; i < n; ++i)
-        ws.null_step[i] = frozen[static_cast<size_t>(i)] ? 0.0 : pull * (ws.mid[i] - ws.q[i]);
-      ws.dq.noalias() += ws.N * ws.null_step;
-      bool newly_frozen = false;
-      for (int i = 0; i < n; ++i) {
-        if (frozen[static_cast<size_t>(i)]) continue;
-        const bool pushes_out = (ws.q[i] <= ws.lower[i] + kAtLimit && ws.dq[i] < 0.0) ||
-                                (ws.q[i] >= ws.upper[i] - kAtLimit && ws.dq[i] > 0.0);
-        if (pushes_out) {
-          frozen[static_cast<size_t>(i)] = true;
-          ws.J.col(i).setZero();
-          newly_frozen = true;
-        }
-      }
-      if (!newly_frozen) break;
-    }
-    for (int i = 0; i < n; ++i)
-      if (frozen[static_cast<size_t>(i)]) ws.dq[i] = 0.0;
-    const double largest = ws.dq.cwiseAbs().maxCoeff();
-    if (largest > options.max_step_rad) ws.dq *= options.max_step_rad / largest;
+    ws.limit_aware_step(lambda2, pull, options.max_step_rad);
     ws.q = (ws.q + ws.dq).cwiseMax(ws.lower).cwiseMin(ws.upper);
   }
   best.feasible = best.position_error_m <= options.backcheck_position_m &&

@@ -61,7 +61,18 @@ class IkWorkspace {
  private:
   friend IkResult solve_ik(const KinematicChain&, const Pose&, const Eigen::VectorXd&,
                            const IkOptions&, IkWorkspace&);
+  // dq for the task error in `error` with Jacobian J (rotation rows weighted): damped least
+  // squares plus the null-space pull to mid-range, joints pushed out at a limit frozen, the
+  // largest joint change capped at max_step_rad. Overwrites J's frozen columns.
+  void limit_aware_step(double lambda2, double pull, double max_step_rad);
+  // dq by damped least squares plus the null-space pull, with the frozen joints' columns of J
+  // zeroed and no pull on them.
+  void damped_step(double lambda2, double pull);
+  // Freezes the joints at a limit that dq pushes further out (zeroing their columns of J);
+  // true when it froze any.
+  bool freeze_joints_pushed_out();
   std::vector<Pose> frames;
+  std::vector<bool> frozen;
   Jacobian J;
   Eigen::VectorXd q, dq, null_step, lower, upper, mid, half_range;
   Eigen::Matrix<double, 6, 6> JJt;
