@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "core/common/error.hpp"
 #include "core/io/text_file.hpp"
@@ -87,6 +88,132 @@ const urdf::Joint& prismatic_joint(const urdf::ModelInterface& model, const std:
   return *joint;
 }
 
+// The driver finger and its mimic, both in the driver's joint position, [0] the +x finger;
+// and the driver's joint limits.
+struct FingerPair {
+  std::array<FingerGeometry, 2> fingers;
+  double lower = 0.0, upper = 0.0;
+};
+
+// The tcp x of a finger box's centre at joint position q.
+double centre_x(const FingerGeometry& f, double q) {
+  return (f.box_at_zero_tcp.T_frame_box.translation() + f.motion_per_unit_tcp * q).x();
+}
+
+FingerPair finger_pair(const urdf::ModelInterface& model, const GripperSpec& spec,
+                       const Pose& T_tcp_flange, const std::string& origin) {
+  const urdf::Joint& driver = prismatic_joint(model, spec.finger_joint, origin);
+  const urdf::Joint& follower = prismatic_joint(model, spec.mimic_finger_joint, origin);
+  require_input(follower.mimic != nullptr && follower.mimic->joint_name == spec.finger_joint,
+                origin + ": joint '" + spec.mimic_finger_joint + "' must <mimic> joint '" +
+                    spec.finger_joint + "'");
+  const double multiplier = follower.mimic->multiplier;
+  const double offset = follower.mimic->offset;
+  FingerGeometry a = finger_geometry(model, driver, T_tcp_flange, spec.flange_link, origin);
+  FingerGeometry b = finger_geometry(model, follower, T_tcp_flange, spec.flange_link, origin);
+  // Express the follower in the driver's joint position: box(q) = box0 + motion * (m q + o).
+  b.box_at_zero_tcp.T_frame_box.pretranslate(b.motion_per_unit_tcp * offset);
+  b.motion_per_unit_tcp *= multiplier;
+
+  FingerPair pair;
+  pair.upper = driver.limits->upper;
+  pair.lower = driver.limits->lower;
+  if (centre_x(a, pair.upper) < centre_x(b, pair.upper)) std::swap(a, b);  // a: the +x finger
+  pair.fingers = {a, b};
+  return pair;
+}
+
+// Both fingers move along the tcp x axis and open symmetrically about the tcp.
+void require_symmetric_along_x(const FingerPair& pair, const GripperSpec& spec,
+                               const std::string& origin) {
+  for (const FingerGeometry& f : pair.fingers) {
+    const Eigen::Vector3d direction = f.motion_per_unit_tcp.normalized();
+    require_input(f.motion_per_unit_tcp.norm() > 1e-9 && std::abs(direction.x()) > 1.0 - 1e-6,
+                  origin + ": finger joints '" + spec.finger_joint + "'/'" +
+                      spec.mimic_finger_joint + "' must move along the tcp x axis");
+  }
+  const auto& [a, b] = pair.fingers;
+  for (double q : {pair.lower, pair.upper})
+    require_input(std::abs(centre_x(a, q) + centre_x(b, q)) < 1e-6,
+                  origin + ": fingers of '" + spec.finger_joint + "'/'" + spec.mimic_finger_joint +
+                      "' do not open symmetrically about the tcp");
+}
+
+// Pad distance: the +x finger's inner face minus the -x finger's inner face.
+double pad_opening(const FingerPair& pair, double q) {
+  const auto& [a, b] = pair.fingers;
+  OrientedBox pa = a.box_at_zero_tcp, pb = b.box_at_zero_tcp;
+  pa.T_frame_box.pretranslate(a.motion_per_unit_tcp * q);
+  pb.T_frame_box.pretranslate(b.motion_per_unit_tcp * q);
+  return box_corners(pa).row(0).minCoeff() - box_corners(pb).row(0).maxCoeff();
+}
+
+// The stroke and the finger model of `gripper`; throws when the fingers do not open as the
+// driver joint grows or overlap at its lower limit.
+void set_fingers(const FingerPair& pair, const GripperSpec& spec, const std::string& origin,
+                 GripperModel& gripper) {
+  gripper.opening_at_zero_m = pad_opening(pair, 0.0);
+  gripper.opening_per_joint_unit = pad_opening(pair, 1.0) - pad_opening(pair, 0.0);
+  require_input(gripper.opening_per_joint_unit > 1e-9,
+                origin + ": joint '" + spec.finger_joint + "' must open the gripper when it grows");
+  gripper.min_opening_m = pad_opening(pair, pair.lower);
+  gripper.max_opening_m = pad_opening(pair, pair.upper);
+  require_input(gripper.min_opening_m >= -1e-9,
+                origin + ": fingers of '" + spec.finger_joint + "' overlap at the lower limit");
+  gripper.finger_joint_lower = pair.lower;
+  gripper.finger_joint_upper = pair.upper;
+  const auto& [a, b] = pair.fingers;
+  gripper.fingers_at_zero_tcp = {a.box_at_zero_tcp, b.box_at_zero_tcp};
+  gripper.finger_motion_per_unit_tcp = {a.motion_per_unit_tcp, b.motion_per_unit_tcp};
+
+  const auto corners = box_corners(a.box_at_zero_tcp);
+  gripper.finger_thickness_m = corners.row(0).maxCoeff() - corners.row(0).minCoeff();
+  gripper.finger_width_m = corners.row(1).maxCoeff() - corners.row(1).minCoeff();
+  gripper.fingertip_z_m = corners.row(2).maxCoeff();
+  gripper.finger_root_z_m = corners.row(2).minCoeff();
+  gripper.finger_length_m = gripper.fingertip_z_m - gripper.finger_root_z_m;
+}
+
+// Full side lengths of the box that a collision geometry is (a box) or that bounds it
+// (cylinder, sphere); nothing for meshes (not used by this project's URDF).
+std::optional<Eigen::Vector3d> bounding_box_size(const urdf::Geometry& geometry) {
+  if (geometry.type == urdf::Geometry::BOX) {
+    const auto& dim = static_cast<const urdf::Box&>(geometry).dim;
+    return Eigen::Vector3d(dim.x, dim.y, dim.z);
+  }
+  if (geometry.type == urdf::Geometry::CYLINDER) {
+    const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+    return Eigen::Vector3d(2 * cylinder.radius, 2 * cylinder.radius, cylinder.length);
+  }
+  if (geometry.type == urdf::Geometry::SPHERE) {
+    const double r = static_cast<const urdf::Sphere&>(geometry).radius;
+    return Eigen::Vector3d(2 * r, 2 * r, 2 * r);
+  }
+  return std::nullopt;
+}
+
+// Appends the collision shapes of `link` (at T_tcp_link) and of the links fixed below it.
+void add_body_boxes(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr& link,
+                    const Pose& T_tcp_link, std::vector<OrientedBox>& boxes) {
+  for (const auto& collision : link->collision_array) {
+    if (!collision || !collision->geometry) continue;
+    const auto size = bounding_box_size(*collision->geometry);
+    if (!size) continue;
+    OrientedBox box;
+    box.T_frame_box = T_tcp_link * urdf_loader::to_isometry(collision->origin);
+    box.size_m = *size;
+    boxes.push_back(box);
+  }
+  for (const auto& joint : link->child_joints) {
+    if (joint->type != urdf::Joint::FIXED) continue;
+    const auto child = model.getLink(joint->child_link_name);
+    if (child)
+      add_body_boxes(model, child,
+                     T_tcp_link * urdf_loader::to_isometry(joint->parent_to_joint_origin_transform),
+                     boxes);
+  }
+}
+
 }  // namespace
 
 GripperModel GripperModel::from_urdf_file(const std::filesystem::path& urdf_path,
@@ -105,94 +232,11 @@ GripperModel GripperModel::from_urdf_string(const std::string& urdf_xml, const s
   gripper.T_flange_tcp = fixed_transform(model, spec.flange_link, spec.tcp_link, origin);
   const Pose T_tcp_flange = gripper.T_flange_tcp.inverse();
 
-  const urdf::Joint& driver = prismatic_joint(model, spec.finger_joint, origin);
-  const urdf::Joint& follower = prismatic_joint(model, spec.mimic_finger_joint, origin);
-  require_input(follower.mimic != nullptr && follower.mimic->joint_name == spec.finger_joint,
-                origin + ": joint '" + spec.mimic_finger_joint + "' must <mimic> joint '" +
-                    spec.finger_joint + "'");
-  const double multiplier = follower.mimic->multiplier;
-  const double offset = follower.mimic->offset;
-  FingerGeometry a = finger_geometry(model, driver, T_tcp_flange, spec.flange_link, origin);
-  FingerGeometry b = finger_geometry(model, follower, T_tcp_flange, spec.flange_link, origin);
-  // Express the follower in the driver's joint position: box(q) = box0 + motion * (m q + o).
-  b.box_at_zero_tcp.T_frame_box.pretranslate(b.motion_per_unit_tcp * offset);
-  b.motion_per_unit_tcp *= multiplier;
-
-  const double upper = driver.limits->upper;
-  const double lower = driver.limits->lower;
-  auto centre_x = [](const FingerGeometry& f, double q) {
-    return (f.box_at_zero_tcp.T_frame_box.translation() + f.motion_per_unit_tcp * q).x();
-  };
-  if (centre_x(a, upper) < centre_x(b, upper)) std::swap(a, b);  // a: the +x finger
-  for (const FingerGeometry* f : {&a, &b}) {
-    const Eigen::Vector3d direction = f->motion_per_unit_tcp.normalized();
-    require_input(f->motion_per_unit_tcp.norm() > 1e-9 && std::abs(direction.x()) > 1.0 - 1e-6,
-                  origin + ": finger joints '" + spec.finger_joint + "'/'" +
-                      spec.mimic_finger_joint + "' must move along the tcp x axis");
-  }
-  for (double q : {lower, upper})
-    require_input(std::abs(centre_x(a, q) + centre_x(b, q)) < 1e-6,
-                  origin + ": fingers of '" + spec.finger_joint + "'/'" + spec.mimic_finger_joint +
-                      "' do not open symmetrically about the tcp");
-
-  // Pad distance: the +x finger's inner face minus the -x finger's inner face.
-  auto opening = [&](double q) {
-    OrientedBox pa = a.box_at_zero_tcp, pb = b.box_at_zero_tcp;
-    pa.T_frame_box.pretranslate(a.motion_per_unit_tcp * q);
-    pb.T_frame_box.pretranslate(b.motion_per_unit_tcp * q);
-    return box_corners(pa).row(0).minCoeff() - box_corners(pb).row(0).maxCoeff();
-  };
-  gripper.opening_at_zero_m = opening(0.0);
-  gripper.opening_per_joint_unit = opening(1.0) - opening(0.0);
-  require_input(gripper.opening_per_joint_unit > 1e-9,
-                origin + ": joint '" + spec.finger_joint + "' must open the gripper when it grows");
-  gripper.min_opening_m = opening(lower);
-  gripper.max_opening_m = opening(upper);
-  require_input(gripper.min_opening_m >= -1e-9,
-                origin + ": fingers of '" + spec.finger_joint + "' overlap at the lower limit");
-  gripper.finger_joint_lower = lower;
-  gripper.finger_joint_upper = upper;
-  gripper.fingers_at_zero_tcp = {a.box_at_zero_tcp, b.box_at_zero_tcp};
-  gripper.finger_motion_per_unit_tcp = {a.motion_per_unit_tcp, b.motion_per_unit_tcp};
-
-  const auto corners = box_corners(a.box_at_zero_tcp);
-  gripper.finger_thickness_m = corners.row(0).maxCoeff() - corners.row(0).minCoeff();
-  gripper.finger_width_m = corners.row(1).maxCoeff() - corners.row(1).minCoeff();
-  gripper.fingertip_z_m = corners.row(2).maxCoeff();
-  gripper.finger_root_z_m = corners.row(2).minCoeff();
-  gripper.finger_length_m = gripper.fingertip_z_m - gripper.finger_root_z_m;
-
+  const FingerPair fingers = finger_pair(model, spec, T_tcp_flange, origin);
+  require_symmetric_along_x(fingers, spec, origin);
+  set_fingers(fingers, spec, origin, gripper);
   // Body: every collision shape of the links fixed to the flange (not the fingers).
-  std::function<void(const urdf::LinkConstSharedPtr&, const Pose&)> visit =
-      [&](const urdf::LinkConstSharedPtr& link, const Pose& T_tcp_link) {
-        for (const auto& collision : link->collision_array) {
-          if (!collision || !collision->geometry) continue;
-          OrientedBox box;
-          box.T_frame_box = T_tcp_link * urdf_loader::to_isometry(collision->origin);
-          const auto& geometry = *collision->geometry;
-          if (geometry.type == urdf::Geometry::BOX) {
-            const auto& dim = static_cast<const urdf::Box&>(geometry).dim;
-            box.size_m = {dim.x, dim.y, dim.z};
-          } else if (geometry.type == urdf::Geometry::CYLINDER) {
-            const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
-            box.size_m = {2 * cylinder.radius, 2 * cylinder.radius, cylinder.length};
-          } else if (geometry.type == urdf::Geometry::SPHERE) {
-            const double r = static_cast<const urdf::Sphere&>(geometry).radius;
-            box.size_m = {2 * r, 2 * r, 2 * r};
-          } else {
-            continue;  // meshes: not used by this project's URDF
-          }
-          gripper.body_boxes_tcp.push_back(box);
-        }
-        for (const auto& joint : link->child_joints) {
-          if (joint->type != urdf::Joint::FIXED) continue;
-          const auto child = model.getLink(joint->child_link_name);
-          if (child)
-            visit(child,
-                  T_tcp_link * urdf_loader::to_isometry(joint->parent_to_joint_origin_transform));
-        }
-      };
-  visit(model.getLink(spec.flange_link), T_tcp_flange);
+  add_body_boxes(model, model.getLink(spec.flange_link), T_tcp_flange, gripper.body_boxes_tcp);
   return gripper;
 }
 
