@@ -28,6 +28,48 @@ inline bool inside(const cv::Mat& image, double u, double v) {
   return u >= 0.0 && v >= 0.0 && u <= image.cols - 1.0 && v <= image.rows - 1.0;
 }
 
+// The update dp of the Gauss-Newton system; false when it is not finite. A little damping
+// keeps the deformation put where the texture does not constrain it.
+inline bool solve_damped(Eigen::Matrix<double, 6, 6>& hessian,
+                         const Eigen::Matrix<float, 6, 1>& gradient,
+                         Eigen::Matrix<double, 6, 1>& dp) {
+  hessian.diagonal().array() += 1e-6 * hessian.trace() + 1e-9;
+  dp = hessian.ldlt().solve(gradient.cast<double>());
+  return dp.allFinite();
+}
+
+// Inverse composition: W <- W o W(dp)^-1, W(dp): x -> (I + D) x + d. `step` gets the largest
+// motion of any corner of the window (half side r). False, with A, b and step unchanged, when
+// W(dp) is not invertible.
+inline bool compose_inverse(const Eigen::Matrix<double, 6, 1>& dp, double r, Eigen::Matrix2d& A,
+                            Eigen::Vector2d& b, double& step) {
+  Eigen::Matrix2d I_plus_D;
+  I_plus_D << 1 + dp(0), dp(2), dp(1), 1 + dp(3);
+  if (std::abs(I_plus_D.determinant()) < 1e-6) return false;
+  const Eigen::Matrix2d A_new = A * I_plus_D.inverse();
+  const Eigen::Vector2d b_new = b - A_new * dp.segment<2>(4);
+  double largest = 0;
+  for (const double sx : {-r, r})
+    for (const double sy : {-r, r})
+      largest = std::max(largest, ((A_new - A) * Eigen::Vector2d(sx, sy) + (b_new - b)).norm());
+  A = A_new;
+  b = b_new;
+  step = largest;
+  return true;
+}
+
+// Whether the iterations settled at warp (A, start + drift): false when they diverged (the
+// window collapsed, exploded, or wandered off by more than its size) or the last step was
+// still large.
+inline bool settled(const Eigen::Matrix2d& A, const Eigen::Vector2d& drift, int window_px,
+                    double last_step, double epsilon_px) {
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(A);
+  const auto singular = svd.singularValues();
+  if (!(singular(0) < 4.0 && singular(1) > 0.25)) return false;
+  if (drift.norm() > 2.0 * window_px) return false;
+  return last_step < 10.0 * epsilon_px || last_step < 0.05;
+}
+
 }  // namespace
 
 AnchorTemplate::AnchorTemplate(const FramePyramid& first_frame, const Eigen::Vector2d& uv,
@@ -259,13 +301,70 @@ double AnchorTemplate::correlation_at(int level_index, int valid,
   return (sti - st * si / count) / std::sqrt(var_t * var_i);
 }
 
+bool AnchorTemplate::normal_equations_full(const Level& level, int valid, Workspace& workspace,
+                                           Eigen::Matrix<float, 6, 1>& gradient,
+                                           Eigen::Matrix<double, 6, 6>& hessian) const {
+  const int n = window_px_ * window_px_;
+  // Every template pixel is in the image: the statistics and the Hessian precomputed over
+  // the support hold (off the support, the steepest-descent rows are zero).
+  float mean_i, std_i;
+  if (level.weight.size() == 0) {
+    mean_i = workspace.warped.mean();
+    std_i = std::sqrt((workspace.warped.array() - mean_i).square().sum() / static_cast<float>(n));
+  } else {
+    const float count = static_cast<float>(valid);
+    mean_i = workspace.warped.dot(level.weight) / count;
+    std_i =
+        std::sqrt((workspace.warped.array() - mean_i).square().matrix().dot(level.weight) / count);
+  }
+  if (std_i < 1e-3f) return false;
+  const float gain = level.stddev / std_i;
+  workspace.error = gain * (workspace.warped.array() - mean_i).matrix() - level.centered;
+  gradient.noalias() = level.steepest.transpose() * workspace.error;
+  hessian = level.hessian;
+  return true;
+}
+
+bool AnchorTemplate::normal_equations_partial(const Level& level, int valid,
+                                              const Workspace& workspace,
+                                              Eigen::Matrix<float, 6, 1>& gradient,
+                                              Eigen::Matrix<double, 6, 6>& hessian) const {
+  const int n = window_px_ * window_px_;
+  // Part of the window left the image: statistics and Hessian of the remaining pixels.
+  double sum_i = 0, sum_ii = 0, sum_t = 0, sum_tt = 0;
+  for (int k = 0; k < n; ++k) {
+    if (!workspace.valid[static_cast<size_t>(k)]) continue;
+    const double i = workspace.warped[k], t = level.intensity[k];
+    sum_i += i, sum_ii += i * i, sum_t += t, sum_tt += t * t;
+  }
+  const double mean_i = sum_i / valid, mean_t = sum_t / valid;
+  const double std_i = std::sqrt(std::max(0.0, sum_ii / valid - mean_i * mean_i));
+  const double std_t = std::sqrt(std::max(0.0, sum_tt / valid - mean_t * mean_t));
+  if (std_i < 1e-3 || std_t < 1e-3) return false;
+  const float gain = static_cast<float>(std_t / std_i);
+  gradient.setZero();
+  Eigen::Matrix<float, 6, 6> partial = Eigen::Matrix<float, 6, 6>::Zero();
+  Eigen::Matrix<float, 6, 1> sd_sum = Eigen::Matrix<float, 6, 1>::Zero();
+  for (int k = 0; k < n; ++k) {
+    if (!workspace.valid[static_cast<size_t>(k)]) continue;
+    const float e = gain * (workspace.warped[k] - static_cast<float>(mean_i)) -
+                    (level.intensity[k] - static_cast<float>(mean_t));
+    const Eigen::Matrix<float, 6, 1> sd = level.steepest.row(k).transpose();
+    gradient += sd * e;
+    partial += sd * sd.transpose();
+    sd_sum += sd;
+  }
+  // Centred over the pixels that remain (the offset is estimated from them alone).
+  hessian = (partial - sd_sum * sd_sum.transpose() / static_cast<float>(valid)).cast<double>();
+  return true;
+}
+
 bool AnchorTemplate::align_level(const cv::Mat& image, int level_index, Eigen::Matrix2d& A,
                                  Eigen::Vector2d& b, const TemplateAlignOptions& options,
                                  Workspace& workspace, int& iterations, double& ncc) const {
   const Level& level = levels_[static_cast<size_t>(level_index)];
   const int n = window_px_ * window_px_;
   const Eigen::Vector2d b_start = b;
-  const double r = radius_;
   double last_step = std::numeric_limits<double>::infinity();
   iterations = 0;
   workspace.error.resize(n);
@@ -277,82 +376,19 @@ bool AnchorTemplate::align_level(const cv::Mat& image, int level_index, Eigen::M
     // Brightness model: frame = gain * template + offset, over the pixels in the image.
     Eigen::Matrix<float, 6, 1> gradient;
     Eigen::Matrix<double, 6, 6> hessian;
-    if (valid == level.support_count) {
-      // Every template pixel is in the image: the statistics and the Hessian precomputed over
-      // the support hold (off the support, the steepest-descent rows are zero).
-      float mean_i, std_i;
-      if (level.weight.size() == 0) {
-        mean_i = workspace.warped.mean();
-        std_i =
-            std::sqrt((workspace.warped.array() - mean_i).square().sum() / static_cast<float>(n));
-      } else {
-        const float count = static_cast<float>(valid);
-        mean_i = workspace.warped.dot(level.weight) / count;
-        std_i = std::sqrt((workspace.warped.array() - mean_i).square().matrix().dot(level.weight) /
-                          count);
-      }
-      if (std_i < 1e-3f) return false;
-      const float gain = level.stddev / std_i;
-      workspace.error = gain * (workspace.warped.array() - mean_i).matrix() - level.centered;
-      gradient.noalias() = level.steepest.transpose() * workspace.error;
-      hessian = level.hessian;
-    } else {
-      // Part of the window left the image: statistics and Hessian of the remaining pixels.
-      double sum_i = 0, sum_ii = 0, sum_t = 0, sum_tt = 0;
-      for (int k = 0; k < n; ++k) {
-        if (!workspace.valid[static_cast<size_t>(k)]) continue;
-        const double i = workspace.warped[k], t = level.intensity[k];
-        sum_i += i, sum_ii += i * i, sum_t += t, sum_tt += t * t;
-      }
-      const double mean_i = sum_i / valid, mean_t = sum_t / valid;
-      const double std_i = std::sqrt(std::max(0.0, sum_ii / valid - mean_i * mean_i));
-      const double std_t = std::sqrt(std::max(0.0, sum_tt / valid - mean_t * mean_t));
-      if (std_i < 1e-3 || std_t < 1e-3) return false;
-      const float gain = static_cast<float>(std_t / std_i);
-      gradient.setZero();
-      Eigen::Matrix<float, 6, 6> partial = Eigen::Matrix<float, 6, 6>::Zero();
-      Eigen::Matrix<float, 6, 1> sd_sum = Eigen::Matrix<float, 6, 1>::Zero();
-      for (int k = 0; k < n; ++k) {
-        if (!workspace.valid[static_cast<size_t>(k)]) continue;
-        const float e = gain * (workspace.warped[k] - static_cast<float>(mean_i)) -
-                        (level.intensity[k] - static_cast<float>(mean_t));
-        const Eigen::Matrix<float, 6, 1> sd = level.steepest.row(k).transpose();
-        gradient += sd * e;
-        partial += sd * sd.transpose();
-        sd_sum += sd;
-      }
-      // Centred over the pixels that remain (the offset is estimated from them alone).
-      hessian = (partial - sd_sum * sd_sum.transpose() / static_cast<float>(valid)).cast<double>();
-    }
-    // A little damping keeps the deformation put where the texture does not constrain it.
-    hessian.diagonal().array() += 1e-6 * hessian.trace() + 1e-9;
-    const Eigen::Matrix<double, 6, 1> dp = hessian.ldlt().solve(gradient.cast<double>());
-    if (!dp.allFinite()) return false;
-
-    // Inverse composition: W <- W o W(dp)^-1, W(dp): x -> (I + D) x + d.
-    Eigen::Matrix2d I_plus_D;
-    I_plus_D << 1 + dp(0), dp(2), dp(1), 1 + dp(3);
-    if (std::abs(I_plus_D.determinant()) < 1e-6) return false;
-    const Eigen::Matrix2d A_new = A * I_plus_D.inverse();
-    const Eigen::Vector2d b_new = b - A_new * dp.segment<2>(4);
-    // Largest motion of any window corner.
-    double step = 0;
-    for (const double sx : {-r, r})
-      for (const double sy : {-r, r})
-        step = std::max(step, ((A_new - A) * Eigen::Vector2d(sx, sy) + (b_new - b)).norm());
-    A = A_new;
-    b = b_new;
-    last_step = step;
-    if (step < options.epsilon_px) break;
+    const bool textured =
+        valid == level.support_count
+            ? normal_equations_full(level, valid, workspace, gradient, hessian)
+            : normal_equations_partial(level, valid, workspace, gradient, hessian);
+    if (!textured) return false;
+    Eigen::Matrix<double, 6, 1> dp;
+    if (!solve_damped(hessian, gradient, dp)) return false;
+    if (!compose_inverse(dp, radius_, A, b, last_step)) return false;
+    if (last_step < options.epsilon_px) break;
   }
   // The workspace still holds the last patch sampled (the final update moved it < epsilon).
   ncc = correlation_at(level_index, valid, workspace);
-  // Diverged: the window collapsed, exploded, or wandered off by more than its size.
-  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(A);
-  const auto singular = svd.singularValues();
-  if (!(singular(0) < 4.0 && singular(1) > 0.25)) return false;
-  if ((b - b_start).norm() > 2.0 * window_px_) return false;
-  return last_step < 10.0 * options.epsilon_px || last_step < 0.05;
+  return settled(A, b - b_start, window_px_, last_step, options.epsilon_px);
 }
 
 TemplateAlignResult AnchorTemplate::align(const FramePyramid& frame, AffineWarp& warp,

@@ -110,6 +110,17 @@ class AnchorTemplate {
   // Samples the level image under the warp (level pixels); returns the in-image pixel count.
   int sample(const cv::Mat& image, const Eigen::Matrix2d& A, const Eigen::Vector2d& b,
              Workspace& workspace) const;
+  // The Gauss-Newton gradient and Hessian of one iteration, under the brightness model
+  // frame = gain * template + offset, from the patch in `workspace` (`valid` pixels in the
+  // image). _full: every support pixel is in the image, the level's precomputed statistics and
+  // Hessian hold (writes workspace.error); _partial: over the pixels that remain. False when
+  // the patch (or, partial, the template there) is flat.
+  bool normal_equations_full(const Level& level, int valid, Workspace& workspace,
+                             Eigen::Matrix<float, 6, 1>& gradient,
+                             Eigen::Matrix<double, 6, 6>& hessian) const;
+  bool normal_equations_partial(const Level& level, int valid, const Workspace& workspace,
+                                Eigen::Matrix<float, 6, 1>& gradient,
+                                Eigen::Matrix<double, 6, 6>& hessian) const;
   // Gauss-Newton at one level; `ncc` gets the correlation of the last sampled patch.
   bool align_level(const cv::Mat& image, int level, Eigen::Matrix2d& A, Eigen::Vector2d& b,
                    const TemplateAlignOptions& options, Workspace& workspace, int& iterations,
