@@ -3,25 +3,11 @@
 #include "core/common/error.hpp"
 
 namespace gv2r::core {
+namespace {
 
-RansacSolver parse_ransac_solver(const std::string& text) {
-  if (text == "p3p") return RansacSolver::p3p;
-  if (text == "opencv_epnp") return RansacSolver::opencv_epnp;
-  throw InputError("verify.ransac_solver: '" + text + "' is not a solver (p3p | opencv_epnp)");
-}
-
-VerifyParams VerifyParams::at_image_width(int width) const {
-  VerifyParams scaled = *this;
-  const double s = static_cast<double>(width) / reference_width_px;
-  scaled.ransac_threshold_px *= s;
-  scaled.eps_mean_px *= s;
-  scaled.eps_max_px *= s;
-  scaled.pose_noise_floor_px *= s;
-  scaled.reference_width_px = static_cast<double>(width);
-  return scaled;
-}
-
-VerifyParams VerifyParams::from_config(const Config& config) {
+// Every key of the `verify` section, in the order they are read; only the RANSAC seed is
+// checked here (it must not be negative before it becomes unsigned).
+VerifyParams read_verify_section(const Config& config) {
   VerifyParams p;
   p.filter = config.get<bool>("verify.filter");
   p.ransac_threshold_px = config.get<double>("verify.ransac_threshold_px");
@@ -63,6 +49,11 @@ VerifyParams VerifyParams::from_config(const Config& config) {
   p.smooth_window = config.get<int>("verify.smooth_window");
   p.smooth_order = config.get<int>("verify.smooth_order");
   p.early_reject = config.get<bool>("verify.early_reject");
+  return p;
+}
+
+// Throws InputError naming the first key whose value is out of its range.
+void require_valid(const VerifyParams& p) {
   require_input(p.ransac_threshold_px > 0, "verify.ransac_threshold_px: must be positive");
   require_input(p.ransac_iterations > 0, "verify.ransac_iterations: must be positive");
   require_input(p.ransac_confidence > 0 && p.ransac_confidence < 1,
@@ -102,6 +93,30 @@ VerifyParams VerifyParams::from_config(const Config& config) {
                 "verify.smooth_window: must be a positive odd number of frames");
   require_input(p.smooth_order >= 0 && p.smooth_order < p.smooth_window,
                 "verify.smooth_order: must be below verify.smooth_window");
+}
+
+}  // namespace
+
+RansacSolver parse_ransac_solver(const std::string& text) {
+  if (text == "p3p") return RansacSolver::p3p;
+  if (text == "opencv_epnp") return RansacSolver::opencv_epnp;
+  throw InputError("verify.ransac_solver: '" + text + "' is not a solver (p3p | opencv_epnp)");
+}
+
+VerifyParams VerifyParams::at_image_width(int width) const {
+  VerifyParams scaled = *this;
+  const double s = static_cast<double>(width) / reference_width_px;
+  scaled.ransac_threshold_px *= s;
+  scaled.eps_mean_px *= s;
+  scaled.eps_max_px *= s;
+  scaled.pose_noise_floor_px *= s;
+  scaled.reference_width_px = static_cast<double>(width);
+  return scaled;
+}
+
+VerifyParams VerifyParams::from_config(const Config& config) {
+  VerifyParams p = read_verify_section(config);
+  require_valid(p);
   return p;
 }
 
