@@ -112,7 +112,6 @@ IkWorkspace::IkWorkspace(const KinematicChain& chain)
       lower(chain.lower_limits()),
       upper(chain.upper_limits()),
       mid(chain.mid_range()),
-      half_range(0.5 * (chain.upper_limits() - chain.lower_limits())),
       J_pinv(chain.dof(), 6),
       N(chain.dof(), chain.dof()) {}
 

@@ -74,7 +74,7 @@ class IkWorkspace {
   std::vector<Pose> frames;
   std::vector<bool> frozen;
   Jacobian J;
-  Eigen::VectorXd q, dq, null_step, lower, upper, mid, half_range;
+  Eigen::VectorXd q, dq, null_step, lower, upper, mid;
   Eigen::Matrix<double, 6, 6> JJt;
   Eigen::Matrix<double, 6, 1> error, y;
   Eigen::MatrixXd J_pinv, N;
