@@ -128,25 +128,30 @@ class BodyTreeBuilder {
     const bool finger = is_finger(link.name);
     for (size_t i = 0; i < link.collision_array.size(); ++i) {
       const auto& collision = *link.collision_array[i];
-      XmlNode& geom = body.add("geom");
-      geom.set("name", "robot/" + link.name + "/" + std::to_string(i));
-      set_geometry(geom, *collision.geometry, where_ + ": link " + link.name);
-      set_pose(geom, collision.origin);
+      XmlNode& geom = add_geom(link, i, *collision.geometry, collision.origin, body);
       // Robot geoms touch the scene but not each other (contype 2 / conaffinity 1).
-      geom.set("group", kRobotGeomGroup).set("contype", 2).set("conaffinity", 1);
-      geom.set("rgba", colour_of(link, i));
+      geom.set("contype", 2).set("conaffinity", 1);
       if (finger) geom.set("condim", 4).set("friction", options_.finger_friction);
     }
     // Visuals without a matching collision element are drawn but never collide.
     for (size_t i = link.collision_array.size(); i < link.visual_array.size(); ++i) {
       const auto& visual = *link.visual_array[i];
-      XmlNode& geom = body.add("geom");
-      geom.set("name", "robot/" + link.name + "/" + std::to_string(i));
-      set_geometry(geom, *visual.geometry, where_ + ": link " + link.name);
-      set_pose(geom, visual.origin);
-      geom.set("group", kRobotGeomGroup).set("contype", 0).set("conaffinity", 0);
-      geom.set("rgba", colour_of(link, i));
+      add_geom(link, i, *visual.geometry, visual.origin, body)
+          .set("contype", 0)
+          .set("conaffinity", 0);
     }
+  }
+
+  // Geom i of `link` in the robot's geom group, named and coloured; contacts are the caller's.
+  XmlNode& add_geom(const urdf::Link& link, size_t i, const urdf::Geometry& geometry,
+                    const urdf::Pose& origin, XmlNode& body) const {
+    XmlNode& geom = body.add("geom");
+    geom.set("name", "robot/" + link.name + "/" + std::to_string(i));
+    set_geometry(geom, geometry, where_ + ": link " + link.name);
+    set_pose(geom, origin);
+    geom.set("group", kRobotGeomGroup);
+    geom.set("rgba", colour_of(link, i));
+    return geom;
   }
 
   // A revolute (arm) or prismatic (finger) joint with its damping and armature.

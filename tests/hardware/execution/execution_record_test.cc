@@ -45,20 +45,32 @@ core::Plan small_plan() {
   return plan;
 }
 
-TEST(ExecutionRecord, EveryStreamedTargetIsRecordedWithItsPhaseAndTcp) {
-  const auto chain =
-      core::KinematicChain::from_urdf_file(core::KinematicChain::default_urdf_path());
+// `arm`, a gripper that closes on a 3 cm object and a blank camera.
+Backend small_backend(std::unique_ptr<Arm> arm) {
   Backend backend;
-  backend.arm = std::make_unique<fake::KinematicFakeArm>(Eigen::VectorXd::Zero(7), 0.02);
+  backend.arm = std::move(arm);
   auto gripper = std::make_unique<fake::KinematicFakeGripper>(0.08);
   gripper->set_object_width(0.03);
   backend.gripper = std::move(gripper);
   backend.camera = std::make_unique<BlankCamera>();
+  return backend;
+}
+
+ExecutionOptions short_options() {
   ExecutionOptions options;
   options.descent_duration_s = 0.4;
   options.settle_s = 0.2;
+  return options;
+}
+
+TEST(ExecutionRecord, EveryStreamedTargetIsRecordedWithItsPhaseAndTcp) {
+  const auto chain =
+      core::KinematicChain::from_urdf_file(core::KinematicChain::default_urdf_path());
+  Backend backend =
+      small_backend(std::make_unique<fake::KinematicFakeArm>(Eigen::VectorXd::Zero(7), 0.02));
   const core::Plan plan = small_plan();
-  const ExecutionResult r = execute_plan(backend, chain, plan, {}, cv::Mat(), options, nullptr);
+  const ExecutionResult r =
+      execute_plan(backend, chain, plan, {}, cv::Mat(), short_options(), nullptr);
   ASSERT_TRUE(r.completed) << r.failure_detail;
   EXPECT_DOUBLE_EQ(r.control_period_s, 0.02);
   // One sample per stream period of each phase (+-1 for the rounding of duration / period).
@@ -129,15 +141,8 @@ class LaggingArm : public fake::KinematicFakeArm {
 TEST(ExecutionRecord, TheJointStatesAreWhatTheArmReportedAtEveryCameraRead) {
   const auto chain =
       core::KinematicChain::from_urdf_file(core::KinematicChain::default_urdf_path());
-  Backend backend;
-  backend.arm = std::make_unique<LaggingArm>(Eigen::VectorXd::Zero(7), 0.02);
-  auto gripper = std::make_unique<fake::KinematicFakeGripper>(0.08);
-  gripper->set_object_width(0.03);
-  backend.gripper = std::move(gripper);
-  backend.camera = std::make_unique<BlankCamera>();
-  ExecutionOptions options;
-  options.descent_duration_s = 0.4;
-  options.settle_s = 0.2;
+  Backend backend = small_backend(std::make_unique<LaggingArm>(Eigen::VectorXd::Zero(7), 0.02));
+  ExecutionOptions options = short_options();
   options.measure_period_s = 0.1;
   const ExecutionResult r =
       execute_plan(backend, chain, small_plan(), {}, cv::Mat(), options, nullptr);
