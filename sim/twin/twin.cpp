@@ -392,15 +392,19 @@ RenderedFrame Twin::render(const RenderOptions& options) {
 }
 
 cv::Mat Twin::render_witness() {
-  if (!witness_renderer_)
+  if (!witness_renderer_) {
     witness_renderer_ = std::make_unique<Renderer>(model_.get(), kWitnessCameraName,
                                                    options_.image_width, options_.image_height);
-  mj_kinematics(model_.get(), data_.get());
-  mj_camlight(model_.get(), data_.get());
+    witness_data_ = make_data(model_.get());
+  }
+  // On a copy of the state: looking must not change the simulation in any bit.
+  mj_copyData(witness_data_.get(), model_.get(), data_.get());
+  mj_kinematics(model_.get(), witness_data_.get());
+  mj_camlight(model_.get(), witness_data_.get());
   RenderOptions options;
   options.depth = false;
   options.segmentation = false;
-  return witness_renderer_->render(data_.get(), options).rgb;
+  return witness_renderer_->render(witness_data_.get(), options).rgb;
 }
 
 hw::RgbdFrame Twin::capture() {

@@ -148,6 +148,7 @@ class Twin {
   DataPtr data_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<Renderer> witness_renderer_;
+  DataPtr witness_data_;  // the state the witness renders (a copy)
 
   std::vector<int> arm_qpos_, arm_dof_, arm_actuator_;
   std::vector<int> finger_qpos_, finger_dof_, finger_actuator_;

@@ -143,6 +143,19 @@ std::vector<std::string> nonrigid_only(bool corrupted) {
   return s;
 }
 
+// The execution videos (the camera's and the third-person witness's) only look: the physics and
+// so every result are the same to the last bit with and without them.
+TEST(SimTrial, FilmingTheExecutionChangesNoResult) {
+  const fs::path filmed_dir = out_dir("filmed");
+  const SimTrialOutcome filmed = trial("lifting", 2, ci_config(), filmed_dir, true);
+  const SimTrialOutcome unfilmed = trial("lifting", 2, ci_config(), out_dir("unfilmed"), false);
+  ASSERT_TRUE(fs::is_regular_file(filmed_dir / "execution_witness.mp4"));
+  for (const char* key : {"success", "selected", "motion_error", "execution_error", "task_check"})
+    EXPECT_EQ(filmed.trial_json[key], unfilmed.trial_json[key]) << key;
+  EXPECT_EQ(filmed.trial_json["execution"]["joint_states"],
+            unfilmed.trial_json["execution"]["joint_states"]);
+}
+
 TEST(SimTrial, FilterRejectsNonRigidCandidatesAndAcceptsCleanOnesOfTheSameScene) {
   const SimTrialOutcome corrupted =
       trial("lifting", 3, ci_config(nonrigid_only(true)), out_dir("filter_nonrigid"));
