@@ -13,7 +13,6 @@
 namespace gv2r::core {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr int kPadBins = 10;                  // pad-width coverage resolution
 constexpr double kTipMarginFraction = 0.2;    // touching this far from the tips is full margin
 constexpr double kRecentreThreshold = 0.001;  // pads slide to the touch points beyond this
@@ -187,9 +186,9 @@ AntipodalSampler::AntipodalSampler(const GraspScene& scene, const GripperModel& 
       gripper_(gripper),
       options_(options),
       points_(scene.object_points()),
-      max_up_(std::sin(options.max_approach_elevation_deg * kPi / 180.0)),
+      max_up_(std::sin(options.max_approach_elevation_deg * std::numbers::pi / 180.0)),
       cos_cone_(std::cos(std::atan(options.friction_coefficient))),
-      slack_(options.silhouette_normal_slack_deg * kPi / 180.0),
+      slack_(options.silhouette_normal_slack_deg * std::numbers::pi / 180.0),
       camera_base_(scene.T_base_camera().translation()),
       half_stroke_(0.5 * gripper.max_opening_m),
       half_finger_width_(0.5 * gripper.finger_width_m),
@@ -262,7 +261,7 @@ void AntipodalSampler::project_neighbours(const ApproachFrame& frame) {
 
 void AntipodalSampler::sweep_closing_axes(const ApproachFrame& frame) {
   for (int k = 0; k < options_.closing_angles; ++k) {
-    const double theta = kPi * k / options_.closing_angles;
+    const double theta = std::numbers::pi * k / options_.closing_angles;
     const double c = std::cos(theta), s = std::sin(theta);
     build_slab(c, s, 0.0, base_slab_);
     for (double insertion : options_.insertion_depths_m)
@@ -272,9 +271,9 @@ void AntipodalSampler::sweep_closing_axes(const ApproachFrame& frame) {
 }
 
 // The hypothesis at the sampled closing axis (c, s), turned to where the contact normals point (the
-// sampled axes are kPi / closing_angles apart) when the turned one is valid and better, then slid
-// along y to where the jaws touch (a single view often shows the widest visible chord at one edge
-// of the pads) when the re-centred one is valid.
+// sampled axes are std::numbers::pi / closing_angles apart) when the turned one is valid and
+// better, then slid along y to where the jaws touch (a single view often shows the widest visible
+// chord at one edge of the pads) when the re-centred one is valid.
 std::optional<GraspCandidate> AntipodalSampler::refined_hypothesis(const ApproachFrame& frame,
                                                                    double c, double s,
                                                                    double insertion) {
@@ -509,7 +508,7 @@ std::vector<GraspCandidate> AntipodalSampler::rank_and_suppress() {
 // Within nms_distance_m and nms_angle_deg of a kept (better) candidate.
 bool AntipodalSampler::suppressed(const std::vector<GraspCandidate>& kept,
                                   const GraspCandidate& candidate) const {
-  const double nms_angle = options_.nms_angle_deg * kPi / 180.0;
+  const double nms_angle = options_.nms_angle_deg * std::numbers::pi / 180.0;
   for (const auto& k : kept)
     if (translation_distance(k.T_base_tcp, candidate.T_base_tcp) < options_.nms_distance_m &&
         grasp_rotation_distance(k.T_base_tcp, candidate.T_base_tcp) < nms_angle)
@@ -551,7 +550,7 @@ AntipodalOptions AntipodalOptions::from_config(const Config& config) {
 double grasp_rotation_distance(const Pose& a, const Pose& b) {
   Pose b_flipped = b;
   b_flipped.linear() =
-      b.linear() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      b.linear() * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return std::min(rotation_distance(a, b), rotation_distance(a, b_flipped));
 }
 

@@ -14,8 +14,6 @@
 namespace gv2r::core {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // The mask's pixels with valid depth, row by row.
 std::vector<cv::Point> object_pixels(const cv::Mat& mask, const cv::Mat& depth_m) {
   std::vector<cv::Point> pixels;
@@ -273,7 +271,7 @@ void GraspScene::fit_table() {
   if (points.size() < 50) return;
   std::mt19937_64 rng(options_.seed + 1);
   std::uniform_int_distribution<size_t> pick(0, points.size() - 1);
-  const double min_up = std::cos(options_.table_max_tilt_deg * kPi / 180.0);
+  const double min_up = std::cos(options_.table_max_tilt_deg * std::numbers::pi / 180.0);
   size_t best_count = 0;
   Plane best;
   for (int iteration = 0; iteration < 200; ++iteration) {

@@ -61,23 +61,4 @@ std::optional<double> median_valid_depth(const cv::Mat& depth_m, const cv::Mat& 
   return median(values, EvenMedian::mean);
 }
 
-DepthCompensator::DepthCompensator(const Pose& T_base_camera, const DepthCompensationParams& params)
-    : T_base_camera_(T_base_camera), params_(params) {}
-
-bool DepthCompensator::calibrate(const Pose& T_base_tcp_at_grasp,
-                                 std::optional<double> measured_depth_m) {
-  if (!valid_depth(measured_depth_m)) return false;
-  offset_m_ = *measured_depth_m - expected_depth(T_base_camera_, T_base_tcp_at_grasp.translation());
-  calibrated_ = true;
-  return true;
-}
-
-DepthCorrection DepthCompensator::correct(const Pose& T_base_tcp_nominal,
-                                          std::optional<double> measured_depth_m) const {
-  if (!calibrated_)
-    return compensate_depth(T_base_tcp_nominal, std::nullopt, 0.0, T_base_camera_, params_);
-  const double d_exp = expected_depth(T_base_camera_, T_base_tcp_nominal.translation()) + offset_m_;
-  return compensate_depth(T_base_tcp_nominal, measured_depth_m, d_exp, T_base_camera_, params_);
-}
-
 }  // namespace gv2r::core

@@ -52,30 +52,4 @@ DepthCorrection compensate_depth(const Pose& T_base_tcp_nominal,
 std::optional<double> median_valid_depth(const cv::Mat& depth_m, const cv::Mat& mask,
                                          int min_valid_pixels = 1);
 
-/// The law with the constant surface-to-TCP depth offset removed: the measured region is the
-/// object's visible surface, which at grasp time sits a fixed distance in front of (or behind)
-/// the TCP. calibrate() stores offset = d_rs(0) - d_exp(0); correct() then uses
-/// e_d = d_rs - (d_exp + offset), so the fixed offset is not "corrected".
-class DepthCompensator {
- public:
-  DepthCompensator(const Pose& T_base_camera, const DepthCompensationParams& params);
-
-  /// Records the offset at grasp time. Returns false (and stays uncalibrated) when the
-  /// measurement is invalid.
-  bool calibrate(const Pose& T_base_tcp_at_grasp, std::optional<double> measured_depth_m);
-  bool calibrated() const { return calibrated_; }
-  double offset_m() const { return offset_m_; }
-
-  /// Commanded pose for one nominal pose. Before a successful calibrate() the correction is
-  /// zero (the offset is unknown), as it is without a valid measurement.
-  DepthCorrection correct(const Pose& T_base_tcp_nominal,
-                          std::optional<double> measured_depth_m) const;
-
- private:
-  Pose T_base_camera_;
-  DepthCompensationParams params_;
-  bool calibrated_ = false;
-  double offset_m_ = 0.0;
-};
-
 }  // namespace gv2r::core

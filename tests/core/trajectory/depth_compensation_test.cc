@@ -91,31 +91,6 @@ TEST(DepthCompensation, MedianOfTheValidDepthsInTheRegion) {
   EXPECT_FALSE(median_valid_depth(depth, cv::Mat::zeros(2, 4, CV_8U)).has_value());
 }
 
-TEST(DepthCompensator, CalibratesTheSurfaceToTcpOffset) {
-  const Pose T_base_camera = camera_looking_along_base_x();
-  DepthCompensator compensator(T_base_camera, kParams);
-  const Pose grasp = make_pose(Eigen::Vector3d(0.3, 0.0, 0.2), Eigen::Quaterniond::Identity());
-  // Before calibration: no correction even with a measurement.
-  EXPECT_FALSE(compensator.correct(grasp, 1.0).applied);
-  EXPECT_FALSE(compensator.calibrate(grasp, std::nullopt));
-  EXPECT_FALSE(compensator.calibrated());
-  // The visible surface is 3 cm in front of the TCP (d_exp = 1.2).
-  ASSERT_TRUE(compensator.calibrate(grasp, 1.17));
-  EXPECT_NEAR(compensator.offset_m(), -0.03, 1e-12);
-  // Later the nominal TCP moved 5 cm towards the camera and the surface followed exactly:
-  // nothing to correct.
-  const Pose later = make_pose(Eigen::Vector3d(0.25, 0.0, 0.3), Eigen::Quaterniond::Identity());
-  const DepthCorrection none = compensator.correct(later, 1.12);
-  EXPECT_TRUE(none.applied);
-  EXPECT_NEAR(none.correction_m, 0.0, 1e-12);
-  // The surface is 1 cm farther than expected: 4 mm along +x.
-  const DepthCorrection some = compensator.correct(later, 1.13);
-  EXPECT_NEAR(some.correction_m, 0.004, 1e-12);
-  EXPECT_NEAR(some.T_base_cmd.translation().x(), 0.254, 1e-12);
-  // No measurement: no correction.
-  EXPECT_FALSE(compensator.correct(later, std::nullopt).applied);
-}
-
 TEST(DepthCompensation, ParametersComeFromTheConfig) {
   const DepthCompensationParams p = DepthCompensationParams::from_config(Config());
   EXPECT_DOUBLE_EQ(p.gain, 0.4);
