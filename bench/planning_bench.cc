@@ -1,4 +1,4 @@
-// Stage 3 benchmarks (their numbers are reported, never asserted in tests):
+// Phase 4 benchmarks (their numbers are reported, never asserted in tests):
 //   BM_IkFeasibilityAndSmoothing/153  — per-frame IK warm-started, velocity-limited timing,
 //       spline + Savitzky-Golay joint smoothing and the FK back-check of a 153-frame trajectory
 //       (the paper: 0.5 s in PyBullet; target < 20 ms);

@@ -68,7 +68,7 @@ struct TrialRecord {
   bool success = false;
   core::TrialFailure failure = core::TrialFailure::task_not_achieved;
 
-  // Stage 1-2 statistics.
+  // Phase 1-3 statistics (anchors, tracking, verification).
   int candidates_drawn =
       0;  // generated candidates evaluated before one was accepted or the budget ran out
   int candidates_accepted = 0;                  // of those, how many passed verification

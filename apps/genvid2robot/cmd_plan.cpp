@@ -1,4 +1,4 @@
-// `genvid2robot plan`: Stage 3 on files. Scene bundle + verification result (result.json from
+// `genvid2robot plan`: Phase 4 on files. Scene bundle + verification result (result.json from
 // `verify`, or --candidates DIR to run verify first, into <out>/verify/)
 // [+ AnyGrasp/graspnetAPI grasps .npy] -> plan.json (selected grasp, TCP trajectory,
 // joint trajectory with timestamps, per-frame feasibility) and config.yaml. Exit 3 when no
@@ -58,7 +58,7 @@ const bool kRegistered = register_command(
        auto options = std::make_shared<PlanOptions>();
        auto* cmd = app.add_subcommand(
            "plan",
-           "Stage 3: grasp selection (built-in antipodal sampler or --grasps), TCP induction, "
+           "Phase 4: grasp selection (built-in antipodal sampler or --grasps), TCP induction, "
            "IK feasibility, joint smoothing -> plan.json. Exit 0 when the plan is feasible, 3 "
            "when no feasible plan exists, 2 when result.json selects a candidate the "
            "acceptance gate does not accept (resolved verify parameters).");

@@ -1,6 +1,6 @@
 // Registers the methods of docs/architecture.md with the experiment runner
 // (experiments/method_registry): each runs one trial in the twin (sim::run_sim_trial) with its own
-// Stage 1-2 motion estimator and the shared grasp source, IK checker and execution, and reports a
+// motion estimator (Phases 1-3) and the shared grasp source, IK checker and execution, and reports a
 // row of trials.csv. Registered here, in a file linked into the binary, so the linker keeps it.
 
 #include <cmath>

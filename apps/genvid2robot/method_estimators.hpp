@@ -1,5 +1,5 @@
 #pragma once
-// Method name (docs/architecture.md) -> its Stage 1-2 motion estimator. Everything after the
+// Method name (docs/architecture.md) -> its motion estimator (Phases 1-3). Everything after the
 // estimator (grasp source, IK checker, execution) is shared by all methods, as in the paper.
 
 #include <memory>

@@ -444,7 +444,7 @@ sensor:                       # RealSense D435-like degradation of the twin's ca
   calibration_rotation_rad: 0.005   # size of the rotation error (0.29 deg)
   seed: 0                     # mixed with the scene seed for noise and residual directions
 
-baselines:                    # reproduced-style baselines (experiments/baselines/): Stage 1-2 only, they share grasp, IK and execution
+baselines:                    # reproduced-style baselines (experiments/baselines/): Phases 1-3 only (the motion estimate), they share grasp, IK and execution
                               # [ours: the paper reproduces the baselines without giving their
                               # parameters; these are the project's]
   mono_depth_png_scale: 0.0002  # estimated-depth units per value of a candidate's mono_depth PNG (as the twin's videogen.mono_depth.png_scale); the per-video affine map stays unknown

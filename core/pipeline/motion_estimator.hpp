@@ -30,7 +30,7 @@ class MotionEstimator {
                              const VerifyRunOptions& options) = 0;
 };
 
-/// GenVid2Robot's Stage 1-2: anchors, tracking, per-frame PnP/RANSAC verification,
+/// GenVid2Robot's Phases 1-3: anchors, tracking, per-frame PnP/RANSAC verification,
 /// selection and smoothing (run_verify over the batch's videos).
 std::unique_ptr<MotionEstimator> make_rigid_verification_estimator();
 

@@ -1,5 +1,5 @@
 #pragma once
-// Stage 3 planning on files: from the observation (scene bundle), the verified motion
+// Phase 4 planning on files: from the observation (scene bundle), the verified motion
 // (result.json) and the configuration to an executable joint trajectory —
 //   grasp candidates (built-in antipodal sampler, or AnyGrasp/graspnetAPI candidates given by
 //   the caller) -> mask-constrained selection S_j (trajectory-aware by default)
@@ -45,7 +45,7 @@ struct Plan {
   PlanTimings timings;
 };
 
-/// Plans Stage 3. `external_grasps` (base frame, e.g. read_anygrasp_npy) replaces the built-in
+/// Plans Phase 4. `external_grasps` (base frame, e.g. read_anygrasp_npy) replaces the built-in
 /// sampler when given. Throws InputError on invalid configuration values.
 Plan make_plan(const SceneBundle& scene, const VerificationResult& verification,
                const Config& config, const KinematicChain& chain, const GripperModel& gripper,

@@ -1,4 +1,4 @@
-// GenVid2Robot's own Stage 1-2 behind the MotionEstimator interface (motion_estimator.hpp).
+// GenVid2Robot's own Phases 1-3 behind the MotionEstimator interface (motion_estimator.hpp).
 
 #include "core/pipeline/motion_estimator.hpp"
 #include "core/tracking/tracking_params.hpp"

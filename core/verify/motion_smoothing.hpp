@@ -1,5 +1,5 @@
 #pragma once
-// From the selected candidate's raw per-frame poses to the motion handed to Stage 3: short
+// From the selected candidate's raw per-frame poses to the motion handed to Phase 4: short
 // invalid intervals filled by SE(3) interpolation (kept verified:false), translation and
 // rotation (unit quaternions after sign alignment) smoothed by Savitzky-Golay, and the result
 // expressed in the robot base frame: dT_base = T_base_camera dT_camera T_base_camera^-1.

@@ -1,6 +1,6 @@
 #pragma once
-// The skeleton of the reproduced-style baselines' Stage 1-2 (rigvid_style, novaflow_style,
-// rekep_style), a template method. BaselineEstimator::estimate
+// The skeleton of the reproduced-style baselines' motion estimate, Phases 1-3 (rigvid_style,
+// novaflow_style, rekep_style), a template method. BaselineEstimator::estimate
 //  1. begins the call: the method's parameters and input checks (begin(), which returns the
 //     call's BaselineSteps);
 //  2. samples the method's points on the observation's object (timed as `anchors`; they are

@@ -1,5 +1,5 @@
 #pragma once
-// Lookup of the reproduced-style baselines' Stage 1-2 estimators by method name
+// Lookup of the reproduced-style baselines' motion estimators (Phases 1-3) by method name
 // (docs/architecture.md: rigvid_style, novaflow_style, rekep_style). Each returns a core::VerifyRun
 // like run_verify, so everything after it (grasp source, IK checker, execution) is shared with
 // GenVid2Robot. The factories themselves are in rigvid_style.hpp, novaflow_style.hpp and

@@ -1,6 +1,6 @@
 #pragma once
 // Calibration of an estimated (monocular) depth video against the real first depth frame, the
-// two ways the peers do it (shared/reference/peers.md): RIGVid's ONE affine fit
+// two ways the peer systems do it: RIGVid's ONE affine fit
 // alpha * d + beta by least squares on a window at the mask median, NovaFlow's ONE median
 // scale. The map found on frame 0 is applied to every frame of the video.
 

@@ -1,5 +1,5 @@
 #pragma once
-// NovaFlow-style motion estimation (Li et al. 2025, shared/reference/peers.md), Stage 1-2 of
+// NovaFlow-style motion estimation (Li et al. 2025), Phases 1-3 of
 // the `novaflow_style` method. Per candidate:
 //  1. dense object flow: the object-mask pixels of the real first frame on a grid
 //     (baselines.novaflow.grid_stride_px, away from the mask edge) followed through the video

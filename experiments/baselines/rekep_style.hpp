@@ -1,5 +1,5 @@
 #pragma once
-// ReKep-style motion estimation (Huang et al. 2024, shared/reference/peers.md), Stage 1-2 of
+// ReKep-style motion estimation (Huang et al. 2024), Phases 1-3 of
 // the `rekep_style` method. Per candidate:
 //  1. keypoints: KMeans with 5 centres per part mask (our anchor sampler's semantic strategy,
 //     whatever anchors.strategy says), tracked with the configured tracker;

@@ -1,5 +1,5 @@
 #pragma once
-// RIGVid-style motion estimation (Patel et al. 2025, shared/reference/peers.md), Stage 1-2 of
+// RIGVid-style motion estimation (Patel et al. 2025), Phases 1-3 of
 // the `rigvid_style` method. No rigid-geometric filter: semantic screening happens before,
 // in the run. Per candidate:
 //  1. the estimated depth video (CandidateVideo::mono_depth) is aligned to the real first

@@ -1,7 +1,7 @@
 #pragma once
 // One trial of the whole pipeline against a backend (docs/architecture.md "Data flow"):
-//   snapshot O0 -> [draw candidates -> semantic screen -> Stage 1-2 motion estimate]* until one
-//   is selected or the budget is spent -> Stage 3 plan (grasp, induction, IK, smoothing) ->
+//   snapshot O0 -> [draw candidates -> semantic screen -> Phases 1-3 motion estimate]* until one
+//   is selected or the budget is spent -> Phase 4 plan (grasp, induction, IK, smoothing) ->
 //   execution with bounded depth compensation (executor.hpp) -> task check.
 // It is the same for every backend and method: the backend, the candidate source, the
 // screen, the motion estimator and the task check are interfaces given by the caller. Nothing

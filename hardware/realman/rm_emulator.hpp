@@ -1,6 +1,6 @@
 #pragma once
 // A protocol-faithful RealMan controller emulator: a TCP server on 127.0.0.1 only that
-// answers the JSON messages of shared/reference/realman-json.md from the state of any
+// answers the JSON messages of RealMan's protocol from the state of any
 // hw::Arm + hw::Gripper it is given (a kinematic fake in tests, the MuJoCo twin for
 // `genvid2robot sim serve-rm`), and moves them as the commands say. It logs every command it
 // receives and can inject faults (stop answering, close the connection, malformed JSON,

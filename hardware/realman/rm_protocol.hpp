@@ -1,5 +1,5 @@
 #pragma once
-// RealMan JSON/TCP protocol messages (shared/reference/realman-json.md): the commands the
+// RealMan JSON/TCP protocol messages (RealMan's JSON protocol documentation): the commands the
 // client sends and the replies it reads, plus the replies the emulator writes. Every message
 // is a JSON object; every command on the wire ends with "\r\n" (frame()). Commands are built
 // with nlohmann::ordered_json so the field order is the one the reference shows.

@@ -1,5 +1,5 @@
 #pragma once
-// RealSense D435-like depth degradation (shared/reference/realsense.md): Gaussian noise with
+// RealSense D435-like depth degradation (the Intel RealSense D400-series datasheet): Gaussian noise with
 // RMS = Z^2 * subpixel / (f_px * B), quantisation, holes at depth silhouettes, and the range
 // limits of the device. Each effect can be switched off.
 

@@ -1,6 +1,6 @@
 // The gate on real imagery: a real RGB-D frame re-rendered under known motions
 // (core/synthetic/rerender_case.hpp), verified as `genvid2robot verify` does, each accepted
-// motion (as handed to Stage 3: filled and smoothed) compared with the truth at every frame.
+// motion (as handed to Phase 4: filled and smoothed) compared with the truth at every frame.
 // The textured plant over 40 frames is the case. With the defaults (conditioning rule on) no
 // non-rigid or occluded candidate is accepted; with the paper's rules alone the 1.4x stretch
 // is. The rule does not yet hold every accepted rigid motion of this case within the 2 deg /
@@ -56,7 +56,7 @@ Verdicts verify_against_truth(const RerenderCase& c, const fs::path& out, bool p
     if (!candidate.accepted) continue;
     ++v.accepted;
     const auto& g = truth.at(candidate.name);
-    // The motion handed to Stage 3 (filled, smoothed), in camera coordinates, against the truth
+    // The motion handed to Phase 4 (filled, smoothed), in camera coordinates, against the truth
     // at every frame, in motion tolerances (2 deg / 10 mm).
     double worst = 0.0;
     for (const MotionSample& m :

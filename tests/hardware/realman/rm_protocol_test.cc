@@ -1,5 +1,5 @@
 // Conformance of every message the client sends and parses with
-// shared/reference/realman-json.md: field names and order, units, "\r\n" framing.
+// RealMan's JSON protocol documentation: field names and order, units, "\r\n" framing.
 
 #include "hardware/realman/rm_protocol.hpp"
 

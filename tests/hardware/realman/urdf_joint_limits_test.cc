@@ -13,7 +13,7 @@ namespace {
 TEST(UrdfJointLimits, ReadsTheRm75TableFromTheProjectUrdf) {
   const JointLimits limits = read_joint_limits(default_rm75_urdf_path(), rm75_arm_joint_names());
   ASSERT_EQ(limits.dof(), 7);
-  // shared/reference/rm75.md: ±3.106, ±2.2689, ±3.106, ±2.356, ±3.106, ±2.234, ±6.28; 3.14 rad/s.
+  // The RM75 manual: ±3.106, ±2.2689, ±3.106, ±2.356, ±3.106, ±2.234, ±6.28; 3.14 rad/s.
   const double upper[7] = {3.106, 2.2689, 3.106, 2.356, 3.106, 2.234, 6.28};
   for (int i = 0; i < 7; ++i) {
     EXPECT_DOUBLE_EQ(limits.upper_rad[i], upper[i]) << limits.names[i];
