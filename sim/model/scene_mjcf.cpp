@@ -38,7 +38,7 @@ void add_visual_settings(XmlNode& root, const SceneMjcfOptions& options) {
 TextureSpec table_texture_spec(const SceneMjcfOptions& options) {
   TextureSpec table_texture;
   table_texture.name = kTableMaterial;
-  table_texture.seed = Random::derive(options.seed, 11);
+  table_texture.seed = core::Random::derive(options.seed, 11);
   table_texture.style = TextureStyle::kWood;
   table_texture.base_rgb = {0.72, 0.60, 0.45};
   table_texture.accent_rgb = {0.55, 0.42, 0.30};

@@ -10,7 +10,7 @@ double depth_noise_rms_m(double z_m, const DepthNoiseOptions& options) {
 }
 
 cv::Mat apply_depth_noise(const cv::Mat& depth_m, const DepthNoiseOptions& options,
-                          Random& random) {
+                          core::Random& random) {
   CV_Assert(depth_m.type() == CV_32F);
   cv::Mat out = depth_m.clone();
   cv::Mat silhouette;

@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 
 namespace gv2r::sim {
 
@@ -27,6 +27,6 @@ double depth_noise_rms_m(double z_m, const DepthNoiseOptions& options);
 
 /// Returns a degraded copy of `depth_m` (CV_32F metres, 0 = invalid); deterministic in the
 /// state of `random`.
-cv::Mat apply_depth_noise(const cv::Mat& depth_m, const DepthNoiseOptions& options, Random& random);
+cv::Mat apply_depth_noise(const cv::Mat& depth_m, const DepthNoiseOptions& options, core::Random& random);
 
 }  // namespace gv2r::sim

@@ -21,7 +21,7 @@ double line_angle(double a, double b) {
 class DeliveryTask : public Task {
  public:
   explicit DeliveryTask(const TaskParams& params) : Task(params) {
-    Random random(Random::derive(params.seed, 2));
+    core::Random random(core::Random::derive(params.seed, 2));
     LayoutSampler layout(params.level, params.layout, params.seed);
     const Placement tool_at = layout.place({0.34, -0.14, 0.0}, 0.09);
     const Placement tray_at = layout.place({0.42, 0.14, 0.0}, 0.10);

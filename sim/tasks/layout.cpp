@@ -39,7 +39,7 @@ LayoutRange LayoutOptions::range(LayoutLevel level) const {
 }
 
 LayoutSampler::LayoutSampler(LayoutLevel level, const LayoutOptions& options, std::uint64_t seed)
-    : level_(level), range_(options.range(level)), random_(Random::derive(seed, 1)) {}
+    : level_(level), range_(options.range(level)), random_(core::Random::derive(seed, 1)) {}
 
 Placement LayoutSampler::place(const Placement& nominal, double footprint_radius_m) {
   constexpr double kMarginM = 0.02;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 
 namespace gv2r::sim {
 
@@ -49,7 +49,7 @@ class LayoutSampler {
   };
   LayoutLevel level_;
   LayoutRange range_;
-  Random random_;
+  core::Random random_;
   std::vector<Placed> placed_;
 };
 

@@ -14,11 +14,11 @@ using G = LiftingGeometry;
 class LiftingTask : public Task {
  public:
   explicit LiftingTask(const TaskParams& params) : Task(params) {
-    Random random(Random::derive(params.seed, 2));
+    core::Random random(core::Random::derive(params.seed, 2));
     LayoutSampler layout(params.level, params.layout, params.seed);
     const Placement pot_at = layout.place({0.34, 0.03, 0.0}, 0.09);
     // The lid turns with its own yaw on the pot (the knob's orientation varies).
-    Random lid_random(Random::derive(params.seed, 3));
+    core::Random lid_random(core::Random::derive(params.seed, 3));
     const double lid_yaw =
         pot_at.yaw + lid_random.uniform(-1.0, 1.0) * params.layout.range(params.level).yaw_rad;
     scene_.instruction = "lift the lid off the pot";

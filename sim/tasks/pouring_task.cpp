@@ -18,7 +18,7 @@ class PouringTask : public Task {
     core::require_input(
         params.success.pouring_spheres >= 10 && params.success.pouring_spheres <= 24,
         "sim.success.pouring_spheres: must be between 10 and 24");
-    Random random(Random::derive(params.seed, 2));
+    core::Random random(core::Random::derive(params.seed, 2));
     LayoutSampler layout(params.level, params.layout, params.seed);
     // The cup pours towards the bowl about the camera's viewing direction (its mount stands low
     // on the robot's right and looks along the tilt axis, sim.camera_mounts.pouring): the

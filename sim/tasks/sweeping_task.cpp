@@ -15,7 +15,7 @@ using G = SweepingGeometry;
 class SweepingTask : public Task {
  public:
   explicit SweepingTask(const TaskParams& params) : Task(params) {
-    Random random(Random::derive(params.seed, 2));
+    core::Random random(core::Random::derive(params.seed, 2));
     LayoutSampler layout(params.level, params.layout, params.seed);
     const Placement zone_at = layout.place({0.32, 0.13, 0.0}, 0.07);
     const Placement block_at = layout.place({0.32, -0.04, 0.0}, 0.03);

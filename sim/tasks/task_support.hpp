@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 #include "sim/render/procedural_texture.hpp"
 #include "sim/tasks/task.hpp"
 
@@ -16,7 +16,7 @@ using Rgb = std::array<double, 3>;
 /// A blob texture for `object` whose base colour is drawn from `bases` and whose accent is a
 /// random saturated colour, both from the scene seed.
 TextureSpec object_texture(const std::string& object, const std::vector<Rgb>& bases,
-                           const TaskParams& params, Random& random);
+                           const TaskParams& params, core::Random& random);
 
 /// Adds the texture's assets to the scene and remembers it for installation.
 void add_texture(TaskScene& scene, const TextureSpec& texture);

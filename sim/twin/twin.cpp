@@ -44,7 +44,7 @@ Twin::Twin(const TwinOptions& options)
     : options_(options),
       robot_(read_robot_description(options.urdf)),
       task_(make_task(options.task, options.task_params)),
-      sensor_random_(Random::derive(options.task_params.seed, 1000 + options.sensor_seed)) {
+      sensor_random_(core::Random::derive(options.task_params.seed, 1000 + options.sensor_seed)) {
   SceneMjcfOptions scene;
   scene.physics = options.physics;
   scene.camera = options.camera;
@@ -94,7 +94,7 @@ Twin::Twin(const TwinOptions& options)
   task_->reset();
   T_base_camera_reported_ =
       reported_T_base_camera(T_base_camera_true(), options.calibration,
-                             Random::derive(options.task_params.seed, 2000 + options.sensor_seed));
+                             core::Random::derive(options.task_params.seed, 2000 + options.sensor_seed));
 }
 
 Twin::~Twin() = default;

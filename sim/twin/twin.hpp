@@ -158,7 +158,7 @@ class Twin {
   Eigen::VectorXd arm_reference_, arm_reference_velocity_, last_stream_target_;
   double gripper_target_width_ = 0, gripper_goal_width_ = 0, gripper_force_ = 0;
   core::Pose T_base_camera_reported_;
-  Random sensor_random_;
+  core::Random sensor_random_;
 };
 
 }  // namespace gv2r::sim

@@ -29,7 +29,7 @@ bool active(const Artifact& a, int t) { return t >= 1 && t >= a.first_frame && t
 
 /// Two random unit-ish numbers per artifact from its seed (directions, phases).
 std::vector<double> draws(const Artifact& a, int count) {
-  Random random(Random::derive(a.seed, 0xa71f));
+  core::Random random(core::Random::derive(a.seed, 0xa71f));
   std::vector<double> out(count);
   for (double& v : out) v = random.uniform();
   return out;
@@ -177,7 +177,7 @@ nlohmann::json to_json(const Artifact& a) {
           {"variant", a.variant}};
 }
 
-Artifact make_artifact(Artifact a, int frames, Random& random) {
+Artifact make_artifact(Artifact a, int frames, core::Random& random) {
   core::require_input(
       a.severity >= 0.0 && a.severity <= 1.0,
       "videogen artifact " + artifact_kind_name(a.kind) + ": severity must be in [0, 1]");
@@ -211,7 +211,7 @@ Artifact make_artifact(Artifact a, int frames, Random& random) {
   return a;
 }
 
-std::vector<Artifact> sample_artifacts(const ArtifactSampling& s, int frames, Random& random) {
+std::vector<Artifact> sample_artifacts(const ArtifactSampling& s, int frames, core::Random& random) {
   std::vector<Artifact> out;
   if (random.uniform() < s.clean_fraction) return out;
   const int count = 1 + random.index(std::max(1, s.max_artifacts));

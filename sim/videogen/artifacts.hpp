@@ -25,7 +25,7 @@
 
 #include "core/geometry/pose.hpp"
 #include "core/io/scene_bundle.hpp"
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 
 namespace gv2r::sim {
 
@@ -60,12 +60,12 @@ struct ArtifactSampling {
 /// Completes a requested artifact (kind, severity; frames < 0 are chosen from `random`) for a
 /// video of `frames` frames. Throws core::InputError for a severity outside [0, 1] or a frame
 /// range outside the video.
-Artifact make_artifact(Artifact request, int frames, Random& random);
+Artifact make_artifact(Artifact request, int frames, core::Random& random);
 
 /// None (a clean candidate, with probability clean_fraction) or 1..max_artifacts artifacts of
 /// distinct kinds.
 std::vector<Artifact> sample_artifacts(const ArtifactSampling& sampling, int frames,
-                                       Random& random);
+                                       core::Random& random);
 
 /// Script-space wrong semantics: the rigid motion turned about the vertical axis through the
 /// object's start position (base frame). Other kinds return the poses unchanged.

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 #include "sim/model/mujoco_state.hpp"
 #include "sim/tasks/delivery_task.hpp"
 #include "sim/tasks/lifting_task.hpp"
@@ -37,7 +37,7 @@ core::Pose translated(const core::Pose& T, const Eigen::Vector3d& p_base) {
 class KeyframePath {
  public:
   KeyframePath(const core::Pose& T_base_object0, const core::Pose& T_object_control, double jitter,
-               Random& random)
+               core::Random& random)
       : T_object_control_(T_object_control), jitter_(jitter), random_(random) {
     points_.push_back(T_base_object0 * T_object_control);
   }
@@ -71,7 +71,7 @@ class KeyframePath {
  private:
   core::Pose T_object_control_;
   double jitter_;
-  Random& random_;
+  core::Random& random_;
   std::vector<core::Pose> points_;
   std::vector<double> weights_;
 };
@@ -82,12 +82,12 @@ core::Pose offset_z(double z) {
   return T;
 }
 
-Eigen::Vector3d planar_jitter(Random& random, double half_width_m) {
+Eigen::Vector3d planar_jitter(core::Random& random, double half_width_m) {
   return {random.uniform(-half_width_m, half_width_m), random.uniform(-half_width_m, half_width_m),
           0.0};
 }
 
-MotionScript pouring(const Twin& twin, const MotionScriptOptions& o, Random& random) {
+MotionScript pouring(const Twin& twin, const MotionScriptOptions& o, core::Random& random) {
   using G = PouringGeometry;
   MotionScript script{"pouring", "cup", {}, {}};
   const core::Pose T_cup = twin.object_pose("cup");
@@ -124,7 +124,7 @@ MotionScript pouring(const Twin& twin, const MotionScriptOptions& o, Random& ran
   return script;
 }
 
-MotionScript lifting(const Twin& twin, const MotionScriptOptions& o, Random& random) {
+MotionScript lifting(const Twin& twin, const MotionScriptOptions& o, core::Random& random) {
   MotionScript script{"lifting", "lid", {}, {}};
   const core::Pose T_lid = twin.object_pose("lid");
   KeyframePath path(T_lid, core::Pose::Identity(), o.timing_jitter, random);
@@ -148,7 +148,7 @@ MotionScript lifting(const Twin& twin, const MotionScriptOptions& o, Random& ran
   return script;
 }
 
-MotionScript delivery(const Twin& twin, const MotionScriptOptions& o, Random& random) {
+MotionScript delivery(const Twin& twin, const MotionScriptOptions& o, core::Random& random) {
   using G = DeliveryGeometry;
   MotionScript script{"delivery", "spatula", {}, {}};
   const core::Pose T_tool = twin.object_pose("spatula");
@@ -183,7 +183,7 @@ MotionScript delivery(const Twin& twin, const MotionScriptOptions& o, Random& ra
   return script;
 }
 
-MotionScript sweeping(const Twin& twin, const MotionScriptOptions& o, Random& random) {
+MotionScript sweeping(const Twin& twin, const MotionScriptOptions& o, core::Random& random) {
   using G = SweepingGeometry;
   MotionScript script{"sweeping", "brush", {}, {}};
   const core::Pose T_brush = twin.object_pose("brush");
@@ -260,7 +260,7 @@ std::vector<core::Pose> MotionScript::dT_base() const {
 MotionScript make_motion_script(const Twin& twin, const MotionScriptOptions& options,
                                 std::uint64_t seed) {
   core::require_input(options.frames >= 8, "videogen frames: must be at least 8");
-  Random random(Random::derive(seed, 0x5c41));
+  core::Random random(core::Random::derive(seed, 0x5c41));
   const std::string task = twin.task().name();
   MotionScript script;
   if (task == "pouring")

@@ -4,7 +4,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 
 namespace gv2r::sim {
 OracleScreenOptions OracleScreenOptions::from_config(const core::Config& config) {
@@ -38,7 +38,7 @@ core::ScreenVerdict OracleSemanticScreen::screen(const core::CandidateVideo& can
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError(path.string() + ": artifacts: " + e.what());
   }
-  Random random(Random::derive(options_.seed, Random::label(candidate.name)));
+  core::Random random(core::Random::derive(options_.seed, core::Random::label(candidate.name)));
   const bool flipped = random.uniform() < options_.error_rate;
   core::ScreenVerdict verdict;
   verdict.pass = wrong == flipped;

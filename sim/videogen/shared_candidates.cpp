@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "core/common/error.hpp"
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 
 namespace gv2r::sim {
 
@@ -18,7 +18,7 @@ std::string candidate_cache_key(const core::Config& config, const std::string& t
                                   resolved.value("videogen", nlohmann::json()).dump();
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx",
-                static_cast<unsigned long long>(Random::label(fingerprint)));
+                static_cast<unsigned long long>(core::Random::label(fingerprint)));
   return std::string("videogen-") + hex;
 }
 

@@ -46,7 +46,7 @@ std::vector<double> range_of(const core::Config& config, const std::string& key)
 
 /// The candidate's artifacts: the forced ones when given, else drawn from the configured rates.
 std::vector<Artifact> candidate_artifacts(const VideoGenOptions& options, int frames,
-                                          Random& random) {
+                                          core::Random& random) {
   if (!options.forced_artifacts) return sample_artifacts(options.artifacts, frames, random);
   std::vector<Artifact> artifacts;
   for (const Artifact& request : *options.forced_artifacts)
@@ -75,7 +75,7 @@ struct CandidatePlan {
 
 CandidatePlan plan_candidate(const Twin& twin, const VideoGenOptions& options,
                              std::uint64_t candidate_seed) {
-  Random random(candidate_seed);
+  core::Random random(candidate_seed);
   CandidatePlan plan;
   plan.script = make_motion_script(twin, options.script, candidate_seed);
   plan.artifacts = candidate_artifacts(options, options.script.frames, random);
@@ -249,7 +249,7 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
   const core::CandidateVideo video = files(index);
   const std::string& name = video.name;
   const std::uint64_t candidate_seed =
-      Random::derive(Random::derive(options_.seed, twin.options().task_params.seed), index);
+      core::Random::derive(core::Random::derive(options_.seed, twin.options().task_params.seed), index);
   const CandidatePlan plan = plan_candidate(twin, options_, candidate_seed);
 
   std::filesystem::create_directories(video.mono_depth);

@@ -43,7 +43,7 @@ class TwinIk {
   /// seeded random restarts (the solution closest to `seed` wins); nullopt when none converges.
   std::optional<Eigen::VectorXd> solve(const core::Pose& T_base_tcp, const Eigen::VectorXd& seed) {
     if (auto q = solve_from(T_base_tcp, seed)) return q;
-    Random random(12345);
+    core::Random random(12345);
     std::optional<Eigen::VectorXd> best;
     for (int restart = 0; restart < 30; ++restart) {
       Eigen::VectorXd start(7);

@@ -9,7 +9,7 @@
 #include <map>
 
 #include "core/io/text_file.hpp"
-#include "sim/common/random.hpp"
+#include "core/common/random.hpp"
 #include "sim/model/mujoco_handles.hpp"
 #include "sim/model/mujoco_state.hpp"
 
@@ -84,7 +84,7 @@ TEST(RobotMjcf, ForwardKinematicsEqualsTheUrdfAtRandomConfigurations) {
   const auto urdf = urdf::parseURDFFile(default_robot_urdf().string());
   ASSERT_TRUE(urdf);
   const RobotDescription robot = read_robot_description(default_robot_urdf());
-  Random random(42);
+  core::Random random(42);
   double worst_position = 0.0, worst_rotation = 0.0;
   for (int trial = 0; trial < 50; ++trial) {
     std::map<std::string, double> q;

@@ -18,7 +18,7 @@ TEST(DepthNoise, FlatDepthGetsTheModelledNoiseAndMillimetreSteps) {
   DepthNoiseOptions options;
   options.holes = false;
   const cv::Mat depth(200, 200, CV_32F, cv::Scalar(0.8f));
-  Random random(1);
+  core::Random random(1);
   const cv::Mat noisy = apply_depth_noise(depth, options, random);
   cv::Scalar mean, stddev;
   cv::meanStdDev(noisy, mean, stddev);
@@ -39,7 +39,7 @@ TEST(DepthNoise, HolesAppearOnlyAtSilhouettesAndOutOfRange) {
   cv::Mat depth(50, 50, CV_32F, cv::Scalar(0.9f));
   depth(cv::Rect(20, 20, 10, 10)).setTo(0.7f);  // an object in front of a wall
   depth.at<float>(0, 0) = 0.05f;                // nearer than the minimum range
-  Random random(2);
+  core::Random random(2);
   const cv::Mat out = apply_depth_noise(depth, options, random);
   EXPECT_EQ(out.at<float>(0, 0), 0.0f);
   EXPECT_EQ(out.at<float>(25, 25), 0.7f);  // inside the object
@@ -56,10 +56,10 @@ TEST(DepthNoise, EveryEffectSwitchesOffAndTheSeedReproduces) {
   off.quantisation_m = 0.0;
   cv::Mat depth(40, 40, CV_32F, cv::Scalar(0.8123f));
   depth(cv::Rect(10, 10, 5, 5)).setTo(0.5f);
-  Random r1(3), r2(3), r3(4);
+  core::Random r1(3), r2(3), r3(4);
   EXPECT_EQ(cv::norm(apply_depth_noise(depth, off, r1), depth, cv::NORM_INF), 0.0);
   const DepthNoiseOptions on;
-  Random a(5), b(5), c(6);
+  core::Random a(5), b(5), c(6);
   const cv::Mat first = apply_depth_noise(depth, on, a);
   EXPECT_EQ(cv::norm(first, apply_depth_noise(depth, on, b), cv::NORM_INF), 0.0);
   EXPECT_GT(cv::norm(first, apply_depth_noise(depth, on, c), cv::NORM_INF), 0.0);

@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-namespace gv2r::sim {
+namespace gv2r::core {
 
 class Random {
  public:
@@ -42,4 +42,4 @@ class Random {
   std::mt19937_64 engine_;
 };
 
-}  // namespace gv2r::sim
+}  // namespace gv2r::core
