@@ -178,12 +178,15 @@ class VerifyBatch {
     auto t0 = std::chrono::steady_clock::now();
     set_current_stage("tracking");  // opening decodes the video: bad input is found here
     VideoSource video = open(i);
-    video.decode_ahead();  // decoding runs beside the tracking of the frames before
+    const bool keep_frames = write_ && options_.write_overlays;
+    // Decoding runs beside the tracking, on the second core; while overlay videos are written
+    // that core encodes them, and a third busy thread made the whole run slower (bench/
+    // verify_bench: 400 vs 459 ms without overlays, 880 vs 767 ms with them).
+    if (!keep_frames) video.decode_ahead();
     std::string of = "(";  // (not "(" + ...: GCC 12 warns falsely, -Wrestrict)
     of += std::to_string(i + 1) + "/" + std::to_string(count) + ")";
     StageLog tracking_stage("tracking", video.name() + " " + of);
     std::vector<cv::Mat> frames;  // kept only for the overlay video, at its scale
-    const bool keep_frames = write_ && options_.write_overlays;
     const int frame_total = video.frame_count().value_or(0);
     const std::string progress_label = "tracking " + video.name();
     const FrameCallback on_frame = [&](int t, const cv::Mat& frame) {
