@@ -1,7 +1,7 @@
 // Registers the methods of docs/architecture.md with the experiment runner
 // (experiments/method_registry): each runs one trial in the twin (sim::run_sim_trial) with its own
-// motion estimator (Phases 1-3) and the shared grasp source, IK checker and execution, and reports a
-// row of trials.csv. Registered here, in a file linked into the binary, so the linker keeps it.
+// motion estimator (Phases 1-3) and the shared grasp source, IK checker and execution, and reports
+// a row of trials.csv. Registered here, in a file linked into the binary, so the linker keeps it.
 
 #include <cmath>
 

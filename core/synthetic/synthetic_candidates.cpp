@@ -57,7 +57,8 @@ Distortion distortion_for(const std::string& kind, int t, int frames, const Intr
 SyntheticCase write_synthetic_case(const fs::path& out, const SyntheticCaseOptions& options) {
   require_input(options.width >= 64 && options.height >= 48, "synth: image size too small");
   require_input(options.frames >= 2, "synth: need at least 2 frames");
-  // D435-like colour intrinsics (the Intel RealSense D400-series datasheet), scaled to the requested size.
+  // D435-like colour intrinsics (the Intel RealSense D400-series datasheet), scaled to the
+  // requested size.
   const Intrinsics K =
       Intrinsics{640, 480, 612.41, 610.65, 314.25, 237.78}.scaled_to(options.width, options.height);
   const Pose T_camera_object = make_pose(

@@ -1,6 +1,6 @@
 #pragma once
-// RealSense D435-like depth degradation (the Intel RealSense D400-series datasheet): Gaussian noise with
-// RMS = Z^2 * subpixel / (f_px * B), quantisation, holes at depth silhouettes, and the range
+// RealSense D435-like depth degradation (the Intel RealSense D400-series datasheet): Gaussian noise
+// with RMS = Z^2 * subpixel / (f_px * B), quantisation, holes at depth silhouettes, and the range
 // limits of the device. Each effect can be switched off.
 
 #include <opencv2/core.hpp>
@@ -27,6 +27,7 @@ double depth_noise_rms_m(double z_m, const DepthNoiseOptions& options);
 
 /// Returns a degraded copy of `depth_m` (CV_32F metres, 0 = invalid); deterministic in the
 /// state of `random`.
-cv::Mat apply_depth_noise(const cv::Mat& depth_m, const DepthNoiseOptions& options, core::Random& random);
+cv::Mat apply_depth_noise(const cv::Mat& depth_m, const DepthNoiseOptions& options,
+                          core::Random& random);
 
 }  // namespace gv2r::sim

@@ -92,9 +92,9 @@ Twin::Twin(const TwinOptions& options)
   data_->time = 0.0;
   mj_forward(m, data_.get());
   task_->reset();
-  T_base_camera_reported_ =
-      reported_T_base_camera(T_base_camera_true(), options.calibration,
-                             core::Random::derive(options.task_params.seed, 2000 + options.sensor_seed));
+  T_base_camera_reported_ = reported_T_base_camera(
+      T_base_camera_true(), options.calibration,
+      core::Random::derive(options.task_params.seed, 2000 + options.sensor_seed));
 }
 
 Twin::~Twin() = default;

@@ -211,7 +211,8 @@ Artifact make_artifact(Artifact a, int frames, core::Random& random) {
   return a;
 }
 
-std::vector<Artifact> sample_artifacts(const ArtifactSampling& s, int frames, core::Random& random) {
+std::vector<Artifact> sample_artifacts(const ArtifactSampling& s, int frames,
+                                       core::Random& random) {
   std::vector<Artifact> out;
   if (random.uniform() < s.clean_fraction) return out;
   const int count = 1 + random.index(std::max(1, s.max_artifacts));

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "core/common/random.hpp"
 #include "core/geometry/pose.hpp"
 #include "core/io/scene_bundle.hpp"
-#include "core/common/random.hpp"
 
 namespace gv2r::sim {
 

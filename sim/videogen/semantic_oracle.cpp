@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
-#include "core/io/json_file.hpp"
 #include "core/common/random.hpp"
+#include "core/io/json_file.hpp"
 
 namespace gv2r::sim {
 OracleScreenOptions OracleScreenOptions::from_config(const core::Config& config) {

@@ -248,8 +248,8 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
   Twin& twin = *twin_;
   const core::CandidateVideo video = files(index);
   const std::string& name = video.name;
-  const std::uint64_t candidate_seed =
-      core::Random::derive(core::Random::derive(options_.seed, twin.options().task_params.seed), index);
+  const std::uint64_t candidate_seed = core::Random::derive(
+      core::Random::derive(options_.seed, twin.options().task_params.seed), index);
   const CandidatePlan plan = plan_candidate(twin, options_, candidate_seed);
 
   std::filesystem::create_directories(video.mono_depth);

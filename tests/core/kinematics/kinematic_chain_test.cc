@@ -35,8 +35,8 @@ std::string input_error_of(const std::function<void()>& f) {
 }
 
 // Independent modified-DH (Craig) implementation of the RM75-B table in
-// The RM75 manual's modified DH convention: T_{i-1,i} = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i)
-// TransZ(d_i).
+// The RM75 manual's modified DH convention: T_{i-1,i} = RotX(alpha_{i-1}) TransX(a_{i-1})
+// RotZ(theta_i) TransZ(d_i).
 Eigen::Matrix4d mdh_flange(const Eigen::VectorXd& q, int upto = 7) {
   const double deg = M_PI / 180.0;
   const double a_mm[7] = {0, 0, 0, 0, 0, 0, 0};

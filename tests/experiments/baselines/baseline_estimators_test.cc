@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "tests/experiments/baseline_fixture.hpp"
 #include "core/common/error.hpp"
 #include "core/config/config.hpp"
 #include "core/pipeline/verify_run.hpp"
@@ -17,6 +16,7 @@
 #include "experiments/baselines/depth_alignment.hpp"
 #include "experiments/baselines/depth_video.hpp"
 #include "experiments/baselines/rekep_style.hpp"
+#include "tests/experiments/baseline_fixture.hpp"
 
 namespace gv2r::exp {
 namespace {

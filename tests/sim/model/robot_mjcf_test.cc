@@ -8,8 +8,8 @@
 #include <fstream>
 #include <map>
 
-#include "core/io/text_file.hpp"
 #include "core/common/random.hpp"
+#include "core/io/text_file.hpp"
 #include "sim/model/mujoco_handles.hpp"
 #include "sim/model/mujoco_state.hpp"
 
