@@ -41,6 +41,8 @@ struct AnchorParams {
 
   /// Reads the `anchors` section. Throws InputError on an unknown strategy.
   static AnchorParams from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const AnchorParams&) const = default;
 };
 
 AnchorStrategy parse_anchor_strategy(const std::string& name);

@@ -50,6 +50,8 @@ struct AntipodalOptions {
 
   /// Reads the `grasp` section. Throws InputError.
   static AntipodalOptions from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const AntipodalOptions&) const = default;
 };
 
 /// Why grasp hypotheses were dropped (for diagnosis: "why is there no grasp?").

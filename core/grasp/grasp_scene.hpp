@@ -40,6 +40,8 @@ struct GraspSceneOptions {
 
   /// Reads the `grasp` section. Throws InputError.
   static GraspSceneOptions from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const GraspSceneOptions&) const = default;
 };
 
 /// A plane n . p = offset in the base frame, n unit and pointing up (away from the table).

@@ -49,13 +49,15 @@ struct GraspSelectionOptions {
   /// keeps the forearm and wrist off the table); 0 disables.
   double arm_table_clearance_m = 0.07;
   bool trajectory_aware = true;
-  int trajectory_aware_top_k = 10;
+  int trajectory_aware_top_k = 25;
   int ik_restarts = 4;  ///< random restarts of the grasp-pose IK
   uint64_t ik_seed = 0;
   Eigen::VectorXd home_joints;  ///< first IK seed (ik.home_joints_rad)
 
   /// Reads the `grasp` and `ik` sections. Throws InputError.
   static GraspSelectionOptions from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const GraspSelectionOptions&) const = default;
 };
 
 struct ScoredGrasp {

@@ -34,6 +34,8 @@ struct IkOptions {
 
   /// Reads the `ik` section (see assets/config/default.yaml). Throws InputError.
   static IkOptions from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const IkOptions&) const = default;
 };
 
 struct IkResult {

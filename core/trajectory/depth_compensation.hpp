@@ -28,6 +28,8 @@ struct DepthCompensationParams {
   bool oppose_measured_error = true;
   /// Reads the `depth_compensation` section. Throws InputError when gain < 0 or d_max < 0.
   static DepthCompensationParams from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const DepthCompensationParams&) const = default;
 };
 
 struct DepthCorrection {

@@ -30,6 +30,7 @@ struct SmoothingOptions {
   int order = 3;                  ///< Savitzky-Golay polynomial order
   double velocity_scale = 0.5;    ///< allowed fraction of the URDF velocity limits
   int max_retime_iterations = 5;  ///< timing stretches when smoothing overshoots the limit
+  bool operator==(const SmoothingOptions&) const = default;
 };
 
 struct SmoothedTrajectory {

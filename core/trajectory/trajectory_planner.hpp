@@ -23,6 +23,8 @@ struct TrajectoryOptions {
   SmoothingOptions smoothing;
   /// Reads the `ik` and `trajectory` sections. Throws InputError.
   static TrajectoryOptions from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const TrajectoryOptions&) const = default;
 };
 
 struct TrajectoryPlan {

@@ -69,6 +69,8 @@ struct VerifyParams {
 
   /// Reads and checks the `verify` section; throws InputError naming the key.
   static VerifyParams from_config(const Config& config);
+  /// Member-wise (the defaults test compares from_config(defaults) with X{}).
+  bool operator==(const VerifyParams&) const = default;
 };
 
 }  // namespace gv2r::core

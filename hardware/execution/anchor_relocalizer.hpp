@@ -27,6 +27,7 @@ struct AnchorRelocalizerOptions {
   double min_ncc = 0.8;         ///< least template correlation of a found anchor
   double max_offset_px = 40.0;  ///< a match farther than this from the prediction is rejected
   double min_texture = 0.1;     ///< as tracking.min_texture
+  bool operator==(const AnchorRelocalizerOptions&) const = default;
 };
 
 class AnchorRelocalizer {

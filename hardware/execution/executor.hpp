@@ -49,6 +49,7 @@ struct ExecutionOptions {
   /// Reads `execution`, `depth_compensation` and `ik`; release_at_end from
   /// execution.release_tasks containing `task`. Throws InputError on bad values.
   static ExecutionOptions from_config(const core::Config& config, const std::string& task);
+  bool operator==(const ExecutionOptions&) const = default;
 };
 
 /// One camera measurement of the follow phase.

@@ -22,6 +22,7 @@ struct HeldObjectDepthOptions {
   double gate_m = 0.02;      ///< |measured - expected| beyond this: another surface
   int min_anchors = 3;       ///< fewer usable anchors: no measurement (correction zero)
   bool relocalize = true;    ///< read depth where each anchor is found, not where projected
+  bool operator==(const HeldObjectDepthOptions&) const = default;
 };
 
 struct HeldObjectDepth {
