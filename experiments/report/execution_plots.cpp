@@ -86,11 +86,11 @@ void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chai
   const int dof = static_cast<int>(names.size());
   const double start = execution.is_object() ? number_or_nan(execution, "follow_start_s") : 0.0;
   const JointSeries planned = planned_joints(plan, std::isfinite(start) ? start : 0.0, dof);
-  const JointSeries executed =
+  const JointSeries commanded =
       execution.is_object() ? executed_joints(execution, "control", dof) : JointSeries{};
   const JointSeries measured =
       execution.is_object() ? executed_joints(execution, "joint_states", dof) : JointSeries{};
-  if (dof == 0 || (planned.t.empty() && executed.t.empty())) {
+  if (dof == 0 || (planned.t.empty() && commanded.t.empty())) {
     page.missing("No joint trajectory: " +
                  (folder.plan ? std::string("plan.json has no joint trajectory and trial.json no "
                                             "execution.control")
@@ -99,9 +99,9 @@ void add_joint_plots(const TrialFolder& folder, const core::KinematicChain* chai
   }
   if (!chain) page.missing("Joint limits not drawn: the robot model could not be loaded.");
   for (int k = 0; k < dof; ++k) {
-    LinePlot p = joint_plot(names[k], k, executed.t.empty());
-    if (!executed.t.empty())
-      p.series.push_back({"commanded", "#1f77b4", executed.t, executed.q[k]});
+    LinePlot p = joint_plot(names[k], k, commanded.t.empty());
+    if (!commanded.t.empty())
+      p.series.push_back({"commanded", "#1f77b4", commanded.t, commanded.q[k]});
     if (!measured.t.empty()) {
       LineSeries m{"measured", "#2ca02c", measured.t, measured.q[k]};
       m.dots = true;

@@ -141,11 +141,14 @@ void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
   p.x_label = "time since the pre-grasp (s)";
   p.y_label = "position in the base frame (m)";
   p.height = 300;
-  std::string phase;
+  // One pass over the control samples: a marker and a caption entry at each phase start.
+  std::string phase, phases;
   for (const auto& s : field(execution, "control"))
     if (string_or(s, "phase") != phase) {
       phase = string_or(s, "phase");
-      p.markers.push_back({number_or_nan(s, "t"), "phase start", "#555"});
+      const double t = number_or_nan(s, "t");
+      p.markers.push_back({t, "phase start", "#555"});
+      phases += (phases.empty() ? "" : ", ") + phase + " " + svg_number(t, 2) + " s";
     }
   for (int k = 0; k < 3; ++k) {
     LineSeries commanded = tcp_axis(field(execution, "control"), k, "commanded");
@@ -173,14 +176,6 @@ void add_tcp_plot(const TrialFolder& folder, HtmlPage& page) {
       p.series.push_back(planned);
     }
   }
-  std::string phases;
-  phase.clear();
-  for (const auto& s : field(execution, "control"))
-    if (string_or(s, "phase") != phase) {
-      phase = string_or(s, "phase");
-      phases +=
-          (phases.empty() ? "" : ", ") + phase + " " + svg_number(number_or_nan(s, "t"), 2) + " s";
-    }
   page.figure(
       render_line_plot(p),
       "Phase starts (markers): " + phases +
