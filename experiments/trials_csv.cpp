@@ -292,12 +292,15 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
 TrialsCsvAppender::TrialsCsvAppender(const std::filesystem::path& path) : path_(path) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const bool fresh = !std::filesystem::exists(path) || std::filesystem::file_size(path) == 0;
-  if (fresh) write_trials_csv(path, {});
-  // A file from before the commit column gets today's header (its rows an empty commit), so
-  // that the rows appended now match it.
-  const std::string text = core::read_file_text(path).value_or(std::string());
-  if (!fresh && text.compare(0, trials_csv_header().size(), trials_csv_header()) != 0)
-    write_trials_csv(path, read_trials_csv(path).records);
+  if (fresh) {
+    write_trials_csv(path, {});
+  } else {
+    // A file from before the commit column gets today's header (its rows an empty commit), so
+    // that the rows appended now match it. Only the header line is read to tell.
+    std::string header;
+    std::getline(std::ifstream(path, std::ios::binary), header);
+    if (header + "\n" != trials_csv_header()) write_trials_csv(path, read_trials_csv(path).records);
+  }
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0)
     throw std::runtime_error(path.string() +
