@@ -67,8 +67,6 @@ tracking:                     # [ours: the paper tracks with CoTracker (Eq. cotr
                               # its last rate of change (a patch turning fast in the image, e.g. a pour)
   template_update: false      # lk: when the I0 template fails, match the anchor's look in the last frame
                               # it was tracked into (follows appearance change; may drift)
-  trust_full_matches: false   # lk: a template match at full_template_ncc is accepted even when the
-                              # translation-only forward-backward check fails (fast in-plane turns)
   mask_templates: true        # lk: each anchor's template keeps only the object's pixels (the part
                               # masks' union, eroded 2 px), so a window across the outline ignores
                               # the background [ours: on the re-rendered real frame, 11 of 45 rigid

@@ -35,6 +35,10 @@ struct AnchorState {
 constexpr int kMaxSearchInterval = 4;
 constexpr int kSearchIterations = 10;
 
+// The translation-only backward check is trusted up to this error (pixels); beyond it, the
+// affine backward check of forward_backward_error decides.
+constexpr double kAffineBackCheckPx = 0.5;
+
 bool inside_image(const Eigen::Vector2d& uv, cv::Size size) {
   return uv.x() >= 0 && uv.y() >= 0 && uv.x() <= size.width - 1.0 && uv.y() <= size.height - 1.0;
 }
@@ -131,7 +135,8 @@ class LkTracker {
   void track_anchor(int k);
   bool refine_and_check(int k, const AnchorTemplate& against, AffineWarp warp, bool full_match,
                         const Eigen::Vector2d& previous);
-  double forward_backward_error(const Eigen::Vector2d& uv, const Eigen::Vector2d& previous);
+  double forward_backward_error(const AnchorTemplate& anchor_template, const AffineWarp& warp,
+                                const Eigen::Vector2d& previous);
   void accept_tracked(int k, const AffineWarp& warp, const Eigen::Vector2d& previous, double alpha);
   // Re-acquisition (step 4) and visibility bookkeeping.
   void reacquire(int k);
@@ -302,33 +307,40 @@ bool LkTracker::refine_and_check(int k, const AnchorTemplate& against, AffineWar
   note_ncc(k, result.ncc);
   if (!result.converged || !inside_image(warp.b, size_)) return false;
   if (full_match && result.ncc < params_.full_template_ncc) return false;
-  const double fb_error = forward_backward_error(warp.b, previous);
+  const double fb_error = forward_backward_error(against, warp, previous);
   note_fb_error(k, fb_error);
   const double alpha_fb =
       std::isfinite(fb_error) ? ramp(fb_error, params_.fb_max_error_px, 0.0) : 0.0;
   const double alpha_ncc = ramp(result.ncc, params_.min_template_ncc, params_.full_template_ncc);
-  // A translation-only window cannot follow a patch turning fast, so with trust_full_matches a
-  // full affine template match stands on its own.
-  const bool trusted = params_.trust_full_matches && result.ncc >= params_.full_template_ncc;
-  const double alpha = trusted ? alpha_ncc : std::min(alpha_fb, alpha_ncc);
+  const double alpha = std::min(alpha_fb, alpha_ncc);
   if (alpha < params_.min_confidence) return false;
   accept_tracked(k, warp, previous, alpha);
   return true;
 }
 
-// LK of the refined position `uv` back into the previous frame, from zero motion, through as
-// many levels as the step from `previous` needs: its distance from `previous` (inf when the
-// step fails).
-double LkTracker::forward_backward_error(const Eigen::Vector2d& uv,
-                                         const Eigen::Vector2d& previous) {
+// LK of the refined position back into the previous frame, from zero motion, through as many
+// levels as the step from `previous` needs: its distance from `previous` (inf when the step
+// fails). A translation-only window lands off a patch that turns between the frames (1-5 px at
+// 10 degrees per frame); where it lands more than kAffineBackCheckPx off, the patch's own look in
+// this frame is aligned affinely into the previous frame from there, and that alignment, when it
+// converges, gives the error. A false forward match stays far off: its look belongs elsewhere.
+double LkTracker::forward_backward_error(const AnchorTemplate& anchor_template,
+                                         const AffineWarp& warp, const Eigen::Vector2d& previous) {
   PyramidLkOptions back_options = lk_options_;
   back_options.max_level =
-      levels_for((uv - previous).norm() + 2.0, params_.window_px, params_.pyramid_levels);
-  window_.build(*cur_, point_of(uv), back_options);
+      levels_for((warp.b - previous).norm() + 2.0, params_.window_px, params_.pyramid_levels);
+  window_.build(*cur_, point_of(warp.b), back_options);
   cv::Point2f back;
-  return window_.track_into(*prev_, window_.uv(), back, back_options)
-             ? (Eigen::Vector2d(back.x, back.y) - previous).norm()
-             : std::numeric_limits<double>::infinity();
+  if (!window_.track_into(*prev_, window_.uv(), back, back_options))
+    return std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d landed(back.x, back.y);
+  const double translation_error = (landed - previous).norm();
+  if (translation_error <= kAffineBackCheckPx) return translation_error;
+  const AnchorTemplate look = anchor_template.resampled(*cur_, warp, params_.min_texture);
+  if (!look.textured()) return translation_error;
+  AffineWarp back_warp{warp.A, landed};
+  const TemplateAlignResult result = look.align(*prev_, back_warp, 0, align_options_, workspace_);
+  return result.converged ? (back_warp.b - previous).norm() : translation_error;
 }
 
 // The anchor tracked into frame t at `warp` with confidence `alpha`: its motion state (velocity,

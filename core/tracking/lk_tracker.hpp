@@ -11,7 +11,11 @@
 //     so frame-to-frame errors never add up: chained LK alone drifts coherently when an
 //     object turns, and drifted tracks can still fit one rigid motion;
 //  3. confidence: pyramidal LK of the refined position back into frame t-1, from zero motion,
-//     gives the forward-backward error e_fb; with the template correlation ncc,
+//     gives the forward-backward error e_fb. That window only translates, so a patch that turns
+//     between the frames lands off (1-5 px at 10 degrees per frame); where it lands more than
+//     half a pixel off, the patch's own look in frame t is aligned affinely back into frame t-1
+//     from there, and that alignment's end gives e_fb. A false forward match stays far off: its
+//     look belongs to another place of frame t-1. With the template correlation ncc,
 //       alpha = min(clamp(1 - e_fb / fb_max_error_px, 0, 1),
 //                   clamp((ncc - min_template_ncc) / (full_template_ncc - min_template_ncc), 0,
 //                   1));
@@ -24,18 +28,16 @@
 //     every 2nd, then every 4th frame). Neighbours give only the starting point: every position is
 //     the optimum of the anchor's own template match, and no model couples anchors, so the
 //     verifier still sees non-rigid candidates.
-// Three options (config `tracking.*`, all off by default) are for objects that turn fast or
+// Two options (config `tracking.*`, both off by default) are for objects that turn fast or
 // change their look, such as a cup tilted past 90 degrees while it pours:
-//  - predict_turn: both starts of step 1 carry the affine part extrapolated at the anchor's
-//    last rate of change (A_{t-1} A_{t-2}^-1 A_{t-1}), so that the alignment starts where a
-//    steadily turning patch will be;
-//  - trust_full_matches: a template match at full_template_ncc is accepted (alpha from ncc)
-//    whatever e_fb says -- the backward check's translation-only window cannot follow a patch
-//    that turns ~10 degrees per frame;
-//  - template_update: when both I0 alignments fail, the same two starts are tried against the
-//    anchor's look in the last frame it was tracked into (AnchorTemplate::resampled), full
-//    matches only. This follows a look that drifts away from I0 and gives up the no-drift
-//    property above: errors can add up over the frames matched this way.
+//  - predict_turn: both starts of step 1 carry the affine part extrapolated at
+//    the anchor's last rate of change (A_{t-1} A_{t-2}^-1 A_{t-1}), so that the alignment starts
+//    where a steadily turning patch will be;
+//  - template_update: when both I0 alignments fail, the same two starts are
+//    tried against the anchor's look in the last frame it was tracked into
+//    (AnchorTemplate::resampled), full matches only. This follows a look that drifts away from
+//    I0 and gives up the no-drift property above: errors can add up over the frames matched
+//    this way.
 // With tracking.mask_templates (on by default), each template holds only the object's pixels of its
 // window (the union of the part masks): a window across the object's outline would otherwise match
 // the background too, which stays put while the object moves.

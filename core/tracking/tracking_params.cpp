@@ -38,7 +38,6 @@ TrackingParams tracking_params_from_config(const Config& config) {
   p.min_confidence = config.get<double>("tracking.min_confidence");
   p.predict_turn = config.get<bool>("tracking.predict_turn");
   p.template_update = config.get<bool>("tracking.template_update");
-  p.trust_full_matches = config.get<bool>("tracking.trust_full_matches");
   p.mask_templates = config.get<bool>("tracking.mask_templates");
   p.dis_preset = config.get<std::string>("tracking.dis_preset");
   p.fit_mode = parse_fit_mode(config.get<std::string>("tracking.fit_mode"));

@@ -35,7 +35,6 @@ struct TrackingParams {
   double min_confidence = 0.5;       ///< alpha below this -> invisible in that frame (alpha 0)
   bool predict_turn = false;         ///< lk: predict each anchor's affine part at its last rate
   bool template_update = false;      ///< lk: also match the anchor's look in its last tracked frame
-  bool trust_full_matches = false;   ///< lk: a full template match is not vetoed by the FB check
   bool mask_templates = true;        ///< lk: templates hold only the object mask's pixels
   std::string dis_preset = "fast";   ///< ultrafast | fast | medium
   FitMode fit_mode = FitMode::none;  ///< video aspect differs from the camera's

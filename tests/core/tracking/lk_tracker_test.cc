@@ -382,7 +382,10 @@ double max_seen_error(const Tracks& tracks, const AnchorSet& anchors, const Synt
   return worst;
 }
 
-TEST(LkTracker, PredictedTurnAndTrustedFullMatchesFollowAnObjectTurningSixteenDegreesPerFrame) {
+// A patch turning 16 degrees per frame: the translation-only backward check lands 1-5 px off
+// every good match and would veto it (0 of 12 anchors seen at the end); the affine backward check
+// keeps them, with and without the turn prediction.
+TEST(LkTracker, FollowsAnObjectTurningSixteenDegreesPerFrame) {
   const ObjectScene scene = testing::small_scene();
   ObjectRenderer renderer(scene);
   // 16 degrees per frame, 304 degrees in all (a pour's tilt peaks at 14 degrees per frame in
@@ -390,21 +393,20 @@ TEST(LkTracker, PredictedTurnAndTrustedFullMatchesFollowAnObjectTurningSixteenDe
   const SyntheticVideo video =
       testing::turning_object_video(renderer, scene, 20, 304 * kDeg, cv::Point2d(10, 5));
   const AnchorSet anchors = renderer.anchors(12, 20, 5);
-  TrackingParams turning = default_params();
-  turning.predict_turn = true;
-  turning.trust_full_matches = true;
-  VideoSource a = source_of(video), b = source_of(video);
-  const Tracks plain = track_lk(video.first, anchors, a, default_params());
-  const Tracks followed = track_lk(video.first, anchors, b, turning);
-  const int last = followed.frames - 1;
-  std::cout << "[lk turn 16 deg/frame] anchors seen in the last frame: default "
-            << tracked_in_frame(plain, last) << ", predict_turn + trust_full_matches "
-            << tracked_in_frame(followed, last) << " of " << anchors.size()
-            << "; worst error of seen entries " << max_seen_error(followed, anchors, video)
-            << " px\n";
-  EXPECT_GE(tracked_in_frame(followed, last), 10);
-  EXPECT_LT(max_seen_error(followed, anchors, video), 2.0);
-  EXPECT_LT(tracked_in_frame(plain, last), tracked_in_frame(followed, last));
+  TrackingParams predicting = default_params();
+  predicting.predict_turn = true;
+  for (const TrackingParams& params : {default_params(), predicting}) {
+    VideoSource source = source_of(video);
+    const Tracks tracks = track_lk(video.first, anchors, source, params);
+    const int last = tracks.frames - 1;
+    std::cout << "[lk turn 16 deg/frame, predict_turn " << params.predict_turn
+              << "] anchors seen in the last frame: " << tracked_in_frame(tracks, last) << " of "
+              << anchors.size() << "; worst error of seen entries "
+              << max_seen_error(tracks, anchors, video) << " px\n";
+    EXPECT_GE(tracked_in_frame(tracks, last), 10) << "predict_turn " << params.predict_turn;
+    EXPECT_LT(max_seen_error(tracks, anchors, video), 2.0)
+        << "predict_turn " << params.predict_turn;
+  }
 }
 
 TEST(LkTracker, TemplateUpdateFollowsAnAnchorWhoseLookDriftsAwayFromTheFirstFrame) {
