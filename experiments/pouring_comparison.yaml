@@ -1,19 +1,13 @@
-# The main comparison's pouring column with the pouring tracker overlay of
-# assets/config/pouring.yaml applied to every variant (main_comparison.yaml runs the defaults,
-# with which the built-in tracker loses the cup). Same seeds as the main comparison's pouring
-# trials (base_seed 1000).
+# The main comparison's pouring column alone (the same 20 trials per method, base_seed 1000),
+# on the default configuration: pouring's success without the other tasks' trials.
 #   genvid2robot experiment experiments/pouring_comparison.yaml --out results/pouring_comparison -j 2
 name: pouring_comparison
-description: "Pouring: GenVid2Robot vs ReKep-, RIGVid- and NovaFlow-style execution, 20 trials, with the pouring tracker overlay (simulation)."
+description: "Pouring: GenVid2Robot vs ReKep-, RIGVid- and NovaFlow-style execution, 20 trials, on the defaults (simulation)."
 paper: "Fig. fig:success_rate, pouring column (real-world success rates over 20 trials)"
 tasks: [pouring]
 trials_per_task: 20
 base_seed: 1000
 perturb: fixed
-config:
-  tracking.predict_turn: true
-  tracking.template_update: true
-  tracking.trust_full_matches: true
 variants:
   - name: rekep_style
     label: ReKep-style

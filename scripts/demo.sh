@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The main job (README "Demo"): installs, builds and runs one whole trial in the digital twin:
 # `genvid2robot run --task lifting --backend sim --seed 1` with the default configuration
-# (GV2R_DEMO_TASK=delivery|sweeping|pouring runs another task; pouring with the overlay
-# assets/config/pouring.yaml).
+# (GV2R_DEMO_TASK=delivery|sweeping|pouring runs another task, on the same defaults).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
@@ -10,13 +9,10 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${GV2R_BUILD_DIR:-$root/build}/bin/genvid2robot"
 out="${GV2R_DEMO_OUT:-$root/demo-out}"
 task="${GV2R_DEMO_TASK:-lifting}"
-# Pouring needs the LK tracker's appearance options (see the overlay's comments).
-overlay=()
-if [ "$task" = pouring ]; then overlay=(--config "$root/assets/config/pouring.yaml"); fi
 rm -rf "$out"
-echo "== genvid2robot run --task $task --backend sim --seed 1 ${overlay[*]} (640x480 twin, headless OSMesa)"
+echo "== genvid2robot run --task $task --backend sim --seed 1 (640x480 twin, headless OSMesa)"
 set +e
-"$bin" run --task "$task" --backend sim --seed 1 "${overlay[@]}" --out "$out/run"
+"$bin" run --task "$task" --backend sim --seed 1 --out "$out/run"
 code=$?
 set -e
 echo

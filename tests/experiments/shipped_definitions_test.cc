@@ -119,23 +119,15 @@ TEST(ShippedDefinitions, GenVid2RobotTrialsAreSharedAcrossDefinitions) {
   }
 }
 
-TEST(ShippedDefinitions, PouringComparisonRunsWithThePouringOverlay) {
-  // pouring_comparison pins the tracker options of assets/config/pouring.yaml (the demo's
-  // overlay) for every variant, on the main comparison's pouring seeds.
+TEST(ShippedDefinitions, PouringComparisonIsTheMainComparisonsPouringColumnOnTheDefaults) {
   const auto definitions = shipped();
   const auto& pouring = definitions.at("pouring_comparison");
+  const auto& main = definitions.at("main_comparison");
   EXPECT_EQ(pouring.tasks, (std::vector<std::string>{"pouring"}));
-  EXPECT_EQ(pouring.base_seed, definitions.at("main_comparison").base_seed);
-  core::Config overlay;
-  overlay.merge_file(fs::path(GV2R_SOURCE_DIR) / "assets" / "config" / "pouring.yaml");
-  for (const auto& variant : pouring.variants) {
-    const core::Config c = resolve_variant_config(core::Config(), pouring, variant);
-    for (const char* key :
-         {"tracking.predict_turn", "tracking.template_update", "tracking.trust_full_matches"}) {
-      EXPECT_TRUE(overlay.get<bool>(key)) << key;
-      EXPECT_EQ(c.get<bool>(key), overlay.get<bool>(key)) << variant.name << " " << key;
-    }
-  }
+  EXPECT_EQ(pouring.base_seed, main.base_seed);
+  EXPECT_EQ(pouring.trials_per_task, main.trials_per_task);
+  EXPECT_TRUE(pouring.config.empty());
+  for (const auto& variant : pouring.variants) EXPECT_TRUE(variant.overrides.empty()) << variant.name;
 }
 
 TEST(ShippedDefinitions, AblationsChangeOnlyTheirParameter) {

@@ -104,18 +104,14 @@ void expect_success(const std::string& task, std::uint64_t seed,
 namespace gv2r::sim {
 namespace {
 
-// Pouring with the built-in tracker and the shipped pouring overlay
-// (assets/config/pouring.yaml: the LK tracker's turn prediction, template update and trust in
-// full template matches), at 480x360 (at 320x240 the cup holds 2 anchors) and the default 60
-// frames. The cup is small in the image (its body about 24 x 52 px at 480x360), so its
-// recovered motion is degrees off: 5.8 deg mean at seed 1 (60 frames: at the CI's 40 the tilt
-// past 90 degrees gets fewer frames and the error came closer to the bound); the bound is
-// looser than the other tasks'. Success is the spheres in the bowl.
+// Pouring with the built-in tracker on the defaults (the paper's rules, as every CI trial), at
+// 480x360 (at 320x240 the cup holds 2 anchors) and the default 60 frames (at the CI's 40 the
+// tilt past 90 degrees gets fewer frames). The cup is small in the image (its body about
+// 24 x 52 px at 480x360): measured 3.3 deg / 6.5 mm mean at seed 1. Success is the spheres in
+// the bowl.
 TEST(SimTrial, PouringSucceedsEndToEnd) {
-  core::Config config =
-      ci_config({"sim.image_width=480", "sim.image_height=360", "videogen.frames=60"});
-  config.merge_file(fs::path(GV2R_ASSETS_DIR) / "config" / "pouring.yaml");
-  expect_success("pouring", 1, config, 10.0);
+  expect_success("pouring", 1,
+                 ci_config({"sim.image_width=480", "sim.image_height=360", "videogen.frames=60"}));
 }
 TEST(SimTrial, DeliverySucceedsEndToEnd) { expect_success("delivery", 1); }
 TEST(SimTrial, SweepingSucceedsEndToEnd) { expect_success("sweeping", 3); }
