@@ -23,7 +23,7 @@ variants:
     method: genvid2robot
 tables:
   - name: success
-    caption: "Pouring success rates over 20 trials (simulation, tracker overlay)"
+    caption: "Pouring success rates over 20 trials (simulation, default configuration)"
     rows: variant
     columns: task
     bold_best: true
