@@ -12,6 +12,7 @@
 #include "core/common/log.hpp"
 #include "core/common/stage_log.hpp"
 #include "core/common/stopwatch.hpp"
+#include "core/common/text_strip.hpp"
 #include "core/io/json_file.hpp"
 #include "core/tracking/lk_anchor_usability.hpp"
 #include "core/tracking/track_candidate.hpp"
@@ -69,14 +70,9 @@ void draw_overlay_frame(cv::Mat& canvas, double scale, size_t t, const AnchorSet
   else
     std::snprintf(label, sizeof(label), "%s t=%zu INVALID: %s", candidate.name.c_str(), t,
                   estimate.invalid_reason.c_str());
-  // White (valid) or red (invalid) text on a dark strip: a strip costs a tenth of an outline.
-  const double font = std::max(0.3, 0.5 * scale);
-  int baseline = 0;
-  const cv::Size text = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline);
-  cv::rectangle(canvas, cv::Rect(0, 0, canvas.cols, text.height + baseline + 6),
-                cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(canvas, label, cv::Point(4, text.height + 3), cv::FONT_HERSHEY_SIMPLEX, font,
-              estimate.valid ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255), 1, cv::LINE_AA);
+  // White (valid) or red (invalid) text.
+  draw_text_strip(canvas, label, std::max(0.3, 0.5 * scale),
+                  estimate.valid ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255));
 }
 
 // `frames`: the candidate's frames as overlay_copy made them at `scale`; drawn on in place.

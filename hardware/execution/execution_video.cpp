@@ -5,6 +5,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/common/error.hpp"
+#include "core/common/text_strip.hpp"
 
 namespace gv2r::hw {
 namespace {
@@ -12,13 +13,6 @@ namespace {
 const cv::Scalar kPredicted(0, 220, 255), kFound(60, 200, 60), kLost(40, 40, 230);
 
 cv::Point pixel(const Eigen::Vector2d& uv) { return {cvRound(uv.x()), cvRound(uv.y())}; }
-
-void draw_caption(cv::Mat& image, const std::string& text) {
-  const int height = std::max(14, image.rows / 24);
-  cv::rectangle(image, {0, 0}, {image.cols, height + 6}, cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(image, text, {4, height}, cv::FONT_HERSHEY_SIMPLEX, height / 30.0,
-              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-}
 
 }  // namespace
 
@@ -44,7 +38,7 @@ void draw_execution_sample(cv::Mat& image, const ExecutionSample& sample) {
   else
     std::snprintf(text, sizeof(text), "t %.1f s  not measured  correction %+.1f mm", sample.t_s,
                   1000.0 * sample.correction_m);
-  draw_caption(image, text);
+  core::draw_text_strip(image, text, std::max(14, image.rows / 24) / 30.0);
 }
 
 ExecutionVideo::ExecutionVideo(std::filesystem::path path, double fps)
