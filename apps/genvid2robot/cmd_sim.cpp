@@ -13,11 +13,12 @@
 //       and its camera on 127.0.0.1:C (default P + netcam.port_offset; hardware/netcam/) until
 //       SIGINT / SIGTERM or S wall-clock seconds; prints one "serve-rm: ready ..." line first.
 //       --port 0 picks a free pair of ports (printed).
-//   sim videogen --task T [--seed N] [--perturb LEVEL] --count K --out DIR
+//   sim videogen --task T [--seed N] [--perturb LEVEL] --count K --out DIR [--contact-sheet]
 //       the generated-video stand-in (sim/videogen/video_generator.hpp): writes
 //       DIR/observation/ (the first observation as a scene bundle), DIR/candidates/c<k>.mp4,
 //       DIR/mono_depth/c<k>/NNNN.png, DIR/ground_truth/c<k>.json (evaluation only), the
-//       semantic ORACLE's verdicts DIR/verdicts/c<k>.screen.json and DIR/config.yaml.
+//       semantic ORACLE's verdicts DIR/verdicts/c<k>.screen.json and DIR/config.yaml; with
+//       --contact-sheet also DIR/contact_sheets/c<k>.png (sim/videogen/contact_sheet.hpp).
 //   sim oracle-tracks --ground-truth DIR --anchors FILE --scene DIR --out DIR [--candidates DIR]
 //       the tracking ORACLE (sim/evaluation/oracle_tracks.hpp, evaluation only): for every
 //       ground_truth/<name>.json, the anchors' true tracks as <name>.tracks.npy and
@@ -49,6 +50,7 @@
 #include "sim/replay/replay.hpp"
 #include "sim/serve/twin_rm_server.hpp"
 #include "sim/twin/twin.hpp"
+#include "sim/videogen/contact_sheet.hpp"
 #include "sim/videogen/semantic_oracle.hpp"
 #include "sim/videogen/video_generator.hpp"
 
@@ -68,6 +70,7 @@ struct SimArguments {
   int count = 4;
   std::string ground_truth, anchors, scene, candidates;  // oracle-tracks
   bool clean_only = false;
+  bool contact_sheet = false;
   ConfigOptions config;
 
   sim::TwinOptions twin_options(const core::Config& resolved) const {
@@ -212,6 +215,8 @@ int run_videogen(const SimArguments& args) {
     core::write_json_file(out / "verdicts" / (video.name + ".screen.json"),
                           {{"pass", verdict.pass}, {"reason", verdict.reason}});
   }
+  if (args.contact_sheet)
+    sim::write_contact_sheets(videos, generator.ground_truth_dir(), out / "contact_sheets");
   config.write_resolved(out);
   std::cout << "sim videogen: " << args.task << " seed " << args.seed << " (" << args.perturb
             << "): " << videos.size() << " candidates -> " << generator.candidates_dir().string()
@@ -304,6 +309,9 @@ const bool kRegistered = register_command(
        videogen->add_option("--count", args->count, "Number of candidate videos to write")
            ->required();
        add_output_dir_option(*videogen, args->out, "Output directory")->required();
+       videogen->add_flag("--contact-sheet", args->contact_sheet,
+                          "Also write contact_sheets/<name>.png per candidate: evenly spaced "
+                          "frames and a timeline naming each artifact (kind, severity, frames)");
        args->config.add_to(*videogen);
        auto* oracle = sim_cmd->add_subcommand(
            "oracle-tracks",

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
 
@@ -91,6 +92,19 @@ TEST(CmdSim, VideogenWritesCandidatesGroundTruthMonoDepthAndTheObservation) {
   }
   EXPECT_FALSE(fs::exists(out / "candidates" / "c2.mp4"));
   EXPECT_TRUE(fs::exists(out / "config.yaml"));
+  EXPECT_FALSE(fs::exists(out / "contact_sheets"));
+}
+
+TEST(CmdSim, VideogenWritesAContactSheetPerCandidateOnRequest) {
+  const fs::path out = fresh("sim_videogen_sheets");
+  const CliResult r = run("sim videogen --task lifting --seed 1 --count 2 --contact-sheet --out " +
+                          out.string() + " --set videogen.frames=8");
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  for (const std::string name : {"c0", "c1"}) {
+    const cv::Mat sheet = cv::imread((out / "contact_sheets" / (name + ".png")).string());
+    ASSERT_FALSE(sheet.empty()) << name;
+    EXPECT_EQ(sheet.cols, 8 * 160) << name;  // kContactSheetFrames thumbnails
+  }
 }
 
 TEST(CmdSim, OracleTracksWritesTrueTracksBesideTheVideosAndNamesWhatIsMissing) {
