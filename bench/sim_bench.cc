@@ -30,7 +30,7 @@ sim::TwinOptions options(const std::string& task, int width, int height) {
   core::Config config;
   config.set("sim.image_width=" + std::to_string(width));
   config.set("sim.image_height=" + std::to_string(height));
-  return sim::twin_options_from_config(config, task, sim::LayoutLevel::kMild, 1);
+  return sim::TwinOptions::from_config(config, task, sim::LayoutLevel::kMild, 1);
 }
 
 void BM_RenderRgbDepthSegmentation(benchmark::State& state) {

@@ -61,10 +61,10 @@ struct Fixture {
     config.set("anchors.clusters_per_part=6");  // 3 parts x 6 = the paper's 18 anchors
     anchors = sample_anchors(scene, AnchorParams::from_config(config));
     VideoSource video(candidates / "c0.mp4", {scene.rgb.cols, scene.rgb.rows}, FitMode::none);
-    rigid_tracks = track_candidate(scene.rgb, anchors, video, tracking_params_from_config(config));
+    rigid_tracks = track_candidate(scene.rgb, anchors, video, TrackingParams::from_config(config));
     VideoSource corrupted(candidates / "c1.mp4", {scene.rgb.cols, scene.rgb.rows}, FitMode::none);
     nonrigid_tracks =
-        track_candidate(scene.rgb, anchors, corrupted, tracking_params_from_config(config));
+        track_candidate(scene.rgb, anchors, corrupted, TrackingParams::from_config(config));
   }
 };
 
@@ -150,7 +150,7 @@ BENCHMARK(BM_PlainOpenCvLkPnp)->Unit(benchmark::kMillisecond)->MeasureProcessCPU
 
 void BM_TrackFiveVideos(benchmark::State& state) {
   auto& f = fixture();
-  const auto params = tracking_params_from_config(f.config);
+  const auto params = TrackingParams::from_config(f.config);
   state.counters["anchors"] = static_cast<double>(f.anchors.size());
   for (auto _ : state) {
     for (const auto& c : list_candidates(f.candidates)) {
@@ -180,7 +180,7 @@ const std::vector<std::vector<cv::Mat>>& decoded_frames() {
 // Tracking alone: the same tracker on the frames already in memory (no decoding).
 void BM_TrackFiveVideos_PreDecoded(benchmark::State& state) {
   auto& f = fixture();
-  const auto params = tracking_params_from_config(f.config);
+  const auto params = TrackingParams::from_config(f.config);
   const auto& all = decoded_frames();
   for (auto _ : state) {
     for (size_t i = 0; i < all.size(); ++i) {
@@ -195,7 +195,7 @@ BENCHMARK(BM_TrackFiveVideos_PreDecoded)->Unit(benchmark::kMillisecond)->Measure
 // The part of tracking every frame pays whatever the anchors do: BGR -> gray and the pyramid.
 void BM_GrayPyramidFiveVideos_PreDecoded(benchmark::State& state) {
   auto& f = fixture();
-  const auto params = tracking_params_from_config(f.config);
+  const auto params = TrackingParams::from_config(f.config);
   const auto& all = decoded_frames();
   FramePyramid pyramid;
   for (auto _ : state)

@@ -92,7 +92,7 @@ class ExperimentRun {
     const auto started = std::chrono::steady_clock::now();
     check_options();
     keep_shared_ = options_.base_config.get<bool>("experiments.keep_shared_dirs");
-    const ChartOptions chart = chart_options_from_config(options_.base_config);
+    const ChartOptions chart = ChartOptions::from_config(options_.base_config);
     // The resolved config of every variant, as text: each trial parses its own copy, so
     // concurrent trials never share YAML nodes.
     for (const auto& variant : definition_.variants)

@@ -11,16 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "experiments/chart_options.hpp"
 #include "experiments/definition.hpp"
 #include "experiments/trial.hpp"
 
 namespace gv2r::exp {
-
-struct ChartOptions {
-  std::string gnuplot = "gnuplot";  // program name or path; empty = no chart
-  int width_px = 960;
-  int height_px = 540;
-};
 
 /// The gnuplot data: one block per variant (gnuplot `index`), one line per task: x, "label",
 /// rate, Wilson low, high (percent; NaN without trials), successes, trials, "successes/trials".

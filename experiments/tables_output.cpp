@@ -24,18 +24,6 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 
 }  // namespace
 
-ChartOptions chart_options_from_config(const core::Config& config) {
-  ChartOptions options;
-  // `--set experiments.gnuplot=` (an empty YAML value) means no chart, like "".
-  const bool no_program = config.root()["experiments"]["gnuplot"].IsNull();
-  options.gnuplot = no_program ? "" : config.get<std::string>("experiments.gnuplot");
-  options.width_px = config.get<int>("experiments.chart_width_px");
-  options.height_px = config.get<int>("experiments.chart_height_px");
-  core::require_input(options.width_px > 0 && options.height_px > 0,
-                      "config: experiments.chart_width_px and chart_height_px must be positive");
-  return options;
-}
-
 std::vector<std::filesystem::path> write_tables(const std::filesystem::path& dir,
                                                 const ExperimentDefinition& definition,
                                                 const std::vector<TrialRecord>& records,

@@ -7,15 +7,11 @@
 #include <ostream>
 #include <vector>
 
-#include "core/config/config.hpp"
 #include "experiments/definition.hpp"
 #include "experiments/success_chart.hpp"
 #include "experiments/trial.hpp"
 
 namespace gv2r::exp {
-
-/// Chart options from the `experiments` config section (gnuplot, chart_width_px, chart_height_px).
-ChartOptions chart_options_from_config(const core::Config& config);
 
 /// Writes the tables into `dir` (created). Returns the files written.
 std::vector<std::filesystem::path> write_tables(const std::filesystem::path& dir,

@@ -32,7 +32,7 @@ const bool kRegistered = register_command(
        options->config.add_to(*cmd);
        return [options] {
          std::vector<std::filesystem::path> inputs(options->inputs.begin(), options->inputs.end());
-         const auto chart = exp::chart_options_from_config(options->config.resolve());
+         const auto chart = exp::ChartOptions::from_config(options->config.resolve());
          const auto summary = exp::merge_runs(inputs, options->out, chart, std::cerr);
          exp::write_experiment_report(options->out, {}, std::cerr);
          std::cout << "merged " << summary.inputs << " runs: " << summary.rows_read

@@ -71,7 +71,7 @@ struct SimArguments {
   ConfigOptions config;
 
   sim::TwinOptions twin_options(const core::Config& resolved) const {
-    return sim::twin_options_from_config(resolved, task, sim::parse_layout_level(perturb),
+    return sim::TwinOptions::from_config(resolved, task, sim::parse_layout_level(perturb),
                                          sim::parse_seed(seed));
   }
 };
@@ -98,7 +98,7 @@ int run_snapshot(const SimArguments& args) {
 
 int run_replay(const SimArguments& args) {
   const core::Config config = args.config.resolve();
-  const sim::ReplayOptions options = sim::replay_options_from_config(config);
+  const sim::ReplayOptions options = sim::ReplayOptions::from_config(config);
   sim::Twin twin(args.twin_options(config));
   const sim::JointTrajectory trajectory = sim::read_joint_trajectory(args.joints, twin.robot());
   const std::filesystem::path out(args.out);

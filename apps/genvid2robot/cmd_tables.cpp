@@ -29,7 +29,7 @@ const bool kRegistered = register_command(
                        "(trials it does not plan are ignored)");
        options->config.add_to(*cmd);
        return [options] {
-         const auto chart = exp::chart_options_from_config(options->config.resolve());
+         const auto chart = exp::ChartOptions::from_config(options->config.resolve());
          const auto written =
              exp::regenerate_tables(options->dir, options->definition, chart, std::cerr);
          for (const auto& path : written) std::cout << path.string() << "\n";

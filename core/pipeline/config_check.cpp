@@ -119,7 +119,7 @@ std::vector<std::string> config_problems(const Config& config) {
   if (!problems.empty()) return problems;  // the section parsers would repeat them
   collect_bound_problems(config, problems);
   collect_range_problem([](const Config& c) { AnchorParams::from_config(c); }, config, problems);
-  collect_range_problem([](const Config& c) { tracking_params_from_config(c); }, config, problems);
+  collect_range_problem([](const Config& c) { TrackingParams::from_config(c); }, config, problems);
   collect_range_problem([](const Config& c) { VerifyParams::from_config(c); }, config, problems);
   collect_range_problem([](const Config& c) { IkOptions::from_config(c); }, config, problems);
   collect_range_problem([](const Config& c) { TrajectoryOptions::from_config(c); }, config,

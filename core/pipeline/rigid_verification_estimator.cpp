@@ -12,7 +12,7 @@ class RigidVerificationEstimator final : public MotionEstimator {
 
   VerifyRun estimate(const SceneBundle& observation, const std::vector<CandidateVideo>& batch,
                      const Config& config, const VerifyRunOptions& options) override {
-    const TrackingParams tracking = tracking_params_from_config(config);
+    const TrackingParams tracking = TrackingParams::from_config(config);
     const cv::Size camera_size(observation.rgb.cols, observation.rgb.rows);
     return run_verify(
         observation, batch.size(),

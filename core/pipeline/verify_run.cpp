@@ -131,7 +131,7 @@ class VerifyBatch {
       : scene_(scene),
         config_(config),
         options_(options),
-        tracking_params_(tracking_params_from_config(config)),
+        tracking_params_(TrackingParams::from_config(config)),
         verify_params_(VerifyParams::from_config(config)),
         object_mask_(scene.object_mask()),
         write_(!options.out_dir.empty()) {
@@ -267,7 +267,7 @@ VerifyRun run_verify(const SceneBundle& scene, size_t count, const VideoOpener& 
 VerifyRun run_verify(const SceneBundle& scene, const fs::path& candidates_dir, const Config& config,
                      const VerifyRunOptions& options) {
   const auto candidates = list_candidates(candidates_dir);
-  const TrackingParams tracking_params = tracking_params_from_config(config);
+  const TrackingParams tracking_params = TrackingParams::from_config(config);
   const cv::Size camera_size(scene.rgb.cols, scene.rgb.rows);
   return run_verify(
       scene, candidates.size(),

@@ -23,7 +23,7 @@ const char* tracker_kind_name(TrackerKind kind) {
   return "lk";
 }
 
-TrackingParams tracking_params_from_config(const Config& config) {
+TrackingParams TrackingParams::from_config(const Config& config) {
   TrackingParams p;
   p.tracker = parse_tracker_kind(config.get<std::string>("tracking.tracker"));
   p.window_px = config.get<int>("tracking.window_px");

@@ -43,13 +43,13 @@ struct TrackingParams {
   /// external: folder holding `<name>.tracks.npy` / `<name>.visibility.npy`; empty = the
   /// folder of the video. Not a config key (the `--tracks DIR` option of `verify`).
   std::filesystem::path external_tracks_dir;
-};
 
-/// Reads and validates the `tracking` section. Throws InputError naming the key when a value
-/// is out of range (window_px odd >= 5, pyramid_levels 0..8, max_iterations >= 1,
-/// epsilon_px > 0, fb_max_error_px > 0, 0 <= min_template_ncc < full_template_ncc <= 1,
-/// min_texture >= 0, reacquire_neighbours >= 2, min_confidence in [0, 1], aspect_tolerance in [0,
-/// 1)).
-TrackingParams tracking_params_from_config(const Config& config);
+  /// Reads and validates the `tracking` section. Throws InputError naming the key when a value
+  /// is out of range (window_px odd >= 5, pyramid_levels 0..8, max_iterations >= 1,
+  /// epsilon_px > 0, fb_max_error_px > 0, 0 <= min_template_ncc < full_template_ncc <= 1,
+  /// min_texture >= 0, reacquire_neighbours >= 2, min_confidence in [0, 1], aspect_tolerance in
+  /// [0, 1)).
+  static TrackingParams from_config(const Config& config);
+};
 
 }  // namespace gv2r::core

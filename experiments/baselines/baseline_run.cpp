@@ -67,7 +67,7 @@ core::VideoSource open_candidate_video(const core::CandidateVideo& candidate,
 
 core::TrackingParams baseline_tracking_params(const core::Config& config,
                                               const core::VerifyRunOptions& options) {
-  core::TrackingParams params = core::tracking_params_from_config(config);
+  core::TrackingParams params = core::TrackingParams::from_config(config);
   if (!options.tracks_dir.empty()) {
     params.tracker = core::TrackerKind::external;
     params.external_tracks_dir = options.tracks_dir;

@@ -49,7 +49,7 @@ class NovaflowSteps final : public BaselineSteps {
                 const std::vector<core::CandidateVideo>& batch, const core::Config& config)
       : observation_(observation),
         params_(NovaflowParams::from_config(config)),
-        tracking_(core::tracking_params_from_config(config)) {
+        tracking_(core::TrackingParams::from_config(config)) {
     // Dense flow always comes from DIS here (NovaFlow tracks the whole mask densely) with the
     // baseline's own preset; the tracking section supplies the confidence rule and fit mode.
     tracking_.dis_preset = params_.dis_preset;

@@ -34,7 +34,7 @@ void register_backend() {
     core::require_input(!task.empty(), "--backend sim: a --task is required");
     const std::uint64_t seed = parse_seed(options.get("seed", "0"));
     const LayoutLevel level = parse_layout_level(options.get("perturb", "fixed"));
-    auto twin = std::make_shared<Twin>(twin_options_from_config(options.config, task, level, seed));
+    auto twin = std::make_shared<Twin>(TwinOptions::from_config(options.config, task, level, seed));
     return make_sim_backend(std::move(twin));
   });
 }

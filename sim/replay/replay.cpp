@@ -8,7 +8,7 @@
 
 namespace gv2r::sim {
 
-ReplayOptions replay_options_from_config(const core::Config& config) {
+ReplayOptions ReplayOptions::from_config(const core::Config& config) {
   ReplayOptions options;
   options.start_speed_fraction = config.get<double>("sim.replay.start_speed_fraction");
   options.settle_s = config.get<double>("sim.replay.settle_s");

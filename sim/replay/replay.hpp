@@ -18,10 +18,10 @@ struct ReplayOptions {
   double start_speed_fraction = 0.3;
   double settle_s = 1.0;
   double video_fps = 20.0;  ///< frames per second of simulated time
-};
 
-/// Reads sim.replay.*; throws core::InputError for bad values.
-ReplayOptions replay_options_from_config(const core::Config& config);
+  /// Reads sim.replay.*; throws core::InputError for bad values.
+  static ReplayOptions from_config(const core::Config& config);
+};
 
 struct ReplayResult {
   TaskOutcome outcome;

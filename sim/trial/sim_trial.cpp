@@ -198,7 +198,7 @@ SimTrialOutcome run_trial_in_twin(const SimTrialRequest& request, const core::Co
   const LayoutLevel level = parse_layout_level(request.perturb);
   const hw::TrialSetup setup = trial_setup(request, config, level);
   auto twin =
-      std::make_shared<Twin>(twin_options_from_config(config, request.task, level, request.seed));
+      std::make_shared<Twin>(TwinOptions::from_config(config, request.task, level, request.seed));
   hw::Backend backend = make_sim_backend(twin);
   const CandidateInputs inputs = candidate_inputs(request, config, twin, level);
 

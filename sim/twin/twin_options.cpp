@@ -129,7 +129,7 @@ void read_depth_noise(const core::Config& config, DepthNoiseOptions& noise) {
 
 }  // namespace
 
-TwinOptions twin_options_from_config(const core::Config& config, const std::string& task,
+TwinOptions TwinOptions::from_config(const core::Config& config, const std::string& task,
                                      LayoutLevel level, std::uint64_t seed) {
   TwinOptions o;
   o.task = task;

@@ -1,5 +1,5 @@
 #pragma once
-// Every parameter of the twin, with defaults; twin_options_from_config() reads them from the
+// Every parameter of the twin, with defaults; TwinOptions::from_config() reads them from the
 // config sections `sim` and `sensor` (assets/config/default.yaml documents units).
 
 #include <cstdint>
@@ -54,10 +54,10 @@ struct TwinOptions {
   double initial_settle_s = 0.5;  ///< physics run before time 0 so that objects come to rest
   std::uint64_t sensor_seed = 0;  ///< mixed with the scene seed for depth noise and residual
   std::filesystem::path urdf = default_robot_urdf();
-};
 
-/// Reads sections `sim` and `sensor`. Throws core::InputError for bad values (naming the key).
-TwinOptions twin_options_from_config(const core::Config& config, const std::string& task,
-                                     LayoutLevel level, std::uint64_t seed);
+  /// Reads sections `sim` and `sensor`. Throws core::InputError for bad values (naming the key).
+  static TwinOptions from_config(const core::Config& config, const std::string& task,
+                                 LayoutLevel level, std::uint64_t seed);
+};
 
 }  // namespace gv2r::sim

@@ -113,7 +113,7 @@ TEST_F(VerifySynthetic, RansacShortcutsNeverChangeAVerdict) {
   for (const auto& c : list_candidates(case_.candidates_dir)) {
     VideoSource video(c, {scene.rgb.cols, scene.rgb.rows}, FitMode::none);
     const Tracks tracks =
-        track_candidate(scene.rgb, run_.result.anchors, video, tracking_params_from_config(config));
+        track_candidate(scene.rgb, run_.result.anchors, video, TrackingParams::from_config(config));
     const auto reference =
         verify_candidate(c.name, run_.result.anchors, tracks, scene.intrinsics, defaults);
     EXPECT_EQ(reference.accepted, candidate(c.name).accepted) << c.name;  // as run_verify

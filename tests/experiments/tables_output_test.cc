@@ -105,14 +105,14 @@ TEST(TablesOutput, MissingTrialsCsvIsAnInputError) {
 TEST(TablesOutput, ChartOptionsFromConfig) {
   core::Config config;
   config.set("experiments.chart_width_px=800");
-  const ChartOptions options = chart_options_from_config(config);
+  const ChartOptions options = ChartOptions::from_config(config);
   EXPECT_EQ(options.gnuplot, "gnuplot");
   EXPECT_EQ(options.width_px, 800);
   EXPECT_EQ(options.height_px, 540);
   config.set("experiments.gnuplot=");
-  EXPECT_EQ(chart_options_from_config(config).gnuplot, "");
+  EXPECT_EQ(ChartOptions::from_config(config).gnuplot, "");
   config.set("experiments.chart_height_px=0");
-  EXPECT_THROW(chart_options_from_config(config), core::InputError);
+  EXPECT_THROW(ChartOptions::from_config(config), core::InputError);
 }
 
 }  // namespace

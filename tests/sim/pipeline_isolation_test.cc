@@ -131,7 +131,7 @@ TEST(PipelineIsolation, ATrialThroughProxiesWithPixelOnlyCandidatesSucceeds) {
   const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "pipeline_isolation";
   fs::remove_all(out);
   auto twin =
-      std::make_shared<Twin>(twin_options_from_config(config, "delivery", LayoutLevel::kFixed, 1));
+      std::make_shared<Twin>(TwinOptions::from_config(config, "delivery", LayoutLevel::kFixed, 1));
   hw::Backend sim_backend = make_sim_backend(twin);
   CallCounts counts;
   hw::Backend proxy;

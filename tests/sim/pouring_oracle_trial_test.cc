@@ -34,7 +34,7 @@ TEST(PouringOracleTrial, TheCupIsTiltedPastNinetyDegreesAndTheSpheresLandInTheBo
 
   // The trial's own scene (same task, seed and configuration), for the oracle's inputs.
   auto twin = std::make_shared<Twin>(
-      twin_options_from_config(config, "pouring", LayoutLevel::kFixed, seed));
+      TwinOptions::from_config(config, "pouring", LayoutLevel::kFixed, seed));
   const core::SceneBundle observation = twin->observation();
   const core::AnchorSet anchors =
       core::sample_anchors(observation, core::AnchorParams::from_config(config));

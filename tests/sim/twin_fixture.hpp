@@ -16,7 +16,7 @@ inline TwinOptions test_options(const std::string& task, LayoutLevel level = Lay
   core::Config config;
   config.set("sim.image_width=" + std::to_string(width));
   config.set("sim.image_height=" + std::to_string(height));
-  return twin_options_from_config(config, task, level, seed);
+  return TwinOptions::from_config(config, task, level, seed);
 }
 
 /// Options with every sensor degradation off (ground-truth depth from capture()).

@@ -30,7 +30,7 @@ class VideoGenArtifacts : public ::testing::Test {
     config.set("sim.image_height=120");
     config.set("videogen.frames=" + std::to_string(kFrames));
     twin_ = std::make_shared<Twin>(
-        twin_options_from_config(config, "delivery", LayoutLevel::kFixed, 2));
+        TwinOptions::from_config(config, "delivery", LayoutLevel::kFixed, 2));
     const VideoGenOptions base = VideoGenOptions::from_config(config);
     auto render = [&](const std::string& label, std::vector<Artifact> artifacts) {
       VideoGenOptions options = base;

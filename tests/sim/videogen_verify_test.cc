@@ -33,7 +33,7 @@ TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccept
   config.set("sim.image_height=240");
   config.set("videogen.frames=24");
   auto twin =
-      std::make_shared<Twin>(twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1));
+      std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
   const fs::path out = testing::fresh_output_dir("videogen_verify");
   const core::SceneBundle observation = twin->observation();
   const VideoGenOptions base = VideoGenOptions::from_config(config);
@@ -78,7 +78,7 @@ TEST(VideoGenVerify, ACleanCandidateIsSelectedOverAScaleArtifactOfTheSameMotion)
   core::Config config;
   config.set("videogen.frames=40");
   auto twin =
-      std::make_shared<Twin>(twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1));
+      std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
   const fs::path out = testing::fresh_output_dir("videogen_verify_scale");
   const VideoGenOptions base = VideoGenOptions::from_config(config);
   const fs::path candidates = out / "candidates";

@@ -8,7 +8,7 @@ namespace gv2r::core {
 namespace {
 
 TEST(TrackingParams, DefaultsOfTheConfigMatchTheStruct) {
-  const TrackingParams from_config = tracking_params_from_config(Config());
+  const TrackingParams from_config = TrackingParams::from_config(Config());
   const TrackingParams defaults;
   EXPECT_EQ(from_config.tracker, TrackerKind::lk);
   EXPECT_EQ(from_config.window_px, defaults.window_px);
@@ -31,7 +31,7 @@ TEST(TrackingParams, ReadsOverrides) {
   config.set("tracking.tracker=dis");
   config.set("tracking.fit_mode=crop");
   config.set("tracking.window_px=31");
-  const TrackingParams p = tracking_params_from_config(config);
+  const TrackingParams p = TrackingParams::from_config(config);
   EXPECT_EQ(p.tracker, TrackerKind::dis);
   EXPECT_EQ(p.fit_mode, FitMode::crop);
   EXPECT_EQ(p.window_px, 31);
@@ -47,7 +47,7 @@ TEST(TrackingParams, OutOfRangeValuesAreInputErrorsNamingTheKey) {
     config.set(assignment);
     const std::string key = std::string(assignment).substr(0, std::string(assignment).find('='));
     try {
-      tracking_params_from_config(config);
+      TrackingParams::from_config(config);
       ADD_FAILURE() << assignment << " was accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();

@@ -179,7 +179,7 @@ TEST_F(BaselineEstimators, WithoutARigidGateTheBaselinesTakeANonRigidCandidate) 
     EXPECT_EQ(run_result.result.motion.size(), static_cast<size_t>(kFrames)) << method;
   }
   // GenVid2Robot's rigid-geometric verification rejects it and selects the rigid one.
-  const core::TrackingParams tracking = core::tracking_params_from_config(core::Config());
+  const core::TrackingParams tracking = core::TrackingParams::from_config(core::Config());
   const core::VerifyRun verified =
       core::run_verify(case_->observation, batch.size(),
                        [&](size_t i) {

@@ -86,7 +86,7 @@ TEST(OracleTracks, AgreesWithTheTrackerOnACleanRenderedCandidateAndRoundTripsIts
   config.set("sim.image_height=240");
   config.set("videogen.frames=20");
   auto twin =
-      std::make_shared<Twin>(twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1));
+      std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
   const fs::path out = testing::fresh_output_dir("oracle_tracks");
   const core::SceneBundle observation = twin->observation();
   VideoGenOptions options = VideoGenOptions::from_config(config);
@@ -100,7 +100,7 @@ TEST(OracleTracks, AgreesWithTheTrackerOnACleanRenderedCandidateAndRoundTripsIts
   const core::Tracks oracle =
       oracle_tracks(read_ground_truth(generator.ground_truth_dir(), candidate.name), anchors,
                     observation.intrinsics);
-  const core::TrackingParams params = core::tracking_params_from_config(config);
+  const core::TrackingParams params = core::TrackingParams::from_config(config);
   core::VideoSource video(candidate.video, observation.rgb.size(), params.fit_mode);
   const core::Tracks tracked = core::track_candidate(observation.rgb, anchors, video, params);
   ASSERT_EQ(tracked.frames, oracle.frames);

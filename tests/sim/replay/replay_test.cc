@@ -87,9 +87,9 @@ TEST(Replay, HoldingStillDoesNotSolveTheTask) {
 
 TEST(Replay, ReadsItsOptionsFromTheConfig) {
   core::Config config;
-  EXPECT_DOUBLE_EQ(replay_options_from_config(config).video_fps, 20.0);
+  EXPECT_DOUBLE_EQ(ReplayOptions::from_config(config).video_fps, 20.0);
   config.set("sim.replay.start_speed_fraction=1.5");
-  EXPECT_THROW(replay_options_from_config(config), core::InputError);
+  EXPECT_THROW(ReplayOptions::from_config(config), core::InputError);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ namespace {
 
 TEST(TwinOptions, ReadsTheDefaultConfig) {
   core::Config config;
-  const TwinOptions o = twin_options_from_config(config, "lifting", LayoutLevel::kMild, 9);
+  const TwinOptions o = TwinOptions::from_config(config, "lifting", LayoutLevel::kMild, 9);
   EXPECT_EQ(o.image_width, 640);
   EXPECT_EQ(o.image_height, 480);
   EXPECT_NEAR(o.camera.fovy_deg, 42.91, 0.01);
@@ -24,28 +24,28 @@ TEST(TwinOptions, ReadsTheDefaultConfig) {
 
 TEST(TwinOptions, ATaskWithItsOwnCameraMountUsesItTheOthersTheDefault) {
   core::Config config;
-  const TwinOptions lifting = twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 1);
-  const TwinOptions pouring = twin_options_from_config(config, "pouring", LayoutLevel::kFixed, 1);
+  const TwinOptions lifting = TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1);
+  const TwinOptions pouring = TwinOptions::from_config(config, "pouring", LayoutLevel::kFixed, 1);
   EXPECT_TRUE(lifting.camera.position_m.isApprox(Eigen::Vector3d(0.78, -0.34, 0.48)));
   EXPECT_TRUE(pouring.camera.position_m.isApprox(Eigen::Vector3d(-0.004, -0.568, 0.34)));
   EXPECT_TRUE(pouring.camera.target_m.isApprox(Eigen::Vector3d(0.51, -0.01, 0.10)));
   // The default mount's keys do not move pouring's camera; its own do.
   config.set("sim.camera_position_m=[0.7, -0.3, 0.5]");
   config.set("sim.camera_mounts.pouring.target_m=[0.3, 0.1, 0.0]");
-  EXPECT_TRUE(twin_options_from_config(config, "pouring", LayoutLevel::kFixed, 1)
+  EXPECT_TRUE(TwinOptions::from_config(config, "pouring", LayoutLevel::kFixed, 1)
                   .camera.target_m.isApprox(Eigen::Vector3d(0.3, 0.1, 0.0)));
-  EXPECT_TRUE(twin_options_from_config(config, "sweeping", LayoutLevel::kFixed, 1)
+  EXPECT_TRUE(TwinOptions::from_config(config, "sweeping", LayoutLevel::kFixed, 1)
                   .camera.position_m.isApprox(Eigen::Vector3d(0.7, -0.3, 0.5)));
 }
 
 TEST(TwinOptions, RejectsBadValuesNamingTheKey) {
   // A value of the wrong kind or length is refused by the config itself, one out of range by
-  // twin_options_from_config.
+  // TwinOptions::from_config.
   auto error = [](const std::string& assignment) {
     try {
       core::Config config;
       config.set(assignment);
-      twin_options_from_config(config, "lifting", LayoutLevel::kFixed, 0);
+      TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 0);
     } catch (const core::InputError& e) {
       return std::string(e.what());
     }

@@ -43,7 +43,7 @@ double line_angle(double a, double b) {
 TEST(MotionScript, StartsAtTheObjectIsSmoothAndDeterministic) {
   const core::Config config = test_config();
   for (const std::string task : {"pouring", "lifting", "delivery", "sweeping"}) {
-    Twin twin(twin_options_from_config(config, task, LayoutLevel::kMild, 3));
+    Twin twin(TwinOptions::from_config(config, task, LayoutLevel::kMild, 3));
     const MotionScriptOptions options = MotionScriptOptions::from_config(config);
     const MotionScript a = make_motion_script(twin, options, 5);
     const MotionScript b = make_motion_script(twin, options, 5);
@@ -85,7 +85,7 @@ TEST_P(ScriptReachesTheGoal, ForSeveralLayoutsAndSeeds) {
   const core::Config config = test_config();
   const MotionScriptOptions options = MotionScriptOptions::from_config(config);
   for (const std::uint64_t scene_seed : {1u, 2u}) {
-    Twin twin(twin_options_from_config(config, task, LayoutLevel::kModerate, scene_seed));
+    Twin twin(TwinOptions::from_config(config, task, LayoutLevel::kModerate, scene_seed));
     const auto& success = twin.task().params().success;
     for (const std::uint64_t seed : {0u, 7u, 13u}) {
       const MotionScript script = make_motion_script(twin, options, seed);

@@ -29,7 +29,7 @@ core::Config small_config(int frames = 16) {
 }
 
 std::shared_ptr<Twin> make_twin(const core::Config& config, const std::string& task = "pouring") {
-  return std::make_shared<Twin>(twin_options_from_config(config, task, LayoutLevel::kFixed, 1));
+  return std::make_shared<Twin>(TwinOptions::from_config(config, task, LayoutLevel::kFixed, 1));
 }
 
 TEST(SimVideoGenerator, WritesVideosMonoDepthAndGroundTruthSeparately) {
