@@ -50,6 +50,7 @@ struct TrackingParams {
   /// min_texture >= 0, reacquire_neighbours >= 2, min_confidence in [0, 1], aspect_tolerance in
   /// [0, 1)).
   static TrackingParams from_config(const Config& config);
+  bool operator==(const TrackingParams&) const = default;
 };
 
 }  // namespace gv2r::core

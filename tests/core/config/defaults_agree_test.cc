@@ -10,6 +10,7 @@
 #include "core/grasp/grasp_scene.hpp"
 #include "core/grasp/grasp_selection.hpp"
 #include "core/kinematics/ik_solver.hpp"
+#include "core/tracking/tracking_params.hpp"
 #include "core/trajectory/depth_compensation.hpp"
 #include "core/trajectory/trajectory_planner.hpp"
 #include "core/verify/verify_params.hpp"
@@ -20,6 +21,7 @@ namespace {
 TEST(DefaultsAgree, TheCoreParameterStructsAreTheDefaultConfiguration) {
   const Config defaults;
   EXPECT_TRUE(AnchorParams::from_config(defaults) == AnchorParams{}) << "anchors";
+  EXPECT_TRUE(TrackingParams::from_config(defaults) == TrackingParams{}) << "tracking";
   EXPECT_TRUE(DepthCompensationParams::from_config(defaults) == DepthCompensationParams{})
       << "depth_compensation";
   EXPECT_TRUE(IkOptions::from_config(defaults) == IkOptions{}) << "ik";

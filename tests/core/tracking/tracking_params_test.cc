@@ -7,25 +7,6 @@
 namespace gv2r::core {
 namespace {
 
-TEST(TrackingParams, DefaultsOfTheConfigMatchTheStruct) {
-  const TrackingParams from_config = TrackingParams::from_config(Config());
-  const TrackingParams defaults;
-  EXPECT_EQ(from_config.tracker, TrackerKind::lk);
-  EXPECT_EQ(from_config.window_px, defaults.window_px);
-  EXPECT_EQ(from_config.pyramid_levels, defaults.pyramid_levels);
-  EXPECT_EQ(from_config.max_iterations, defaults.max_iterations);
-  EXPECT_DOUBLE_EQ(from_config.epsilon_px, defaults.epsilon_px);
-  EXPECT_DOUBLE_EQ(from_config.fb_max_error_px, defaults.fb_max_error_px);
-  EXPECT_DOUBLE_EQ(from_config.min_template_ncc, defaults.min_template_ncc);
-  EXPECT_DOUBLE_EQ(from_config.full_template_ncc, defaults.full_template_ncc);
-  EXPECT_DOUBLE_EQ(from_config.min_texture, defaults.min_texture);
-  EXPECT_EQ(from_config.reacquire_neighbours, defaults.reacquire_neighbours);
-  EXPECT_DOUBLE_EQ(from_config.min_confidence, defaults.min_confidence);
-  EXPECT_EQ(from_config.dis_preset, defaults.dis_preset);
-  EXPECT_EQ(from_config.fit_mode, FitMode::none);
-  EXPECT_DOUBLE_EQ(from_config.aspect_tolerance, kDefaultAspectTolerance);
-}
-
 TEST(TrackingParams, ReadsOverrides) {
   Config config;
   config.set("tracking.tracker=dis");
