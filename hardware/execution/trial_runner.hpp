@@ -57,6 +57,7 @@ struct TrialSetup {
   bool execute = true;
   /// Reads run.candidates_per_batch, run.candidate_budget, run.write_overlays.
   static TrialSetup from_config(const core::Config& config);
+  bool operator==(const TrialSetup&) const = default;
 };
 
 struct TrialInterfaces {
