@@ -11,6 +11,7 @@
 
 #include "sim/model/robot_mjcf.hpp"
 #include "sim/render/procedural_texture.hpp"
+#include "sim/sensor/camera_model.hpp"
 #include "sim/tasks/task.hpp"
 
 namespace gv2r::sim {
@@ -22,14 +23,17 @@ inline constexpr const char* kWitnessCameraName = "witness";
 
 struct PhysicsOptions {
   double timestep_s = 0.002;
-  int noslip_iterations = 3;
+  int noslip_iterations = 0;
   double impratio = 10.0;
+  bool operator==(const PhysicsOptions&) const = default;
 };
 
 struct CameraMount {
   Eigen::Vector3d position_m{0.78, -0.34, 0.48};  ///< base frame
   Eigen::Vector3d target_m{0.38, 0.0, 0.07};      ///< point on the optical axis
-  double fovy_deg = 42.91;                        ///< vertical field of view
+  /// Vertical field of view: the D435 colour camera's (fy 610.65 px at 480 rows).
+  double fovy_deg = fovy_deg_for(610.65, 480);
+  bool operator==(const CameraMount&) const = default;
 };
 
 struct SceneMjcfOptions {

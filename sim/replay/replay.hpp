@@ -21,6 +21,7 @@ struct ReplayOptions {
 
   /// Reads sim.replay.*; throws core::InputError for bad values.
   static ReplayOptions from_config(const core::Config& config);
+  bool operator==(const ReplayOptions&) const = default;
 };
 
 struct ReplayResult {

@@ -13,6 +13,7 @@ struct CalibrationResidualOptions {
   bool enabled = true;
   double translation_m = 0.003;  ///< |Delta translation|
   double rotation_rad = 0.005;   ///< angle of Delta rotation (0.29 deg)
+  bool operator==(const CalibrationResidualOptions&) const = default;
 };
 
 /// The reported extrinsics; equal to the truth when disabled. Deterministic in `seed`.

@@ -20,6 +20,7 @@ struct DepthNoiseOptions {
   double hole_probability = 0.6;  ///< chance that a silhouette pixel is invalid
   double min_range_m = 0.11;      ///< nearer is invalid (D435 minimum range)
   double max_range_m = 6.0;       ///< farther is invalid
+  bool operator==(const DepthNoiseOptions&) const = default;
 };
 
 /// RMS depth error (metres) at depth z_m.

@@ -20,12 +20,14 @@ std::string layout_level_name(LayoutLevel level);
 struct LayoutRange {
   double position_m = 0.0;  ///< half-width of the uniform x and y offsets
   double yaw_rad = 0.0;     ///< half-width of the uniform yaw offset
+  bool operator==(const LayoutRange&) const = default;
 };
 
 struct LayoutOptions {
   LayoutRange mild{0.02, 0.1745};      ///< +-2 cm, +-10 deg
   LayoutRange moderate{0.05, 0.4363};  ///< +-5 cm, +-25 deg
   LayoutRange range(LayoutLevel level) const;
+  bool operator==(const LayoutOptions&) const = default;
 };
 
 /// Planar placement of an object on the table (base frame, metres / radians).

@@ -28,6 +28,7 @@ struct SuccessThresholds {
   double delivery_angle_rad = 0.349;  ///< tool axis to target axis (20 deg)
   double delivery_height_m = 0.02;    ///< head bottom above the target surface, at most
   double rest_speed_m_s = 0.05;       ///< objects slower than this are at rest
+  bool operator==(const SuccessThresholds&) const = default;
 };
 
 struct TaskParams {
@@ -36,6 +37,7 @@ struct TaskParams {
   LayoutOptions layout;
   SuccessThresholds success;
   int texture_size_px = 128;
+  bool operator==(const TaskParams&) const = default;
 };
 
 /// What a task adds to the MJCF and what the twin must know about it.

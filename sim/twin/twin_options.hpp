@@ -28,6 +28,7 @@ struct ArmControlOptions {
   double max_stream_step_rad = 0.1745;  ///< like the real controller: 10 deg per period at most
   double move_tolerance_rad = 0.02;     ///< blocking moves must end this close to the target
   double move_settle_s = 1.0;           ///< ... within this time after the profile ends
+  bool operator==(const ArmControlOptions&) const = default;
 };
 
 struct GripperControlOptions {
@@ -37,6 +38,7 @@ struct GripperControlOptions {
   double default_force_n = 20.0;  ///< grip force of close() when none is given
   double closed_width_m = 0.003;  ///< narrower than this counts as closed on nothing
   double timeout_s = 2.0;         ///< blocking open/close give up after this
+  bool operator==(const GripperControlOptions&) const = default;
 };
 
 struct TwinOptions {
@@ -58,6 +60,7 @@ struct TwinOptions {
   /// Reads sections `sim` and `sensor`. Throws core::InputError for bad values (naming the key).
   static TwinOptions from_config(const core::Config& config, const std::string& task,
                                  LayoutLevel level, std::uint64_t seed);
+  bool operator==(const TwinOptions&) const = default;
 };
 
 }  // namespace gv2r::sim

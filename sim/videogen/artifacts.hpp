@@ -45,6 +45,7 @@ struct Artifact {
   int last_frame = -1;    ///< inclusive
   std::uint64_t seed = 0;
   std::string variant;  ///< wrong_semantics: "reversed" | "mirrored"; scale: "grow" | "shrink"
+  bool operator==(const Artifact&) const = default;
 };
 
 nlohmann::json to_json(const Artifact& artifact);
@@ -55,6 +56,7 @@ struct ArtifactSampling {
   int max_artifacts = 2;
   double severity_min = 0.2, severity_max = 1.0;
   std::vector<double> weights = std::vector<double>(6, 1.0);  ///< per kind, artifact_kinds() order
+  bool operator==(const ArtifactSampling&) const = default;
 };
 
 /// Completes a requested artifact (kind, severity; frames < 0 are chosen from `random`) for a

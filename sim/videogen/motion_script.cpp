@@ -237,7 +237,7 @@ MotionScriptOptions MotionScriptOptions::from_config(const core::Config& config)
     low = values[0] * scale, high = values[1] * scale;
   };
   range("pouring_lift_m", o.pouring_lift_min_m, o.pouring_lift_max_m);
-  range("pouring_tilt_deg", o.pouring_tilt_min_rad, o.pouring_tilt_max_rad, M_PI / 180.0);
+  range("pouring_tilt_deg", o.pouring_tilt_min_rad, o.pouring_tilt_max_rad, kRadiansPerDegree);
   range("lifting_margin_m", o.lifting_margin_min_m, o.lifting_margin_max_m);
   range("delivery_lift_m", o.delivery_lift_min_m, o.delivery_lift_max_m);
   range("sweeping_overshoot_m", o.sweeping_overshoot_min_m, o.sweeping_overshoot_max_m);

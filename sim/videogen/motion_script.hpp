@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -26,17 +27,21 @@ namespace gv2r::sim {
 class Twin;
 
 struct MotionScriptOptions {
+  /// videogen.script.pouring_tilt_deg is in degrees; the tilt below is that times this.
+  static constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
   int frames = 60;              ///< T, frames of the video
   double timing_jitter = 0.25;  ///< each phase's duration weight is scaled by 1 +- this
   double path_jitter_m = 0.01;  ///< uniform +- offsets of way points
-  double pouring_lift_min_m = 0.10, pouring_lift_max_m = 0.15;       ///< cup lift above its start
-  double pouring_tilt_min_rad = 1.745, pouring_tilt_max_rad = 2.18;  ///< 100..125 deg
-  double lifting_margin_min_m = 0.03, lifting_margin_max_m = 0.05;   ///< above the success height
+  double pouring_lift_min_m = 0.10, pouring_lift_max_m = 0.15;  ///< cup lift above its start
+  double pouring_tilt_min_rad = 100.0 * kRadiansPerDegree,
+         pouring_tilt_max_rad = 125.0 * kRadiansPerDegree;          ///< cup tilt over the bowl
+  double lifting_margin_min_m = 0.03, lifting_margin_max_m = 0.05;  ///< above the success height
   double delivery_lift_min_m = 0.08, delivery_lift_max_m = 0.12;
   double sweeping_overshoot_min_m = 0.02,
          sweeping_overshoot_max_m = 0.04;  ///< past the zone centre
   /// Reads section `videogen.script`. Throws core::InputError for bad values.
   static MotionScriptOptions from_config(const core::Config& config);
+  bool operator==(const MotionScriptOptions&) const = default;
 };
 
 struct MotionScript {

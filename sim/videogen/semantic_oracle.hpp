@@ -19,6 +19,7 @@ struct OracleScreenOptions {
   std::uint64_t seed = 0;
   /// Reads videogen.oracle.error_rate and .seed. Throws core::InputError for bad values.
   static OracleScreenOptions from_config(const core::Config& config);
+  bool operator==(const OracleScreenOptions&) const = default;
 };
 
 class OracleSemanticScreen : public core::SemanticScreen {

@@ -34,6 +34,7 @@ struct MonoDepthOptions {
   double offset_min_m = -0.2, offset_max_m = 0.3;  ///< b
   double noise_rel = 0.02;                         ///< RMS noise as a fraction of the true depth
   double png_scale = 0.0002;                       ///< PNG value * png_scale = affine depth
+  bool operator==(const MonoDepthOptions&) const = default;
 };
 
 struct VideoGenOptions {
@@ -49,6 +50,7 @@ struct VideoGenOptions {
   /// Reads section `videogen` (frames, fps, seed, clean_fraction, max_artifacts, severity_*,
   /// artifact_weights.*, mono_depth.*, script.*). Throws core::InputError for bad values.
   static VideoGenOptions from_config(const core::Config& config);
+  bool operator==(const VideoGenOptions&) const = default;
 };
 
 class SimVideoGenerator : public core::CandidateSource {
