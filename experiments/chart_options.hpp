@@ -16,6 +16,7 @@ struct ChartOptions {
   /// Reads experiments.gnuplot (an empty value = no chart), chart_width_px and chart_height_px;
   /// throws core::InputError for a size that is not positive.
   static ChartOptions from_config(const core::Config& config);
+  bool operator==(const ChartOptions&) const = default;
 };
 
 }  // namespace gv2r::exp
