@@ -1,5 +1,5 @@
 #pragma once
-// Every parameter of the twin, with defaults; twin_options_from_config() reads them from the
+// Every parameter of the twin, with defaults; TwinOptions::from_config() reads them from the
 // config sections `sim` and `sensor` (assets/config/default.yaml documents units).
 
 #include <cstdint>
@@ -28,6 +28,7 @@ struct ArmControlOptions {
   double max_stream_step_rad = 0.1745;  ///< like the real controller: 10 deg per period at most
   double move_tolerance_rad = 0.02;     ///< blocking moves must end this close to the target
   double move_settle_s = 1.0;           ///< ... within this time after the profile ends
+  bool operator==(const ArmControlOptions&) const = default;
 };
 
 struct GripperControlOptions {
@@ -37,6 +38,7 @@ struct GripperControlOptions {
   double default_force_n = 20.0;  ///< grip force of close() when none is given
   double closed_width_m = 0.003;  ///< narrower than this counts as closed on nothing
   double timeout_s = 2.0;         ///< blocking open/close give up after this
+  bool operator==(const GripperControlOptions&) const = default;
 };
 
 struct TwinOptions {
@@ -54,10 +56,11 @@ struct TwinOptions {
   double initial_settle_s = 0.5;  ///< physics run before time 0 so that objects come to rest
   std::uint64_t sensor_seed = 0;  ///< mixed with the scene seed for depth noise and residual
   std::filesystem::path urdf = default_robot_urdf();
-};
 
-/// Reads sections `sim` and `sensor`. Throws core::InputError for bad values (naming the key).
-TwinOptions twin_options_from_config(const core::Config& config, const std::string& task,
-                                     LayoutLevel level, std::uint64_t seed);
+  /// Reads sections `sim` and `sensor`. Throws core::InputError for bad values (naming the key).
+  static TwinOptions from_config(const core::Config& config, const std::string& task,
+                                 LayoutLevel level, std::uint64_t seed);
+  bool operator==(const TwinOptions&) const = default;
+};
 
 }  // namespace gv2r::sim
