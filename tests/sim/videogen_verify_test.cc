@@ -25,12 +25,11 @@ const core::CandidateResult& find(const core::VerificationResult& result, const 
 }
 
 TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccepted) {
+  // The defaults at the twin's 640x480. With the paper's rules alone (verify.pose_gate=false)
+  // at 320x240, this warp of the lid's 12 anchors is accepted: every visible anchor follows it
+  // and a rigid pose fits them within 1.6 px (r_valid 0.83); the conditioning rule refuses it
+  // (its pose spread grows with the residuals) where the reprojection error does not.
   core::Config config;
-  config.set("sim.image_width=320");
-  // At 320x240 the twin's small objects leave the pose of most frames beyond verify.pose_gate's
-  // rule (1 deg / 5 mm at one sigma); the rigidity test is what is checked here.
-  config.set("verify.pose_gate=false");
-  config.set("sim.image_height=240");
   config.set("videogen.frames=24");
   auto twin =
       std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
