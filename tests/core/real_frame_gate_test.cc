@@ -4,8 +4,10 @@
 // The textured plant over 40 frames is the case. With the defaults (conditioning rule on) no
 // non-rigid or occluded candidate is accepted; with the paper's rules alone the 1.4x stretch
 // is. The rule does not yet hold every accepted rigid motion of this case within the 2 deg /
-// 10 mm tolerance: the approach and the turn are accepted 2.7-3.1 deg off at some frames, so
-// the test asserts only that the rule accepts no more wrong motions than the paper's rules.
+// 10 mm tolerance: the approach (21 cm towards the camera in 40 frames) is accepted 1.1
+// tolerances off at its last frames, where the residuals grow from 0.1 to 1 px and the error
+// is 2.5-3 times the pose spread the residuals predict; so the test asserts only that the rule
+// accepts no more wrong motions than the paper's rules.
 
 #include <gtest/gtest.h>
 
