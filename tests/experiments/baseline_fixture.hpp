@@ -27,8 +27,8 @@ namespace gv2r::exp::testing {
 struct MonoDepthModel {
   double a = 1.8;
   double b = 0.12;
-  double noise = 0.0005;  ///< standard deviation in estimated-depth units
-  double png_scale = 1e-4;
+  double noise = 0.0005;      ///< standard deviation in estimated-depth units
+  double png_scale = 0.0002;  ///< baselines.mono_depth_png_scale: the scale the estimators read
   uint64_t seed = 11;
 };
 
