@@ -3,6 +3,9 @@
 // writes the tables and the experiment report (DIR/report.html; with --trial-reports also each
 // trial's report). Exit 0 when every trial ran (whatever its outcome), 1 when a trial
 // function raised an internal error (recorded in trials.csv), 2 on a bad definition or usage.
+// With --reference FILE the run is then compared with a committed reference (the regression
+// gate, experiments/regression_reference.hpp): exit 3 with every difference named when it
+// differs; --update-reference writes FILE from the run instead.
 
 #include <unistd.h>
 
@@ -14,11 +17,14 @@
 #include "apps/genvid2robot/command_registry.hpp"
 #include "core/common/error.hpp"
 #include "core/common/stage_log.hpp"
+#include "core/io/json_file.hpp"
 #include "experiments/definition.hpp"
 #include "experiments/method_registry.hpp"
 #include "experiments/progress.hpp"
+#include "experiments/regression_reference.hpp"
 #include "experiments/report/experiment_report.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/tables_output.hpp"
 
 namespace gv2r::app {
 namespace {
@@ -34,6 +40,8 @@ struct ExperimentOptions {
   int trials_per_task = 0;
   std::string progress = "auto";
   bool trial_reports = false;
+  std::string reference;
+  bool update_reference = false;
   ConfigOptions config;
   LogOptions log;
 };
@@ -46,8 +54,37 @@ exp::ProgressStyle progress_style(const std::string& name) {
   throw core::InputError("--progress " + name + ": expected auto, bar, lines or none");
 }
 
+// The regression gate after the run: 0 when the trials agree with the reference (or it was
+// written), 3 with each difference logged when they do not.
+int check_reference(const ExperimentOptions& options, const std::string& experiment) {
+  std::ostringstream warnings;
+  const std::vector<exp::TrialRecord> records =
+      exp::read_experiment_trials(std::filesystem::path(options.out) / "trials.csv", warnings);
+  if (options.update_reference) {
+    core::write_json_file(options.reference, exp::make_reference(experiment, records));
+    core::log_final("reference of " + std::to_string(records.size()) + " trials written to " +
+                    options.reference);
+    return 0;
+  }
+  const std::vector<std::string> problems =
+      exp::compare_with_reference(core::read_json_file(options.reference), records);
+  if (problems.empty()) {
+    core::log_final(experiment + ": the " + std::to_string(records.size()) +
+                    " trials agree with the reference " + options.reference);
+    return 0;
+  }
+  for (const std::string& problem : problems) core::log_error("regression: " + problem);
+  core::log_error("genvid2robot: " + std::to_string(problems.size()) +
+                  " differences from the reference " + options.reference +
+                  " (a deliberate change: run again with --update-reference)");
+  return 3;
+}
+
 int run(const ExperimentOptions& options) {
   CommandLog log(options.log);
+  core::require_input(options.reference.empty() || options.update_reference ||
+                          std::filesystem::is_regular_file(options.reference),
+                      "--reference " + options.reference + ": no such file");
   const auto& methods = exp::MethodRegistry::global();
   exp::ExperimentDefinition definition =
       exp::read_definition_file(options.definition, exp::DefinitionChecks{&methods, true});
@@ -83,7 +120,7 @@ int run(const ExperimentOptions& options) {
                     "/trials.csv); run them again with --resume --retry-errors");
     return 1;
   }
-  return 0;
+  return options.reference.empty() ? 0 : check_reference(options, definition.name);
 }
 
 const bool kRegistered = register_command(
@@ -101,7 +138,8 @@ const bool kRegistered = register_command(
                std::string(exp::kNullMethodName) +
                "' is a built-in dry run that executes nothing (every trial: not_run). Exit 0 "
                "when every trial ran (whatever its outcome), 1 when a trial raised an internal "
-               "error, 2 on a bad definition or usage.");
+               "error, 2 on a bad definition or usage, 3 when --reference FILE differs from the "
+               "run (each difference named).");
        cmd->add_option("definition", options->definition, "Experiment definition (YAML)")
            ->required();
        add_output_dir_option(*cmd, options->out, "Output folder")->required();
@@ -126,6 +164,15 @@ const bool kRegistered = register_command(
        cmd->add_flag("--trial-reports", options->trial_reports,
                      "Also write each trial's report (trials/<variant>/<trial_key>/report.html, "
                      "linked from DIR/report.html)");
+       auto* reference =
+           cmd->add_option("--reference", options->reference,
+                           "Compare the run with this reference (the regression gate): every "
+                           "trial's outcome, and each variant's mean statistics within 3 "
+                           "standard errors of the reference's trials; exit 3 naming each "
+                           "difference");
+       cmd->add_flag("--update-reference", options->update_reference,
+                     "Write the --reference file from this run instead of comparing")
+           ->needs(reference);
        options->config.add_to(*cmd);
        options->log.add_to(*cmd);
        return [options] { return run(*options); };

@@ -56,7 +56,7 @@ TEST(ShippedDefinitions, PaperTrialCounts) {
   EXPECT_EQ(definitions.at("layout_perturbation").perturb,
             (std::vector<std::string>{"fixed", "mild", "moderate"}));
   const auto& ci = definitions.at("ci_smoke");
-  EXPECT_EQ(ci.tasks.size(), 2u);
+  EXPECT_EQ(ci.tasks.size(), 3u);
   EXPECT_EQ(ci.trials_per_task, 2);
   EXPECT_EQ(ci.variants.size(), 2u);
 }
