@@ -127,7 +127,8 @@ TEST(ShippedDefinitions, PouringComparisonIsTheMainComparisonsPouringColumnOnThe
   EXPECT_EQ(pouring.base_seed, main.base_seed);
   EXPECT_EQ(pouring.trials_per_task, main.trials_per_task);
   EXPECT_TRUE(pouring.config.empty());
-  for (const auto& variant : pouring.variants) EXPECT_TRUE(variant.overrides.empty()) << variant.name;
+  for (const auto& variant : pouring.variants)
+    EXPECT_TRUE(variant.overrides.empty()) << variant.name;
 }
 
 TEST(ShippedDefinitions, AblationsChangeOnlyTheirParameter) {
