@@ -11,7 +11,8 @@ void write_anchors_json(const std::filesystem::path& path, const AnchorSet& anch
     list.push_back({{"id", a.id},
                     {"part", a.part},
                     {"uv", {a.uv.x(), a.uv.y()}},
-                    {"p_camera", {a.p_camera.x(), a.p_camera.y(), a.p_camera.z()}}});
+                    {"p_camera", {a.p_camera.x(), a.p_camera.y(), a.p_camera.z()}},
+                    {"depth_spread_m", a.depth_spread_m}});
   write_json_file(path, {{"anchors", list}});
 }
 
@@ -31,6 +32,7 @@ AnchorSet read_anchors_json(const std::filesystem::path& path) {
       require_input(uv.size() == 2 && p.size() == 3, what + ": anchor uv/p_camera of wrong length");
       anchor.uv = {uv[0], uv[1]};
       anchor.p_camera = {p[0], p[1], p[2]};
+      anchor.depth_spread_m = a.value("depth_spread_m", 0.0);
       anchors.push_back(anchor);
     } catch (const nlohmann::json::exception& e) {
       throw InputError(what + ": malformed anchor entry (" + e.what() + ")");

@@ -52,10 +52,9 @@ std::vector<double> residuals(const std::vector<Sample>& samples, const Eigen::V
   return r;
 }
 
-}  // namespace
-
-std::optional<double> local_depth(const cv::Mat& depth_m, const cv::Mat& mask, int u, int v,
-                                  int window_px) {
+// The valid depths (on `mask` when not empty) of the window centred on (u, v).
+std::vector<Sample> window_samples(const cv::Mat& depth_m, const cv::Mat& mask, int u, int v,
+                                   int window_px) {
   const int r = window_px / 2;
   std::vector<Sample> samples;
   for (int y = std::max(0, v - r); y <= std::min(depth_m.rows - 1, v + r); ++y)
@@ -64,6 +63,14 @@ std::optional<double> local_depth(const cv::Mat& depth_m, const cv::Mat& mask, i
       if (d > 0.0f && (mask.empty() || mask.at<uchar>(y, x)))
         samples.push_back({static_cast<double>(x - u), static_cast<double>(y - v), d});
     }
+  return samples;
+}
+
+}  // namespace
+
+std::optional<double> local_depth(const cv::Mat& depth_m, const cv::Mat& mask, int u, int v,
+                                  int window_px) {
+  const std::vector<Sample> samples = window_samples(depth_m, mask, u, v, window_px);
   const double needed = std::max(1.0, std::ceil(kMinLocalDepthFraction * window_px * window_px));
   if (static_cast<double>(samples.size()) < needed) return std::nullopt;
   std::vector<double> depths;
@@ -79,6 +86,17 @@ std::optional<double> local_depth(const cv::Mat& depth_m, const cv::Mat& mask, i
   }
   if (static_cast<int>(kept.size()) < kMinPlaneSamples) return median(depths, EvenMedian::mean);
   return fit(kept)(0);
+}
+
+double window_depth_spread(const cv::Mat& depth_m, const cv::Mat& mask, int u, int v, int window_px,
+                           double depth) {
+  const std::vector<Sample> samples = window_samples(depth_m, mask, u, v, window_px);
+  if (static_cast<int>(samples.size()) < kMinPlaneSamples) return 0.0;
+  const Eigen::Vector3d plane = fit(samples);
+  double squares = 0.0;
+  for (const double r : residuals(samples, plane)) squares += r * r;
+  const double offset = plane(0) - depth;
+  return std::sqrt(squares / static_cast<double>(samples.size()) + offset * offset);
 }
 
 }  // namespace gv2r::core

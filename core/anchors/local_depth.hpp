@@ -24,4 +24,13 @@ inline constexpr double kMinLocalDepthFraction = 0.25;
 std::optional<double> local_depth(const cv::Mat& depth_m, const cv::Mat& mask, int u, int v,
                                   int window_px);
 
+/// How far from `depth` (metres, the anchor's own) the depths seen by a window_px x window_px
+/// window centred on (u, v) lie once a slanted plane -- which an affine window alignment
+/// follows -- is taken out: sqrt(mean squared residual of the valid depths (on `mask` when not
+/// empty) about their least-squares plane + (plane at (u, v) - depth)^2). Large where the
+/// window holds surfaces at several depths (leaves, an edge in front of a body): the point a
+/// tracker of that window follows may lie anywhere among them. 0 with fewer than 6 valid depths.
+double window_depth_spread(const cv::Mat& depth_m, const cv::Mat& mask, int u, int v, int window_px,
+                           double depth);
+
 }  // namespace gv2r::core

@@ -30,6 +30,15 @@ PoseUncertainty undetermined(double noise_px) {
   return u;
 }
 
+// d Pi(K, T p) / d z for p moved along its first-frame ray (p(z) = p z / p.z()): the image
+// motion per metre of first-frame depth.
+Eigen::Vector2d depth_image_motion(const Intrinsics& K, const Pose& T, const Eigen::Vector3d& p0) {
+  const Eigen::Vector3d p = T * p0;
+  const Eigen::Vector3d d = T.linear() * (p0 / p0.z());
+  const double iz = 1.0 / p.z();
+  return {K.fx * iz * (d.x() - p.x() * iz * d.z()), K.fy * iz * (d.y() - p.y() * iz * d.z())};
+}
+
 }  // namespace
 
 double chi2_lower_quantile(double dof) {
@@ -47,22 +56,33 @@ Eigen::Vector3d centroid_of(const std::vector<Eigen::Vector3d>& points) {
 
 PoseUncertainty pose_uncertainty(const Intrinsics& K, const Pose& T,
                                  const std::vector<Eigen::Vector3d>& points,
-                                 const std::vector<Eigen::Vector2d>& pixels,
-                                 double noise_floor_px) {
+                                 const std::vector<Eigen::Vector2d>& pixels, double noise_floor_px,
+                                 const std::vector<double>& depth_spread_m) {
   const size_t n = std::min(points.size(), pixels.size());
-  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
   double squared_residuals = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d p = T * points[i];
-    if (!(p.z() > 1e-6)) return undetermined(noise_floor_px);
-    const Eigen::Matrix<double, 2, 6> J = reprojection_jacobian(K, p);
-    H.noalias() += J.transpose() * J;
+    if (!(p.z() > 1e-6) || !(points[i].z() > 1e-6)) return undetermined(noise_floor_px);
     squared_residuals += (K.project(p) - pixels[i]).squaredNorm();
   }
   const double dof = 2.0 * static_cast<double>(n) - 6.0;
   const double sigma = std::max(
       noise_floor_px, dof > 0.0 ? std::sqrt(squared_residuals / chi2_lower_quantile(dof)) : 0.0);
   if (n < 3) return undetermined(sigma);
+  // Information in units of sigma^-2: J^T (C / sigma^2)^-1 J per point.
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = T * points[i];
+    const Eigen::Matrix<double, 2, 6> J = reprojection_jacobian(K, p);
+    const double s = i < depth_spread_m.size() ? depth_spread_m[i] / sigma : 0.0;
+    if (!(s > 0.0)) {
+      H.noalias() += J.transpose() * J;
+      continue;
+    }
+    const Eigen::Vector2d j = depth_image_motion(K, T, points[i]) * s;
+    const Eigen::Matrix2d C = Eigen::Matrix2d::Identity() + j * j.transpose();
+    H.noalias() += J.transpose() * C.inverse() * J;
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(H);
   const auto& lambda = eigen.eigenvalues();  // ascending
   if (eigen.info() != Eigen::Success || !(lambda(0) > 1e-12 * std::max(1.0, lambda(5))))

@@ -9,6 +9,15 @@
 // few, close or nearly coplanar anchors leave directions of the pose (rotation about an axis in
 // the image plane traded against translation) along which every anchor moves by a fraction of a
 // pixel. Sigma measures exactly that.
+//
+// A tracker follows a window, not a pixel: where the window covers surfaces at several depths
+// (leaves, a handle before a body), the point it follows lies somewhere among those depths, not
+// necessarily at the anchor's own. That error is coherent over the frames -- it grows with the
+// motion and the fitted pose absorbs much of it, so the residuals do not show it. Given each
+// point's depth spread s (metres, along its first-frame ray), its correspondence's covariance
+// is sigma^2 I + s^2 j j^T, with j the image motion per metre of first-frame depth under T
+// (zero while T moves nothing along the rays, e.g. at the first frame), and
+// Sigma = (sum J^T C^-1 J)^-1.
 
 #include <Eigen/Core>
 #include <vector>
@@ -34,9 +43,11 @@ struct PoseUncertainty {
 /// Uncertainty of T (p_pixels ~ Pi(K, T p_points)) from the given correspondences (the frame's
 /// inliers; first-frame points). `noise_floor_px` bounds sigma from below: a tracker's
 /// localisation error is never zero even where the residual of a few anchors happens to be.
+/// `depth_spread_m` (per point, same order; empty = none) is each point's depth spread s.
 PoseUncertainty pose_uncertainty(const Intrinsics& K, const Pose& T,
                                  const std::vector<Eigen::Vector3d>& points,
-                                 const std::vector<Eigen::Vector2d>& pixels, double noise_floor_px);
+                                 const std::vector<Eigen::Vector2d>& pixels, double noise_floor_px,
+                                 const std::vector<double>& depth_spread_m = {});
 
 /// Difference between two poses of the same anchor set in units of a tolerance: the larger of
 /// their relative rotation over `tolerance_deg` and the distance between the images of the

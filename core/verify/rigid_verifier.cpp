@@ -29,7 +29,10 @@ class FrameVerifier {
   FrameVerifier(const AnchorSet& anchors, const Tracks& tracks, const Intrinsics& K,
                 const VerifyParams& params)
       : tracks_(tracks), K_(K), params_(params) {
-    for (const auto& a : anchors) anchor_points_.push_back(a.p_camera);
+    for (const auto& a : anchors) {
+      anchor_points_.push_back(a.p_camera);
+      anchor_spreads_.push_back(a.depth_spread_m);
+    }
     options_.inlier_threshold_px = params.ransac_threshold_px;
     options_.ransac_iterations = params.ransac_iterations;
     options_.ransac_confidence = params.ransac_confidence;
@@ -67,11 +70,13 @@ class FrameVerifier {
  private:
   void collect_visible(int t) {
     points_.clear();
+    spreads_.clear();
     pixels_.clear();
     for (int k = 0; k < tracks_.anchors; ++k) {
       const Eigen::Vector2d& q = tracks_.at(t, k);
       if (tracks_.alpha(t, k) < params_.min_confidence || !K_.contains(q.x(), q.y())) continue;
       points_.push_back(anchor_points_[static_cast<size_t>(k)]);
+      spreads_.push_back(anchor_spreads_[static_cast<size_t>(k)]);
       pixels_.push_back(q);
     }
   }
@@ -102,6 +107,7 @@ class FrameVerifier {
     }
     inlier_points_ = subset(points_, solution.inliers);
     inlier_pixels_ = subset(pixels_, solution.inliers);
+    inlier_spreads_ = subset(spreads_, solution.inliers);
     frame.valid = true;
     frame.reprojection_error_px = solution.mean_inlier_error_px;
     frame.dT_camera = solution.dT_camera;
@@ -111,7 +117,7 @@ class FrameVerifier {
 
   void record_uncertainty(FrameEstimate& frame) {
     uncertainty_ = pose_uncertainty(K_, frame.dT_camera, inlier_points_, inlier_pixels_,
-                                    params_.pose_noise_floor_px);
+                                    params_.pose_noise_floor_px, inlier_spreads_);
     frame.rotation_std_deg = uncertainty_.rotation_std_deg;
     frame.translation_std_mm = uncertainty_.translation_std_mm;
   }
@@ -172,6 +178,7 @@ class FrameVerifier {
   PnpOptions options_;
   int survival_inliers_ = 4;
   std::vector<Eigen::Vector3d> anchor_points_, points_, inlier_points_;
+  std::vector<double> anchor_spreads_, spreads_, inlier_spreads_;
   std::vector<Eigen::Vector2d> pixels_, inlier_pixels_;
   PoseUncertainty uncertainty_;
   Pose last_verified_ = Pose::Identity();

@@ -94,6 +94,26 @@ TEST(LocalDepth, TooFewValidDepthsGiveNoEstimateAndWindowOneIsThePixel) {
 
 // The real can's interior (its mask eroded as the tracker erodes its templates' support), every
 // 9th pixel: a 3x3 hole punched at the pixel.
+TEST(LocalDepth, AWindowOverOneSlantedSurfaceHasNoDepthSpreadOneOverTwoDepthsHasTheirs) {
+  // A slanted plane: the spread is its noise (0.5 mm), however far it slants. Half the window
+  // 4 cm behind the other half, the anchor on the front: about the RMS of the residuals about
+  // the best plane through both halves plus the front's offset from it (about 2 cm).
+  const int window = 21;
+  const cv::Mat plane = noisy_plane(0.0005, 3);
+  EXPECT_LT(window_depth_spread(plane, cv::Mat(), 100, 100, window, true_depth(100, 100)), 0.001);
+  cv::Mat step = plane.clone();
+  for (int v = 0; v < step.rows; ++v)
+    for (int u = 101; u < step.cols; ++u) step.at<float>(v, u) += 0.04f;
+  const double spread =
+      window_depth_spread(step, cv::Mat(), 100, 100, window, true_depth(100, 100));
+  EXPECT_GT(spread, 0.015);
+  EXPECT_LT(spread, 0.03);
+  // Off the mask the back half does not count.
+  cv::Mat front(step.size(), CV_8U, cv::Scalar(0));
+  front.colRange(0, 101).setTo(255);
+  EXPECT_LT(window_depth_spread(step, front, 100, 100, window, true_depth(100, 100)), 0.001);
+}
+
 TEST(LocalDepth, OnTheRealCanAHoleAtAPixelChangesItsEstimateByLittle) {
   GV2R_SKIP_WITHOUT_SHARED_DATA();
   const SceneBundle scene = read_scene_bundle(shared_data::shared_real_scene());

@@ -76,6 +76,51 @@ TEST(PoseUncertainty, PredictsTheScatterOfRefinedPosesUnderPixelNoise) {
             << " deg / " << observed_centroid_mm << " mm\n";
 }
 
+TEST(PoseUncertainty, PointsWhoseDepthIsSpreadLoosenThePoseOnceItMovesAlongTheirRays) {
+  // An approach (23 cm towards the camera, 6 cm sideways, 1 degree of turn) of 12 anchors at
+  // 0.45 m whose tracked points lie off their depth by up to 2 cm along the first-frame ray: the
+  // fitted pose absorbs much of that, so the prediction from pixel noise alone (0.1 px floor)
+  // falls far short of the observed scatter; with each point's depth spread it is within 35 %.
+  // Without motion the rays project where they did: the spreads change nothing.
+  const auto points = box_points(12, {0.06, 0.06, 0.03}, 0.45, 5);
+  const Pose truth = make_pose({-0.06, -0.04, -0.23}, Eigen::Vector3d(0.2, 1.0, 0.1).normalized(),
+                               1.0 * M_PI / 180.0);
+  const double spread = 0.02;
+  const std::vector<double> spreads(points.size(), spread);
+  const auto exact = project_all(truth, points);
+  const PoseUncertainty pixel_only = pose_uncertainty(camera(), truth, points, exact, 0.1);
+  const PoseUncertainty predicted = pose_uncertainty(camera(), truth, points, exact, 0.1, spreads);
+  ASSERT_TRUE(predicted.determined);
+
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> depth_error(0.0, spread);
+  Eigen::Matrix3d rotation_scatter = Eigen::Matrix3d::Zero();
+  const int draws = 400;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<Eigen::Vector3d> followed;
+    for (const auto& p : points) followed.push_back(p * (1.0 + depth_error(rng) / p.z()));
+    const Pose estimate = refine_pose(camera(), truth, points, project_all(truth, followed), 20);
+    const Eigen::AngleAxisd delta(estimate.linear() * truth.linear().transpose());
+    const Eigen::Vector3d omega = delta.axis() * delta.angle();
+    rotation_scatter += omega * omega.transpose() / draws;
+  }
+  const double observed_deg =
+      std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(rotation_scatter)
+                    .eigenvalues()
+                    .maxCoeff()) *
+      180.0 / M_PI;
+  EXPECT_LT(pixel_only.rotation_std_deg, 0.5 * observed_deg);
+  EXPECT_NEAR(predicted.rotation_std_deg, observed_deg, 0.35 * observed_deg);
+  std::cout << "[2 cm depth spread] pixel noise alone " << pixel_only.rotation_std_deg
+            << " deg, with the spread " << predicted.rotation_std_deg << " deg, observed "
+            << observed_deg << " deg\n";
+
+  const auto at_rest = project_all(Pose::Identity(), points);
+  EXPECT_NEAR(
+      pose_uncertainty(camera(), Pose::Identity(), points, at_rest, 0.1, spreads).rotation_std_deg,
+      pose_uncertainty(camera(), Pose::Identity(), points, at_rest, 0.1).rotation_std_deg, 1e-9);
+}
+
 TEST(PoseUncertainty, FewFarNearlyCoplanarAnchorsAreLooselyDetermined) {
   // The same noise: 6 anchors on a 6 cm patch 1 mm thick at 1.0 m leave the pose loose by
   // degrees, while 12 anchors over a 20 cm object at 0.5 m pin it to a fraction of one.
