@@ -69,27 +69,28 @@ PoseUncertainty pose_uncertainty(const Intrinsics& K, const Pose& T,
   const double sigma = std::max(
       noise_floor_px, dof > 0.0 ? std::sqrt(squared_residuals / chi2_lower_quantile(dof)) : 0.0);
   if (n < 3) return undetermined(sigma);
-  // Information in units of sigma^-2: J^T (C / sigma^2)^-1 J per point.
+  // The refinement weighs every pixel alike, so its covariance is the sandwich
+  // H^-1 (sum J^T C J) H^-1 = sigma^2 H^-1 + H^-1 M H^-1, H = sum J^T J,
+  // M = sum s^2 (J^T j)(J^T j)^T.
   Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = T * points[i];
-    const Eigen::Matrix<double, 2, 6> J = reprojection_jacobian(K, p);
-    const double s = i < depth_spread_m.size() ? depth_spread_m[i] / sigma : 0.0;
-    if (!(s > 0.0)) {
-      H.noalias() += J.transpose() * J;
-      continue;
-    }
-    const Eigen::Vector2d j = depth_image_motion(K, T, points[i]) * s;
-    const Eigen::Matrix2d C = Eigen::Matrix2d::Identity() + j * j.transpose();
-    H.noalias() += J.transpose() * C.inverse() * J;
+    const Eigen::Matrix<double, 2, 6> J = reprojection_jacobian(K, T * points[i]);
+    H.noalias() += J.transpose() * J;
+    const double s = i < depth_spread_m.size() ? depth_spread_m[i] : 0.0;
+    if (!(s > 0.0)) continue;
+    const Eigen::Matrix<double, 6, 1> g = J.transpose() * depth_image_motion(K, T, points[i]) * s;
+    M.noalias() += g * g.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(H);
   const auto& lambda = eigen.eigenvalues();  // ascending
   if (eigen.info() != Eigen::Success || !(lambda(0) > 1e-12 * std::max(1.0, lambda(5))))
     return undetermined(sigma);
   const Eigen::Matrix<double, 6, 6> V = eigen.eigenvectors();
+  const Eigen::Matrix<double, 6, 6> H_inverse =
+      V * lambda.cwiseInverse().asDiagonal() * V.transpose();
   const Eigen::Matrix<double, 6, 6> covariance =
-      sigma * sigma * V * lambda.cwiseInverse().asDiagonal() * V.transpose();
+      sigma * sigma * H_inverse + H_inverse * M * H_inverse;
   // The centroid moves by d c = omega x c + v = [-[c]x  I] xi.
   const Eigen::Vector3d c = T * centroid_of(points);
   Eigen::Matrix<double, 3, 6> A;

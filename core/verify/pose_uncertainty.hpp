@@ -16,8 +16,8 @@
 // motion and the fitted pose absorbs much of it, so the residuals do not show it. Given each
 // point's depth spread s (metres, along its first-frame ray), its correspondence's covariance
 // is sigma^2 I + s^2 j j^T, with j the image motion per metre of first-frame depth under T
-// (zero while T moves nothing along the rays, e.g. at the first frame), and
-// Sigma = (sum J^T C^-1 J)^-1.
+// (zero while T moves nothing along the rays, e.g. at the first frame); the PnP refinement
+// weighs all pixels alike, so Sigma = H^-1 (sum J^T C J) H^-1 with H = sum J^T J.
 
 #include <Eigen/Core>
 #include <vector>
