@@ -158,11 +158,13 @@ class VerifyBatch {
     run_.result.anchors =
         sample_anchors(scene_, AnchorParams::from_config(config_),
                        tracker_anchor_usability(scene_.rgb, tracking_params_, object_mask_));
-    // What the tracker's windows see in depth, for the pose uncertainty (pose_uncertainty.hpp).
-    for (Anchor& a : run_.result.anchors)
-      a.depth_spread_m = window_depth_spread(
-          scene_.depth_m, object_mask_, static_cast<int>(std::lround(a.uv.x())),
-          static_cast<int>(std::lround(a.uv.y())), tracking_params_.window_px, a.p_camera.z());
+    // What the lk tracker's windows see in depth, for the pose uncertainty (pose_uncertainty.hpp);
+    // other trackers' points are not known to be window alignments.
+    if (tracking_params_.tracker == TrackerKind::lk)
+      for (Anchor& a : run_.result.anchors)
+        a.depth_spread_m = window_depth_spread(
+            scene_.depth_m, object_mask_, static_cast<int>(std::lround(a.uv.x())),
+            static_cast<int>(std::lround(a.uv.y())), tracking_params_.window_px, a.p_camera.z());
     run_.timings.anchors_s = seconds_since(t0);
     anchors_stage.done(std::to_string(run_.result.anchors.size()) + " anchors on " +
                        std::to_string(scene_.parts.size()) + " parts");
