@@ -3,11 +3,12 @@
 // motion (as handed to Phase 4: filled and smoothed) compared with the truth at every frame.
 // The textured plant over 40 frames is the case. With the defaults (conditioning rule on) no
 // non-rigid or occluded candidate is accepted; with the paper's rules alone the 1.4x stretch
-// is. The rule does not yet hold every accepted rigid motion of this case within the 2 deg /
-// 10 mm tolerance: the approach (21 cm towards the camera in 40 frames) is accepted 1.1
-// tolerances off at its last frames, where the residuals grow from 0.1 to 1 px and the error
-// is 2.5-3 times the pose spread the residuals predict; so the test asserts only that the rule
-// accepts no more wrong motions than the paper's rules.
+// is, and so are the approach and the lift beyond the 2 deg / 10 mm tolerance. The plant's
+// 21 px tracking windows span leaves up to 7.6 cm apart in depth, whose parallax pulls each
+// track off its anchor's point as the plant moves along the rays; the pose spread counts it
+// (core/verify/pose_uncertainty.hpp, the anchors' depth spread), and with it the rule accepts
+// no motion beyond the tolerance here. It also refuses this case's correct turn (0.7
+// tolerances off): a lost trial, where a wrong acceptance would move the arm wrongly.
 
 #include <gtest/gtest.h>
 
@@ -92,10 +93,29 @@ TEST(RealFrameGate, TheConditioningRuleRefusesThePlantsNonRigidCandidates) {
   const Verdicts ungated = verify_against_truth(c, out, false);
   EXPECT_EQ(gated.non_rigid, 0) << gated.detail;
   EXPECT_GT(ungated.non_rigid, 0) << "the case no longer needs the rule: " << ungated.detail;
-  EXPECT_LE(gated.wrong, ungated.wrong) << gated.detail;
+  EXPECT_EQ(gated.wrong, 0) << gated.detail;
   std::cout << "[plant, 40 frames] pose gate on: " << gated.accepted << " accepted, " << gated.wrong
             << " wrong (" << gated.detail << "); off: " << ungated.accepted << " accepted, "
             << ungated.wrong << " wrong (" << ungated.detail << ")\n";
+}
+
+// The plant approaching the camera in a video at twice the observation's resolution (60
+// frames): without the anchors' depth spread in the pose spread, its rotation drifts to 2.9 deg
+// off while every frame's residual-based spread stays under the rule. It must not be accepted
+// beyond the tolerance.
+TEST(RealFrameGate, ThePlantApproachingInAVideoAtTwiceTheResolutionIsNotAcceptedWrongly) {
+  if (!fs::exists(kRealScene))
+    GTEST_SKIP() << "the real frame rigvid-wateringcan/scene is not in GV2R_SHARED_DATA_DIR ("
+                 << GV2R_SHARED_DATA_DIR << ")";
+  const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "real_frame_gate_plant_2x";
+  RerenderCaseOptions options;
+  options.scene_dir = kRealScene;
+  options.object = "plant";
+  options.candidate_scale = 2;
+  options.kinds = {"approach"};
+  const RerenderCase c = write_rerender_case(out, options);
+  const Verdicts v = verify_against_truth(c, out, true);
+  EXPECT_EQ(v.wrong, 0) << v.detail;
 }
 
 // A 4:3 video framed as a centred cut of the 16:9 camera view, read with fit_mode=crop as if it
