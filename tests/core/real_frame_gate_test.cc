@@ -78,14 +78,20 @@ Verdicts verify_against_truth(const RerenderCase& c, const fs::path& out, bool p
   return v;
 }
 
+// The textured plant of the real frame, re-rendered (the case's other options at their defaults).
+RerenderCaseOptions plant_case() {
+  RerenderCaseOptions options;
+  options.scene_dir = kRealScene;
+  options.object = "plant";
+  return options;
+}
+
 TEST(RealFrameGate, TheConditioningRuleRefusesThePlantsNonRigidCandidates) {
   if (!fs::exists(kRealScene))
     GTEST_SKIP() << "the real frame rigvid-wateringcan/scene is not in GV2R_SHARED_DATA_DIR ("
                  << GV2R_SHARED_DATA_DIR << ")";
   const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "real_frame_gate_plant";
-  RerenderCaseOptions options;
-  options.scene_dir = kRealScene;
-  options.object = "plant";
+  RerenderCaseOptions options = plant_case();
   options.frames = 40;
   options.kinds = {"lift", "turn", "approach", "stretch", "bend", "occluded"};
   const RerenderCase c = write_rerender_case(out, options);
@@ -108,9 +114,7 @@ TEST(RealFrameGate, ThePlantApproachingInAVideoAtTwiceTheResolutionIsNotAccepted
     GTEST_SKIP() << "the real frame rigvid-wateringcan/scene is not in GV2R_SHARED_DATA_DIR ("
                  << GV2R_SHARED_DATA_DIR << ")";
   const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "real_frame_gate_plant_2x";
-  RerenderCaseOptions options;
-  options.scene_dir = kRealScene;
-  options.object = "plant";
+  RerenderCaseOptions options = plant_case();
   options.candidate_scale = 2;
   options.kinds = {"approach"};
   const RerenderCase c = write_rerender_case(out, options);
@@ -127,9 +131,7 @@ TEST(RealFrameGate, AVideoFramedAsACropOfTheViewIsNeverAcceptedAsTheMotion) {
     GTEST_SKIP() << "the real frame rigvid-wateringcan/scene is not in GV2R_SHARED_DATA_DIR ("
                  << GV2R_SHARED_DATA_DIR << ")";
   const fs::path out = fs::path(GV2R_TEST_OUTPUT_DIR) / "real_frame_gate_plant_crop";
-  RerenderCaseOptions options;
-  options.scene_dir = kRealScene;
-  options.object = "plant";
+  RerenderCaseOptions options = plant_case();
   options.frames = 40;
   options.aspect_width = 4;
   options.aspect_height = 3;
