@@ -30,10 +30,10 @@ PoseUncertainty undetermined(double noise_px) {
   return u;
 }
 
-// d Pi(K, T p) / d z for p moved along its first-frame ray (p(z) = p z / p.z()): the image
-// motion per metre of first-frame depth.
-Eigen::Vector2d depth_image_motion(const Intrinsics& K, const Pose& T, const Eigen::Vector3d& p0) {
-  const Eigen::Vector3d p = T * p0;
+// d Pi(K, T p0) / d z for p0 moved along its first-frame ray (p0(z) = p0 z / p0.z()): the image
+// motion per metre of first-frame depth; p = T p0.
+Eigen::Vector2d depth_image_motion(const Intrinsics& K, const Pose& T, const Eigen::Vector3d& p0,
+                                   const Eigen::Vector3d& p) {
   const Eigen::Vector3d d = T.linear() * (p0 / p0.z());
   const double iz = 1.0 / p.z();
   return {K.fx * iz * (d.x() - p.x() * iz * d.z()), K.fy * iz * (d.y() - p.y() * iz * d.z())};
@@ -59,29 +59,28 @@ PoseUncertainty pose_uncertainty(const Intrinsics& K, const Pose& T,
                                  const std::vector<Eigen::Vector2d>& pixels, double noise_floor_px,
                                  const std::vector<double>& depth_spread_m) {
   const size_t n = std::min(points.size(), pixels.size());
-  double squared_residuals = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = T * points[i];
-    if (!(p.z() > 1e-6) || !(points[i].z() > 1e-6)) return undetermined(noise_floor_px);
-    squared_residuals += (K.project(p) - pixels[i]).squaredNorm();
-  }
-  const double dof = 2.0 * static_cast<double>(n) - 6.0;
-  const double sigma = std::max(
-      noise_floor_px, dof > 0.0 ? std::sqrt(squared_residuals / chi2_lower_quantile(dof)) : 0.0);
-  if (n < 3) return undetermined(sigma);
   // The refinement weighs every pixel alike, so its covariance is the sandwich
   // H^-1 (sum J^T C J) H^-1 = sigma^2 H^-1 + H^-1 M H^-1, H = sum J^T J,
   // M = sum s^2 (J^T j)(J^T j)^T.
   Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+  double squared_residuals = 0.0;
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Matrix<double, 2, 6> J = reprojection_jacobian(K, T * points[i]);
+    const Eigen::Vector3d p = T * points[i];
+    if (!(p.z() > 1e-6) || !(points[i].z() > 1e-6)) return undetermined(noise_floor_px);
+    squared_residuals += (K.project(p) - pixels[i]).squaredNorm();
+    const Eigen::Matrix<double, 2, 6> J = reprojection_jacobian(K, p);
     H.noalias() += J.transpose() * J;
     const double s = i < depth_spread_m.size() ? depth_spread_m[i] : 0.0;
     if (!(s > 0.0)) continue;
-    const Eigen::Matrix<double, 6, 1> g = J.transpose() * depth_image_motion(K, T, points[i]) * s;
+    const Eigen::Matrix<double, 6, 1> g =
+        J.transpose() * depth_image_motion(K, T, points[i], p) * s;
     M.noalias() += g * g.transpose();
   }
+  const double dof = 2.0 * static_cast<double>(n) - 6.0;
+  const double sigma = std::max(
+      noise_floor_px, dof > 0.0 ? std::sqrt(squared_residuals / chi2_lower_quantile(dof)) : 0.0);
+  if (n < 3) return undetermined(sigma);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(H);
   const auto& lambda = eigen.eigenvalues();  // ascending
   if (eigen.info() != Eigen::Success || !(lambda(0) > 1e-12 * std::max(1.0, lambda(5))))
