@@ -10,6 +10,7 @@
 #include "core/common/text_strip.hpp"
 #include "core/io/json_file.hpp"
 #include "core/io/video_source.hpp"
+#include "sim/videogen/artifacts.hpp"
 
 namespace gv2r::sim {
 namespace {
@@ -18,13 +19,21 @@ constexpr double kFont = 0.45;
 constexpr int kBarHeight = 10;
 
 // One colour per artifact kind (BGR), so that a kind looks the same on every sheet.
-cv::Scalar kind_colour(const std::string& kind) {
-  if (kind == "drift") return {60, 160, 255};
-  if (kind == "nonrigid") return {200, 80, 200};
-  if (kind == "occlusion") return {120, 160, 215};
-  if (kind == "scale") return {60, 200, 60};
-  if (kind == "shake") return {230, 180, 40};
-  if (kind == "wrong_semantics") return {40, 40, 230};
+cv::Scalar kind_colour(ArtifactKind kind) {
+  switch (kind) {
+    case ArtifactKind::kDrift:
+      return {60, 160, 255};
+    case ArtifactKind::kNonRigid:
+      return {200, 80, 200};
+    case ArtifactKind::kOcclusion:
+      return {120, 160, 215};
+    case ArtifactKind::kScale:
+      return {60, 200, 60};
+    case ArtifactKind::kShake:
+      return {230, 180, 40};
+    case ArtifactKind::kWrongSemantics:
+      return {40, 40, 230};
+  }
   return {200, 200, 200};
 }
 
@@ -65,7 +74,8 @@ cv::Mat timeline_row(const nlohmann::json& artifact, int frames, int width,
                           " frames");
   cv::rectangle(row, cv::Rect(0, 0, width, kBarHeight), cv::Scalar(225, 225, 225), cv::FILLED);
   const auto [x0, x1] = contact_sheet_span(first, last, frames, width);
-  cv::rectangle(row, cv::Rect(x0, 0, x1 - x0, kBarHeight), kind_colour(kind), cv::FILLED);
+  cv::rectangle(row, cv::Rect(x0, 0, x1 - x0, kBarHeight),
+                kind_colour(parse_artifact_kind(kind, "contact sheet: artifact kind")), cv::FILLED);
   for (const int t : shown) {
     const auto [t0, t1] = contact_sheet_span(t, t, frames, width);
     cv::line(row, {(t0 + t1) / 2, 0}, {(t0 + t1) / 2, kBarHeight - 1}, cv::Scalar(0, 0, 0));
