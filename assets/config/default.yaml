@@ -481,6 +481,23 @@ videogen:                     # the generated-video stand-in in the twin (sim/vi
     scale: 1.0                # object image grows / shrinks inconsistently with its motion
     shake: 1.0                # global image jitter
     wrong_semantics: 1.0      # the object moves the wrong way (reversed or mirrored)
+  imperfections:              # what a real image-to-video model's output carries even when it is right
+                              # (sim/videogen/imperfections.hpp; px for a 640 px wide video, scaled with
+                              # the width). Off by default: at the strengths of
+                              # assets/config/imperfect_video.yaml the twin's pass rates fall to the
+                              # conditioning gate (sim/README.md, "Imperfections of generated video")
+    wobble_px: 0.0            # bound of the smooth non-rigid wobble of the object
+    wobble_period_frames: 24.0  # the wobble's period, frames
+    boil_px: 0.0              # bound of the per-frame texture boiling on the object
+    flicker: 0.0              # RMS of the object's per-frame brightness change, fraction
+    exposure_drift: 0.0       # a channel's gain change by the last frame, fraction
+    blur_shutter: 0.0         # motion blur over this fraction of the frame interval
+    native_fps: 30.0          # the model's own frame rate; below fps, frames are interpolated (ghosting)
+                              # [ours: the paper profiles a 153-frame Kling video, about 30 fps for 5 s]
+    jitter_px: 0.0            # RMS of the camera jitter per axis, px
+    jpeg_quality: 0           # per-frame JPEG round trip at this quality, 0 = none
+    quality_min: 0.5          # each candidate's strengths are scaled by a factor drawn in [min, max] [ours]
+    quality_max: 1.5
   mono_depth:                 # simulated monocular depth: a d + b + noise with per-video unknown a, b
     scale_min: 0.5            # a (dimensionless)
     scale_max: 2.0

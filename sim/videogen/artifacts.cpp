@@ -9,8 +9,8 @@
 namespace gv2r::sim {
 namespace {
 
-// Pixel sizes are for a 640 px wide video and scale with the width.
-constexpr double kReferenceWidthPx = 640.0;
+// Pixel sizes are for a kArtifactReferenceWidthPx wide video and scale with the width.
+constexpr double kReferenceWidthPx = kArtifactReferenceWidthPx;
 constexpr double kDriftMaxPx = 24.0;
 constexpr double kNonRigidMaxPx = 30.0;
 constexpr double kScaleMax = 0.35;

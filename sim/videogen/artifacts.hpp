@@ -29,6 +29,10 @@
 
 namespace gv2r::sim {
 
+/// The video width the artifacts' and imperfections' pixel sizes are given for; they scale with
+/// the width of the video.
+inline constexpr double kArtifactReferenceWidthPx = 640.0;
+
 enum class ArtifactKind { kDrift, kNonRigid, kOcclusion, kScale, kShake, kWrongSemantics };
 
 /// Every kind, in the order above.

@@ -99,7 +99,10 @@ class FrameRenderer {
         depth_rng_(candidate_seed),
         T_base_camera_(twin.T_base_camera_true()),
         riders_(companions(twin, plan.script.object)),
-        T0_inverse_(plan.T_base_object.front().inverse()) {
+        T0_inverse_(plan.T_base_object.front().inverse()),
+        imperfections_(options.imperfections,
+                       core::Random::derive(candidate_seed, core::Random::label("imperfections")),
+                       options.script.frames, options.fps) {
     for (const auto& rider : riders_) T_base_rider0_.push_back(twin.object_pose(rider));
     with_depth_.show_robot = false;
     rgb_only_ = with_depth_;
@@ -108,6 +111,7 @@ class FrameRenderer {
   }
 
   const core::Pose& T_base_camera() const { return T_base_camera_; }
+  const CandidateImperfections& imperfections() const { return imperfections_; }
 
   /// Writes frame t to `writer` and its mono depth into `mono_depth_dir`; returns its motion.
   nlohmann::json render(int t, cv::VideoWriter& writer,
@@ -124,7 +128,9 @@ class FrameRenderer {
         background = twin_.render(rgb_only_).rgb;
         place(dT_base, false);
       }
+    imperfections_.apply_to_object(t, region, frame.rgb);
     apply_image_artifacts(plan_.artifacts, t, frames, region, background, frame.rgb);
+    imperfections_.apply_to_image(t, region, frame.rgb);
     writer.write(frame.rgb);
     char file[32];
     std::snprintf(file, sizeof(file), "%04d.png", t);
@@ -134,7 +140,8 @@ class FrameRenderer {
     return {{"t", t},
             {"T_base_object", pose_json(plan_.T_base_object[t])},
             {"dT_base", pose_json(dT_base)},
-            {"dT_camera", pose_json(dT_camera)}};
+            {"dT_camera", pose_json(dT_camera)},
+            {"imperfections", imperfections_.frame_record(t, frame.rgb.cols)}};
   }
 
  private:
@@ -160,6 +167,7 @@ class FrameRenderer {
   const core::Pose T0_inverse_;
   RenderOptions with_depth_;
   RenderOptions rgb_only_;
+  CandidateImperfections imperfections_;
 };
 
 }  // namespace
@@ -180,6 +188,7 @@ VideoGenOptions VideoGenOptions::from_config(const core::Config& config) {
     core::require_input(w >= 0, "config " + key + ": must be >= 0");
     o.artifacts.weights.push_back(w);
   }
+  o.imperfections = ImperfectionOptions::from_config(config);
   const auto scale = range_of(config, "videogen.mono_depth.scale");
   const std::vector<double> offset = {config.get<double>("videogen.mono_depth.offset_min_m"),
                                       config.get<double>("videogen.mono_depth.offset_max_m")};
@@ -271,10 +280,11 @@ core::CandidateVideo SimVideoGenerator::render(std::size_t index) {
   twin.restore_state(saved);
   writer.release();
 
-  core::write_json_file(
-      ground_truth_dir() / (name + ".json"),
+  nlohmann::json truth =
       ground_truth(name, plan.script, candidate_seed, plan.artifacts, renderer.T_base_camera(),
-                   plan.a_depth, plan.b_depth, std::move(motion)));
+                   plan.a_depth, plan.b_depth, std::move(motion));
+  truth["imperfections"] = renderer.imperfections().to_json();
+  core::write_json_file(ground_truth_dir() / (name + ".json"), truth);
   return video;
 }
 

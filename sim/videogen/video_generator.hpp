@@ -23,6 +23,7 @@
 #include "core/config/config.hpp"
 #include "core/pipeline/candidate_source.hpp"
 #include "sim/videogen/artifacts.hpp"
+#include "sim/videogen/imperfections.hpp"
 #include "sim/videogen/motion_script.hpp"
 
 namespace gv2r::sim {
@@ -42,13 +43,15 @@ struct VideoGenOptions {
   double fps = 10.0;
   std::uint64_t seed = 0;  ///< mixed with the twin's scene seed
   ArtifactSampling artifacts;
+  ImperfectionOptions imperfections;  ///< carried by every candidate
   MonoDepthOptions mono_depth;
   /// When set, every candidate gets exactly these artifacts (an empty list = clean); entries
   /// with first_frame < 0 get a seeded frame range, empty variants a seeded variant.
   std::optional<std::vector<Artifact>> forced_artifacts;
 
   /// Reads section `videogen` (frames, fps, seed, clean_fraction, max_artifacts, severity_*,
-  /// artifact_weights.*, mono_depth.*, script.*). Throws core::InputError for bad values.
+  /// artifact_weights.*, imperfections.*, mono_depth.*,
+  /// script.*). Throws core::InputError for bad values.
   static VideoGenOptions from_config(const core::Config& config);
   bool operator==(const VideoGenOptions&) const = default;
 };

@@ -22,6 +22,7 @@ TEST(DefaultsAgree, TheVideoStandInAndReplayStructsAreTheDefaultConfiguration) {
   const VideoGenOptions videogen = VideoGenOptions::from_config(defaults);
   EXPECT_TRUE(videogen.artifacts == ArtifactSampling{}) << "videogen (artifact sampling)";
   EXPECT_TRUE(videogen.mono_depth == MonoDepthOptions{}) << "videogen.mono_depth";
+  EXPECT_TRUE(videogen.imperfections == ImperfectionOptions{}) << "videogen.imperfections";
   EXPECT_TRUE(videogen == VideoGenOptions{}) << "videogen";
   EXPECT_TRUE(OracleScreenOptions::from_config(defaults) == OracleScreenOptions{})
       << "videogen.oracle";

@@ -222,6 +222,42 @@ TEST(SimVideoGenerator, IsDeterministicPerSeed) {
             read_ground_truth(a.ground_truth_dir(), "c1").at("motion"));
 }
 
+TEST(SimVideoGenerator, ImperfectionsChangeEveryFrameButTheFirstAndAreInTheGroundTruth) {
+  core::Config config = small_config(8);
+  auto twin = make_twin(config, "lifting");
+  VideoGenOptions options = VideoGenOptions::from_config(config);
+  options.artifacts.clean_fraction = 1.0;
+  SimVideoGenerator clean(twin, options, testing::fresh_output_dir("videogen_clean"));
+  config.merge_file(fs::path(GV2R_SOURCE_DIR) / "assets" / "config" / "imperfect_video.yaml");
+  VideoGenOptions imperfect_options = VideoGenOptions::from_config(config);
+  imperfect_options.artifacts.clean_fraction = 1.0;
+  ASSERT_GT(imperfect_options.imperfections.wobble_px, 0.0);
+  SimVideoGenerator imperfect(twin, imperfect_options,
+                              testing::fresh_output_dir("videogen_imperfect"));
+  clean.draw(1);
+  imperfect.draw(1);
+  const auto a = testing::decode(clean.candidates_dir() / "c0.mp4");
+  const auto b = testing::decode(imperfect.candidates_dir() / "c0.mp4");
+  ASSERT_EQ(a.size(), 8u);
+  ASSERT_EQ(b.size(), 8u);
+  // Frame 0 is the real first frame (equal up to the video codec); the others differ.
+  EXPECT_LT(cv::norm(a[0], b[0], cv::NORM_L1) / a[0].total(), 0.5);
+  for (size_t t = 1; t < a.size(); ++t)
+    EXPECT_GT(cv::norm(a[t], b[t], cv::NORM_L1) / a[t].total(), 1.0) << "frame " << t;
+  const auto truth = read_ground_truth(imperfect.ground_truth_dir(), "c0");
+  EXPECT_TRUE(truth.at("clean").get<bool>()) << "no gross artifact";
+  const auto& drawn = truth.at("imperfections");
+  const double q = drawn.at("quality").get<double>();
+  EXPECT_GE(q, imperfect_options.imperfections.quality_min);
+  EXPECT_LE(q, imperfect_options.imperfections.quality_max);
+  EXPECT_NEAR(drawn.at("wobble_px").get<double>(), q * imperfect_options.imperfections.wobble_px,
+              1e-12);
+  EXPECT_EQ(truth.at("motion")[0].at("imperfections").at("jitter_px"),
+            nlohmann::json::array({0.0, 0.0}));
+  EXPECT_EQ(read_ground_truth(clean.ground_truth_dir(), "c0").at("imperfections").at("wobble_px"),
+            0.0);
+}
+
 TEST(VideoGenOptions, BadConfigValuesAreInputErrors) {
   for (const char* bad : {"videogen.fps=0", "videogen.clean_fraction=1.5",
                           "videogen.severity_max=0.1", "videogen.artifact_weights.drift=-1",
