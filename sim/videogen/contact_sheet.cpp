@@ -85,6 +85,22 @@ cv::Mat timeline_row(const nlohmann::json& artifact, int frames, int width,
   return row;
 }
 
+/// ", imperfections at quality 0.77" when the candidate carries any (ground truth
+/// "imperfections"), else nothing.
+std::string imperfections_label(const nlohmann::json& ground_truth) {
+  const auto found = ground_truth.find("imperfections");
+  if (found == ground_truth.end()) return "";
+  bool any = found->value("jpeg_quality", 0) > 0;
+  for (const char* key :
+       {"wobble_px", "boil_px", "flicker", "exposure_drift", "blur_shutter", "jitter_px"})
+    any |= found->value(key, 0.0) > 0;
+  if (!any) return "";
+  char text[64];
+  std::snprintf(text, sizeof(text), ", imperfections at quality %.2f",
+                found->value("quality", 1.0));
+  return text;
+}
+
 }  // namespace
 
 std::vector<int> contact_sheet_frames(int frames) {
@@ -116,7 +132,8 @@ cv::Mat candidate_contact_sheet(const std::vector<cv::Mat>& frames_bgr,
                         name + ": " + std::to_string(frames) + " frames, " +
                             (artifacts.empty() ? std::string("clean")
                                                : std::to_string(artifacts.size()) + " artifact" +
-                                                     (artifacts.size() == 1 ? "" : "s")),
+                                                     (artifacts.size() == 1 ? "" : "s")) +
+                            imperfections_label(ground_truth),
                         0.55);
   rows.insert(rows.begin(), header);
   for (const auto& artifact : artifacts)
