@@ -246,11 +246,15 @@ depth_compensation:           # Phase 5 bounded depth correction along the camer
 
 run:                          # one trial of the whole pipeline (`genvid2robot run`, hardware/execution)
                               # [ours: the trial loop of this project]
-  candidates_per_batch: 5     # candidates generated at a time
-                              # [paper: Sec. Phase 2, Kling 1.6 generates five candidates per task]
+  candidates_per_batch: 1     # candidates generated, screened and verified at a time; 1 = one at a
+                              # time until the first is accepted, so candidates_drawn counts the
+                              # draws up to the first acceptance
+                              # [paper: Table tab:trajectory_filter, "Avg. samples" 1.6-2.4 per
+                              # task, below the five candidates of Sec. Phase 2: candidates are
+                              # drawn and verified until one is accepted]
   candidate_budget: 15        # at most this many drawn until one is accepted; then the trial fails
                               # [ours: the paper regenerates rejected candidates without a stated
-                              # limit; three batches]
+                              # limit; three times the paper's five]
   write_overlays: false       # verification overlay videos of every candidate (slow; for inspection)
   semantic_screen: oracle     # sim: oracle (over the stand-in's ground truth; videogen.oracle.*) | none
                               # [ours: the paper screens with a VLM (Sec. Phase 2); the twin has

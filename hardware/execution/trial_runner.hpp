@@ -48,7 +48,7 @@ struct TrialSetup {
   std::uint64_t seed = 0;         ///< recorded in trial.json
   std::string perturb = "fixed";  ///< recorded in trial.json
   std::filesystem::path out_dir;  ///< empty = write nothing
-  int candidates_per_batch = 5;   ///< candidates drawn at a time (run.candidates_per_batch)
+  int candidates_per_batch = 1;   ///< candidates drawn at a time (run.candidates_per_batch)
   int candidate_budget = 15;      ///< at most this many drawn (run.candidate_budget)
   bool write_overlays = false;    ///< verification overlay videos (run.write_overlays)
   /// false = dry run: the execution of a feasible plan is rehearsed on a backend that is itself

@@ -119,6 +119,33 @@ TEST(SimTrial, SweepingSucceedsEndToEnd) { expect_success("sweeping", 3); }
 // knob's contour against the lid (inside the lid+knob mask) gives the contacts' normals.
 TEST(SimTrial, LiftingSucceedsEndToEnd) { expect_success("lifting", 2); }
 
+// ---- The paper's sampling protocol: one candidate at a time until one is accepted. -------
+
+// On the default batch of one, the twin trial stops at its first accepted candidate: the
+// selected c<k> is the (k+1)-th drawn and every one before it was screened out or rejected
+// (delivery seed 1: c1, the second, where a batch of 3 or 5 would have drawn 3 or 5).
+TEST(SimTrial, TheDefaultProtocolStopsAtTheFirstAcceptedCandidate) {
+  core::Config config = ci_config({"run.candidate_budget=15"});
+  config.set("run.candidates_per_batch=" +
+             std::to_string(core::Config().get<int>("run.candidates_per_batch")));
+  ASSERT_EQ(config.get<int>("run.candidates_per_batch"), 1);
+  const SimTrialOutcome o = trial("delivery", 1, config, out_dir("sequential"));
+  const auto& j = o.trial_json;
+  ASSERT_FALSE(j["selected"].is_null()) << describe(o);
+  const std::string selected = j["selected"];
+  const int drawn = j["candidates_drawn"].get<int>();
+  std::printf("[sequential] selected %s after %d drawn\n", selected.c_str(), drawn);
+  std::string last = "c";  // (built so, not by operator+: GCC 12 warns -Wrestrict on that)
+  last += std::to_string(drawn - 1);
+  EXPECT_EQ(selected, last);
+  ASSERT_EQ(j["candidates"].size(), static_cast<std::size_t>(drawn));
+  for (int i = 0; i + 1 < drawn; ++i) {
+    const auto& c = j["candidates"][i];
+    EXPECT_TRUE(!c["screen_pass"].get<bool>() || !c["accepted"].get<bool>()) << c.dump();
+  }
+  EXPECT_TRUE(j["candidates"][drawn - 1]["accepted"].get<bool>());
+}
+
 // ---- The rigid-geometric filter against strong non-rigid deformation. ------------------
 
 // Every candidate of the batch carries one strong non-rigid warp (or none at all).
