@@ -256,7 +256,8 @@ run:                          # one trial of the whole pipeline (`genvid2robot r
                               # [ours: the paper regenerates rejected candidates without a stated
                               # limit; three times the paper's five]
   write_overlays: false       # verification overlay videos of every candidate (slow; for inspection)
-  semantic_screen: oracle     # sim: oracle (over the stand-in's ground truth; videogen.oracle.*) | none
+  semantic_screen: oracle     # sim: oracle (over the stand-in's ground truth, erring at
+                              # videogen.oracle.false_accept_rate / false_reject_rate) | none
                               # [ours: the paper screens with a VLM (Sec. Phase 2); the twin has
                               # only its ORACLE or none]
 
@@ -500,6 +501,12 @@ videogen:                     # the generated-video stand-in in the twin (sim/vi
     lifting_margin_m: [0.03, 0.05]   # lid raised this far beyond sim.success.lifting_height_m, m
     delivery_lift_m: [0.08, 0.12]    # spatula carried this high, m
     sweeping_overshoot_m: [0.02, 0.04]  # brush swept this far past the zone centre, m
-  oracle:                     # the semantic screen ORACLE over ground_truth/ (stands in for a VLM)
-    error_rate: 0.0           # probability that its verdict is flipped (seeded)
+  oracle:                     # the semantic screen ORACLE over ground_truth/ (stands in for a VLM);
+                              # it errs per candidate, seeded by the candidate's name; 0 and 0 =
+                              # the exact oracle
+                              # [ours: the paper and its peers (RIGVid's GPT-4o screen) publish no
+                              # error rates of a VLM screen; 0.1 / 0.05 are a modelling choice, not
+                              # a measurement]
+    false_accept_rate: 0.1    # probability that a semantically wrong candidate passes, [0, 1]
+    false_reject_rate: 0.05   # probability that a semantically right candidate fails, [0, 1]
     seed: 0

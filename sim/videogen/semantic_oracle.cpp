@@ -1,5 +1,6 @@
 #include "sim/videogen/semantic_oracle.hpp"
 
+#include <optional>
 #include <sstream>
 
 #include "core/common/error.hpp"
@@ -7,51 +8,72 @@
 #include "core/io/json_file.hpp"
 
 namespace gv2r::sim {
+namespace {
+
+bool is_rate(double r) { return r >= 0 && r <= 1; }
+
+// The variant of the candidate's wrong_semantics artifact ("reversed", "mirrored"); nullopt for
+// none.
+std::optional<std::string> wrong_semantics_variant(const nlohmann::json& gt,
+                                                   const std::string& where) {
+  std::optional<std::string> variant;
+  try {
+    for (const auto& a : gt.at("artifacts"))
+      if (a.at("kind").get<std::string>() == "wrong_semantics")
+        variant = a.value("variant", std::string());
+  } catch (const nlohmann::json::exception& e) {
+    throw core::InputError(where + ": artifacts: " + e.what());
+  }
+  return variant;
+}
+
+}  // namespace
+
 OracleScreenOptions OracleScreenOptions::from_config(const core::Config& config) {
   OracleScreenOptions o;
-  o.error_rate = config.get<double>("videogen.oracle.error_rate");
+  o.false_accept_rate = config.get<double>("videogen.oracle.false_accept_rate");
+  o.false_reject_rate = config.get<double>("videogen.oracle.false_reject_rate");
   o.seed = config.get<std::uint64_t>("videogen.oracle.seed");
-  core::require_input(o.error_rate >= 0 && o.error_rate <= 1,
-                      "config videogen.oracle.error_rate: must be in [0, 1]");
+  o.validate("config videogen.oracle");
   return o;
+}
+
+void OracleScreenOptions::validate(const std::string& where) const {
+  core::require_input(is_rate(false_accept_rate), where + ": false_accept_rate must be in [0, 1]");
+  core::require_input(is_rate(false_reject_rate), where + ": false_reject_rate must be in [0, 1]");
+}
+
+bool has_wrong_semantics(const nlohmann::json& ground_truth, const std::string& where) {
+  return wrong_semantics_variant(ground_truth, where).has_value();
 }
 
 OracleSemanticScreen::OracleSemanticScreen(std::filesystem::path ground_truth_dir,
                                            OracleScreenOptions options)
     : ground_truth_dir_(std::move(ground_truth_dir)), options_(options) {
-  core::require_input(options_.error_rate >= 0 && options_.error_rate <= 1,
-                      "semantic oracle: error_rate must be in [0, 1]");
+  options_.validate("semantic oracle");
 }
 
 core::ScreenVerdict OracleSemanticScreen::screen(const core::CandidateVideo& candidate,
                                                  const std::string& /*instruction*/) {
   const std::filesystem::path path = ground_truth_dir_ / (candidate.name + ".json");
-  const nlohmann::json gt = core::read_json_file(path);
-  bool wrong = false;
-  std::string kinds;
-  try {
-    for (const auto& a : gt.at("artifacts"))
-      if (a.at("kind").get<std::string>() == "wrong_semantics") {
-        wrong = true;
-        kinds = a.at("variant").get<std::string>();
-      }
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(path.string() + ": artifacts: " + e.what());
-  }
+  const std::optional<std::string> variant =
+      wrong_semantics_variant(core::read_json_file(path), path.string());
+  const bool wrong = variant.has_value();
   core::Random random(core::Random::derive(options_.seed, core::Random::label(candidate.name)));
-  const bool flipped = random.uniform() < options_.error_rate;
+  const bool errs =
+      random.uniform() < (wrong ? options_.false_accept_rate : options_.false_reject_rate);
   core::ScreenVerdict verdict;
-  verdict.pass = wrong == flipped;
+  verdict.pass = wrong == errs;  // a wrong one passes only by error, a right one fails only so
   if (!verdict.pass)
-    verdict.reason = flipped ? "oracle error (flipped verdict of a semantically correct video)"
-                             : "wrong semantics: the object moves the wrong way (" + kinds + ")";
+    verdict.reason = errs ? "oracle false reject (a semantically correct video failed)"
+                          : "wrong semantics: the object moves the wrong way (" + *variant + ")";
   return verdict;
 }
 
 std::string OracleSemanticScreen::describe() const {
   std::ostringstream s;
-  s << "semantic ORACLE over sim videogen ground truth (error rate " << options_.error_rate
-    << ", seed " << options_.seed << ")";
+  s << "semantic ORACLE over sim videogen ground truth (false accept " << options_.false_accept_rate
+    << ", false reject " << options_.false_reject_rate << ", seed " << options_.seed << ")";
   return s.str();
 }
 
