@@ -12,6 +12,7 @@
 #include "sim/backend/sim_backend.hpp"
 #include "sim/evaluation/execution_truth.hpp"
 #include "sim/evaluation/motion_error.hpp"
+#include "sim/evaluation/screen_errors.hpp"
 #include "sim/evaluation/witness_video.hpp"
 #include "sim/tasks/layout.hpp"
 #include "sim/twin/twin_options.hpp"
@@ -145,7 +146,8 @@ void count_candidates(const CandidateInputs& inputs, SimTrialOutcome& outcome) {
   }
 }
 
-// The stand-in's part of the evaluation: what was drawn and the motion error of the selection.
+// The stand-in's part of the evaluation: what was drawn, the screen's errors and the motion error
+// of the selection.
 void evaluate_stand_in(const CandidateInputs& inputs, const SimTrialOutcome& outcome,
                        nlohmann::json& evaluation) {
   const hw::TrialResult& r = outcome.result;
@@ -155,6 +157,7 @@ void evaluate_stand_in(const CandidateInputs& inputs, const SimTrialOutcome& out
                             {"rendered", outcome.candidates_rendered},
                             {"reused", outcome.candidates_reused}};
   evaluation["candidates"] = candidate_truths(r, videogen_dir / "ground_truth");
+  evaluation["semantic_screen"] = screen_errors(r, videogen_dir / "ground_truth").to_json();
   if (r.verification.selected && !r.verification.motion.empty()) {
     const nlohmann::json gt =
         read_ground_truth(videogen_dir / "ground_truth", *r.verification.selected);

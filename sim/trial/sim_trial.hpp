@@ -49,7 +49,9 @@ struct SimTrialRequest {
 
 struct SimTrialOutcome {
   hw::TrialResult result;
-  nlohmann::json evaluation;  ///< {"motion_error":..,"execution_error":..,"candidates":[..]}
+  /// {"motion_error":..,"execution_error":..,"candidates":[..],"semantic_screen":{..}
+  /// (sim/evaluation/screen_errors.hpp)}
+  nlohmann::json evaluation;
   nlohmann::json trial_json;  ///< what was written to out_dir/trial.json
   /// Stand-in candidates this trial rendered itself and reused from the shared cache (both 0
   /// for real candidate videos).
