@@ -39,3 +39,12 @@ tables:
     rows: failure
     columns: variant
     total_row: true
+  # The semantic screen (the twin's ORACLE at videogen.oracle.false_accept_rate and
+  # false_reject_rate) against the stand-in's ground truth, and how often a semantically wrong
+  # candidate was selected. Every variant judges the same candidates, so the screen's rates
+  # differ between variants only in how many candidates each drew.
+  - name: screening
+    caption: "Semantic screen against the ground truth (simulation, evaluation only)"
+    rows: variant
+    columns: metric
+    metrics: [screen_false_accept_rate, screen_false_reject_rate, wrong_semantics_selected]

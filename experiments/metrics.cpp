@@ -27,6 +27,39 @@ MetricInfo time_metric(std::string id, std::string label, double ModuleTimes::*f
                      [field](const TrialRecord& r) { return r.times.*field; });
 }
 
+MetricInfo ratio_metric(std::string id, std::string label, bool higher_is_better,
+                        std::function<double(const TrialRecord&)> numerator,
+                        std::function<double(const TrialRecord&)> denominator) {
+  MetricInfo metric;
+  metric.id = std::move(id);
+  metric.label = std::move(label);
+  metric.aggregation = Aggregation::ratio_of_sums;
+  metric.percent = true;
+  metric.decimals = 0;
+  metric.higher_is_better = higher_is_better;
+  metric.value = std::move(numerator);
+  metric.denominator = std::move(denominator);
+  return metric;
+}
+
+// The semantic screen against the ground truth: false accepts of the semantically wrong
+// candidates, false rejects of the right ones, and how often the selection was a wrong one.
+void add_screen_metrics(std::vector<MetricInfo>& metrics) {
+  metrics.push_back(ratio_metric(
+      "screen_false_accept_rate", "Screen false accepts", false,
+      [](const TrialRecord& r) { return r.screen_false_accepts; },
+      [](const TrialRecord& r) { return r.semantically_wrong; }));
+  metrics.push_back(ratio_metric(
+      "screen_false_reject_rate", "Screen false rejects", false,
+      [](const TrialRecord& r) { return r.screen_false_rejects; },
+      [](const TrialRecord& r) { return r.candidates_drawn - r.semantically_wrong; }));
+  metrics.push_back(mean_metric("wrong_semantics_selected", "Wrong semantics selected", "", 0, true,
+                                false, [](const TrialRecord& r) {
+                                  if (!r.selected_wrong_semantics) return kNotMeasured;
+                                  return *r.selected_wrong_semantics ? 1.0 : 0.0;
+                                }));
+}
+
 std::vector<MetricInfo> build_catalogue() {
   std::vector<MetricInfo> metrics;
   MetricInfo success;
@@ -68,6 +101,7 @@ std::vector<MetricInfo> build_catalogue() {
   metrics.push_back(
       mean_metric("depth_error_uncompensated_mm", "Depth-axis err. (uncomp.)", "mm", 2, false,
                   false, [](const TrialRecord& r) { return r.depth_error_uncompensated_mm; }));
+  add_screen_metrics(metrics);
   metrics.push_back(time_metric("time_video_s", "Video gen./prep.", &ModuleTimes::video_s));
   metrics.push_back(time_metric("time_anchors_s", "Anchor generation", &ModuleTimes::anchors_s));
   metrics.push_back(time_metric("time_tracking_s", "Tracking", &ModuleTimes::tracking_s));
@@ -137,8 +171,10 @@ MetricValue aggregate_metric(const MetricInfo& metric,
       double numerator = 0.0;
       double denominator = 0.0;
       for (const auto* trial : trials) {
-        numerator += metric.value(*trial);
-        denominator += metric.denominator(*trial);
+        const double n = metric.value(*trial), d = metric.denominator(*trial);
+        if (std::isnan(n) || std::isnan(d)) continue;  // not measured in this trial
+        numerator += n;
+        denominator += d;
       }
       result.count = numerator;
       result.n = static_cast<int>(denominator);

@@ -12,7 +12,7 @@ namespace gv2r::exp {
 enum class Aggregation {
   success_rate,   // successes / trials, with a 95 % Wilson interval
   mean,           // mean over the trials that measured it (NaN skipped)
-  ratio_of_sums,  // sum(numerator) / sum(denominator) over trials (pass rate)
+  ratio_of_sums,  // sum(numerator) / sum(denominator) over the trials that measured both
 };
 
 struct MetricInfo {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -82,6 +83,14 @@ struct TrialRecord {
   // compensation (a trial fills the one(s) it measured).
   double depth_error_compensated_mm = kNotMeasured;
   double depth_error_uncompensated_mm = kNotMeasured;
+  // The semantic screen against the twin stand-in's ground truth (evaluation only), counts over
+  // the candidates drawn; NaN = not measured (real candidate videos, rows from before them).
+  double screen_rejected = kNotMeasured;       // candidates the screen failed
+  double semantically_wrong = kNotMeasured;    // candidates with a wrong_semantics artifact
+  double screen_false_accepts = kNotMeasured;  // wrong ones the screen passed
+  double screen_false_rejects = kNotMeasured;  // right ones the screen failed
+  // The selected candidate was semantically wrong; nullopt when none was selected or unknown.
+  std::optional<bool> selected_wrong_semantics;
 
   ModuleTimes times;
   double wall_time_s = kNotMeasured;  // whole trial, measured by the runner

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,6 +24,10 @@ std::string format_number(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
+}
+
+std::string format_optional_bool(const std::optional<bool>& value) {
+  return value ? (*value ? "true" : "false") : "";
 }
 
 std::string quote_if_needed(const std::string& text) {
@@ -69,7 +74,12 @@ std::vector<std::string> all_fields(const TrialRecord& r) {
           format_number(r.times.execution_s),
           format_number(r.wall_time_s),
           one_line(r.error),
-          r.commit};
+          r.commit,
+          format_number(r.screen_rejected),
+          format_number(r.semantically_wrong),
+          format_number(r.screen_false_accepts),
+          format_number(r.screen_false_rejects),
+          format_optional_bool(r.selected_wrong_semantics)};
 }
 
 // Columns that differ between two runs of the same trial: its timings and the build that ran it.
@@ -115,6 +125,12 @@ double parse_double(const std::string& text, const std::string& where) {
   return value;
 }
 
+std::optional<bool> parse_optional_bool(const std::string& text, const std::string& where) {
+  if (text.empty()) return std::nullopt;
+  core::require_input(text == "true" || text == "false", where + ": expected true, false or empty");
+  return text == "true";
+}
+
 template <typename Int>
 Int parse_integer(const std::string& text, const std::string& where) {
   Int value = 0;
@@ -155,10 +171,34 @@ TrialRecord parse_row(const std::vector<std::string>& fields, const std::string&
     ++i;
   }
   r.error = cell(i++);
+  // Files from before the last columns end here or after the commit.
   if (i < fields.size()) r.commit = cell(i++);
+  if (i < fields.size()) {
+    for (double* field : {&r.screen_rejected, &r.semantically_wrong, &r.screen_false_accepts,
+                          &r.screen_false_rejects}) {
+      *field = parse_double(cell(i), at(i));
+      ++i;
+    }
+    r.selected_wrong_semantics = parse_optional_bool(cell(i), at(i));
+    ++i;
+  }
   core::require_input(r.success == (r.failure == core::TrialFailure::none),
                       where + ": success and failure disagree");
   return r;
+}
+
+// The number of columns of a file with this header: today's, or those of a file written before
+// the last columns (today's up to "error" or "commit"). Throws core::InputError otherwise.
+std::size_t header_columns(const std::string& line, const std::string& where) {
+  const auto& columns = trials_csv_columns();
+  std::string header;
+  for (std::size_t n = 1; n <= columns.size(); ++n) {
+    header += (n == 1 ? "" : ",") + columns[n - 1];
+    const bool known =
+        n == columns.size() || columns[n - 1] == "error" || columns[n - 1] == "commit";
+    if (known && line == header) return n;
+  }
+  throw core::InputError(where + ": not a trials.csv header (expected " + header + ")");
 }
 
 void fsync_path(const std::filesystem::path& path) {
@@ -197,7 +237,12 @@ const std::vector<std::string>& trials_csv_columns() {
                                                    "time_execution_s",
                                                    "wall_time_s",
                                                    "error",
-                                                   "commit"};
+                                                   "commit",
+                                                   "screen_rejected",
+                                                   "semantically_wrong",
+                                                   "screen_false_accepts",
+                                                   "screen_false_rejects",
+                                                   "selected_wrong_semantics"};
   return columns;
 }
 
@@ -243,7 +288,7 @@ TrialsCsv read_trials_csv(const std::filesystem::path& path) {
   if (text.empty()) return csv;  // missing, unreadable or empty: no trials yet
   std::size_t start = 0;
   int line_number = 0;
-  std::size_t columns = trials_csv_columns().size();
+  std::size_t columns = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
     ++line_number;
@@ -256,12 +301,7 @@ TrialsCsv read_trials_csv(const std::filesystem::path& path) {
     start = end + 1;
     const std::string where = path.string() + ":" + std::to_string(line_number);
     if (line_number == 1) {
-      const std::string header = trials_csv_header().substr(0, trials_csv_header().size() - 1);
-      // Files written before the commit column have every other column.
-      const bool before_commit = line + ",commit" == header;
-      core::require_input(line == header || before_commit,
-                          where + ": not a trials.csv header (expected " + header + ")");
-      if (before_commit) --columns;
+      columns = header_columns(line, where);
       continue;
     }
     if (line.empty()) continue;
@@ -295,7 +335,7 @@ TrialsCsvAppender::TrialsCsvAppender(const std::filesystem::path& path) : path_(
   if (fresh) {
     write_trials_csv(path, {});
   } else {
-    // A file from before the commit column gets today's header (its rows an empty commit), so
+    // A file from before the last columns gets today's header (those cells of its rows empty), so
     // that the rows appended now match it. Only the header line is read to tell.
     std::string header;
     std::getline(std::ifstream(path, std::ios::binary), header);

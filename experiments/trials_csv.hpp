@@ -4,7 +4,9 @@
 //   candidates_drawn, candidates_accepted, reprojection_error_px, anchor_survival,
 //   valid_pnp_rate, rotation_error_deg, translation_error_mm, depth_error_compensated_mm,
 //   depth_error_uncompensated_mm, time_video_s, time_anchors_s, time_tracking_s, time_pnp_s,
-//   time_grasp_s, time_ik_s, time_execution_s, wall_time_s, error
+//   time_grasp_s, time_ik_s, time_execution_s, wall_time_s, error, commit, screen_rejected,
+//   semantically_wrong, screen_false_accepts, screen_false_rejects, selected_wrong_semantics
+//   (true/false, empty when nothing was selected)
 // Numbers are written in the shortest form that reads back exactly; an empty cell is "not
 // measured" (NaN). Text cells are quoted when they hold a comma or a quote; messages never
 // hold a line break, so a row is one line.
@@ -40,15 +42,16 @@ struct TrialsCsv {
   bool dropped_partial_line = false;  // the file ended in a torn row, which was ignored
 };
 
-/// Reads a trials.csv. A missing or empty file has no records. Throws core::InputError
-/// "<path>:<line>: ..." on a wrong header or a malformed row.
+/// Reads a trials.csv. A missing or empty file has no records. A file from before the last
+/// columns (its header today's up to `error` or `commit`) is read with those cells empty.
+/// Throws core::InputError "<path>:<line>: ..." on a wrong header or a malformed row.
 TrialsCsv read_trials_csv(const std::filesystem::path& path);
 
 /// Writes records (header first) atomically: a temporary file, fsync, rename.
 void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records);
 
 /// Appends rows to a trials.csv, creating it with its header when missing or empty (a file
-/// from before the commit column is rewritten first with today's header, its commits empty).
+/// from before the last columns is rewritten first with today's header, those cells empty).
 /// append() is thread-safe. Throws std::runtime_error when the file cannot be written.
 class TrialsCsvAppender {
  public:

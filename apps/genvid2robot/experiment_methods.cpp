@@ -20,6 +20,19 @@ double number(const nlohmann::json& j, const char* a, const char* b) {
   return j[a][b].get<double>();
 }
 
+// The semantic screen's errors against the stand-in's ground truth (sim/evaluation/
+// screen_errors.hpp); left not measured without them (real candidate videos).
+void add_screen_errors(const nlohmann::json& evaluation, exp::TrialRecord& record) {
+  if (!evaluation.contains("semantic_screen")) return;
+  const nlohmann::json& s = evaluation["semantic_screen"];
+  record.screen_rejected = s.at("rejected").get<double>();
+  record.semantically_wrong = s.at("semantically_wrong").get<double>();
+  record.screen_false_accepts = s.at("false_accepts").get<double>();
+  record.screen_false_rejects = s.at("false_rejects").get<double>();
+  if (s.at("selected_wrong_semantics").is_boolean())
+    record.selected_wrong_semantics = s["selected_wrong_semantics"].get<bool>();
+}
+
 exp::TrialRecord to_record(const sim::SimTrialOutcome& outcome, const core::Config& config) {
   const hw::TrialResult& r = outcome.result;
   const nlohmann::json& j = outcome.trial_json;
@@ -58,6 +71,7 @@ exp::TrialRecord to_record(const sim::SimTrialOutcome& outcome, const core::Conf
     else
       record.depth_error_uncompensated_mm = e;
   }
+  add_screen_errors(outcome.evaluation, record);
   const hw::TrialTimings& t = r.timings;
   record.times.video_s = t.video_s;
   record.times.anchors_s = t.anchors_s;

@@ -60,6 +60,34 @@ TEST(Metrics, PassRateIsARatioOfSums) {
                    2.0);
 }
 
+TEST(Metrics, ScreenErrorRatesAreRatiosOverTheTrialsThatMeasuredThem) {
+  std::vector<TrialRecord> records(3);
+  records[0].candidates_drawn = 4;  // 1 wrong (passed), 3 right (1 failed)
+  records[0].semantically_wrong = 1;
+  records[0].screen_false_accepts = 1;
+  records[0].screen_false_rejects = 1;
+  records[0].selected_wrong_semantics = true;
+  records[1].candidates_drawn = 5;  // 3 wrong (none passed), 2 right (none failed)
+  records[1].semantically_wrong = 3;
+  records[1].screen_false_accepts = 0;
+  records[1].screen_false_rejects = 0;
+  records[1].selected_wrong_semantics = false;
+  records[2].candidates_drawn = 7;  // not measured (real videos): left out of every sum
+  const MetricValue accepts =
+      aggregate_metric(*find_metric("screen_false_accept_rate"), pointers(records));
+  EXPECT_DOUBLE_EQ(accepts.value, 0.25);  // 1 of 4 wrong ones
+  EXPECT_EQ(accepts.n, 4);
+  const MetricValue rejects =
+      aggregate_metric(*find_metric("screen_false_reject_rate"), pointers(records));
+  EXPECT_DOUBLE_EQ(rejects.value, 0.2);  // 1 of 5 right ones
+  EXPECT_EQ(rejects.n, 5);
+  const MetricValue selected =
+      aggregate_metric(*find_metric("wrong_semantics_selected"), pointers(records));
+  EXPECT_DOUBLE_EQ(selected.value, 0.5);
+  EXPECT_EQ(selected.n, 2);
+  EXPECT_FALSE(aggregate_metric(*find_metric("screen_false_accept_rate"), {&records[2]}).has_value);
+}
+
 TEST(Metrics, PreExecutionTimeSumsTheMeasuredModules) {
   TrialRecord record;
   EXPECT_TRUE(std::isnan(record.times.pre_execution_s()));

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
 #include "experiments/definition.hpp"
 #include "experiments/method_registry.hpp"
+#include "experiments/metrics.hpp"
 #include "experiments/trial_plan.hpp"
 
 namespace gv2r::exp {
@@ -92,6 +94,15 @@ TEST(ShippedDefinitions, DiagnosticTablesReadTheirColumns) {
   const auto& filtering = definitions.at("candidate_filtering").tables.front();
   EXPECT_EQ(filtering.metrics,
             (std::vector<std::string>{"candidates_drawn", "pass_rate", "reprojection_error_px"}));
+  // The semantic screen's statistics of every method of the main comparison.
+  const auto& main_tables = definitions.at("main_comparison").tables;
+  const auto screening = std::find_if(main_tables.begin(), main_tables.end(),
+                                      [](const auto& t) { return t.name == "screening"; });
+  ASSERT_NE(screening, main_tables.end());
+  EXPECT_EQ(screening->metrics,
+            (std::vector<std::string>{"screen_false_accept_rate", "screen_false_reject_rate",
+                                      "wrong_semantics_selected"}));
+  for (const auto& id : screening->metrics) EXPECT_NE(find_metric(id), nullptr) << id;
   // The two variants of depth_compensation differ in the compensation alone.
   const auto& depth = definitions.at("depth_compensation");
   ASSERT_EQ(depth.variants.size(), 2u);

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "core/common/error.hpp"
@@ -32,6 +34,19 @@ TrialRecord sample_record(int index) {
   r.times.pnp_s = 1.0 / 3.0;
   r.wall_time_s = 12.5;
   r.commit = "0123456789ab";
+  r.screen_rejected = 1;
+  r.semantically_wrong = 1;
+  r.screen_false_accepts = index % 2;
+  r.screen_false_rejects = 1 - index % 2;
+  if (r.success) r.selected_wrong_semantics = index % 4 == 2;
+  return r;
+}
+
+// The record as a file from before the screen columns gives it back: those cells empty.
+TrialRecord without_screen_columns(TrialRecord r) {
+  r.screen_rejected = r.semantically_wrong = kNotMeasured;
+  r.screen_false_accepts = r.screen_false_rejects = kNotMeasured;
+  r.selected_wrong_semantics.reset();
   return r;
 }
 
@@ -45,19 +60,28 @@ void expect_same(const TrialRecord& a, const TrialRecord& b) {
   EXPECT_EQ(a.times.pnp_s, b.times.pnp_s);
   EXPECT_EQ(a.error, b.error);
   EXPECT_EQ(a.commit, b.commit);
+  EXPECT_EQ(a.screen_false_accepts, b.screen_false_accepts);
+  EXPECT_EQ(a.screen_false_rejects, b.screen_false_rejects);
+  EXPECT_EQ(a.selected_wrong_semantics, b.selected_wrong_semantics);
 }
 
 TEST(TrialsCsv, RecordsRoundTripExactly) {
   const auto dir = fresh_dir("trials_csv_round_trip");
-  std::vector<TrialRecord> records = {sample_record(0), sample_record(1)};
+  std::vector<TrialRecord> records = {sample_record(0), sample_record(1), sample_record(2)};
   records[1].error = "tracker said \"no\", then\nfailed";
   records[1].failure = core::TrialFailure::error;
   write_trials_csv(dir / "trials.csv", records);
   const TrialsCsv csv = read_trials_csv(dir / "trials.csv");
   EXPECT_FALSE(csv.dropped_partial_line);
-  ASSERT_EQ(csv.records.size(), 2u);
+  ASSERT_EQ(csv.records.size(), 3u);
   expect_same(csv.records[0], records[0]);
+  expect_same(csv.records[2], records[2]);
   EXPECT_TRUE(std::isnan(csv.records[0].rotation_error_deg));
+  // The screen's columns: counts, and the selection's truth (empty when nothing was selected).
+  EXPECT_EQ(csv.records[0].selected_wrong_semantics, std::optional<bool>(false));
+  EXPECT_EQ(csv.records[1].selected_wrong_semantics, std::nullopt);
+  EXPECT_EQ(csv.records[2].selected_wrong_semantics, std::optional<bool>(true));
+  EXPECT_EQ(csv.records[1].screen_false_accepts, 1.0);
   // Line breaks in messages become spaces, so a row stays one line.
   EXPECT_EQ(csv.records[1].error, "tracker said \"no\", then failed");
   EXPECT_EQ(read_text(dir / "trials.csv").substr(0, trials_csv_header().size()),
@@ -114,24 +138,29 @@ TEST(TrialsCsv, DeterministicFieldsLeaveOutTimings) {
     EXPECT_EQ(column.find("time"), std::string::npos);
 }
 
-// A trials.csv written before the commit column: its header and rows lack the last column.
-std::string without_commit_column(const std::vector<TrialRecord>& records) {
-  std::string text = trials_csv_header();
-  text.replace(text.rfind(",commit"), 7, "");
-  for (const TrialRecord& r : records) {
-    std::string row = format_trial_row(r);
-    text += row.substr(0, row.rfind(',')) + "\n";
-  }
+// A trials.csv written before the columns after `last`: its header and rows end at `last`.
+std::string up_to_column(const std::vector<TrialRecord>& records, const std::string& last) {
+  const auto& columns = trials_csv_columns();
+  const auto kept = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), last) -
+                                             columns.begin() + 1);
+  auto first_cells = [kept](const std::string& line) {
+    std::size_t end = 0;
+    for (std::size_t n = 0; n < kept; ++n) end = line.find_first_of(",\n", end + (n > 0));
+    return line.substr(0, end) + "\n";
+  };
+  std::string text = first_cells(trials_csv_header());
+  for (const TrialRecord& r : records) text += first_cells(format_trial_row(r));
   return text;
 }
 
 TEST(TrialsCsv, AFileFromBeforeTheCommitColumnIsReadAndAppendedTo) {
   const auto dir = fresh_dir("trials_csv_before_commit");
-  write_text(dir / "trials.csv", without_commit_column({sample_record(0), sample_record(1)}));
+  write_text(dir / "trials.csv", up_to_column({sample_record(0), sample_record(1)}, "error"));
   TrialsCsv csv = read_trials_csv(dir / "trials.csv");
   ASSERT_EQ(csv.records.size(), 2u);
   EXPECT_EQ(csv.records[1].commit, "");
-  EXPECT_EQ(deterministic_fields(csv.records[1]), deterministic_fields(sample_record(1)));
+  EXPECT_EQ(deterministic_fields(csv.records[1]),
+            deterministic_fields(without_screen_columns(sample_record(1))));
   {
     TrialsCsvAppender appender(dir / "trials.csv");
     appender.append(sample_record(2));
@@ -142,6 +171,25 @@ TEST(TrialsCsv, AFileFromBeforeTheCommitColumnIsReadAndAppendedTo) {
   ASSERT_EQ(csv.records.size(), 3u);
   EXPECT_EQ(csv.records[0].commit, "");
   EXPECT_EQ(csv.records[2].commit, "0123456789ab");
+}
+
+TEST(TrialsCsv, AFileFromBeforeTheScreenColumnsIsReadAndAppendedTo) {
+  const auto dir = fresh_dir("trials_csv_before_screen");
+  write_text(dir / "trials.csv", up_to_column({sample_record(0), sample_record(1)}, "commit"));
+  TrialsCsv csv = read_trials_csv(dir / "trials.csv");
+  ASSERT_EQ(csv.records.size(), 2u);
+  EXPECT_EQ(csv.records[1].commit, "0123456789ab");
+  EXPECT_TRUE(std::isnan(csv.records[1].screen_false_accepts));
+  EXPECT_EQ(csv.records[0].selected_wrong_semantics, std::nullopt);
+  EXPECT_EQ(format_trial_row(csv.records[1]),
+            format_trial_row(without_screen_columns(sample_record(1))));
+  TrialsCsvAppender(dir / "trials.csv").append(sample_record(2));
+  csv = read_trials_csv(dir / "trials.csv");
+  ASSERT_EQ(csv.records.size(), 3u);
+  expect_same(csv.records[2], sample_record(2));
+  // A header cut anywhere else is not a trials.csv.
+  write_text(dir / "cut.csv", up_to_column({sample_record(0)}, "screen_rejected"));
+  EXPECT_THROW(read_trials_csv(dir / "cut.csv"), core::InputError);
 }
 
 TEST(TrialsCsv, ConcurrentAppendsKeepEveryRowWhole) {
