@@ -172,6 +172,15 @@ verify:
                               # points; an object standing on the table may not move down at all)
                               # [ours: twice motion_tolerance_mm, so that an accepted motion within
                               # tolerance never trips it]
+  jump_check: true            # reject a candidate whose recovered motion jumps between two valid frames:
+                              # a step of the anchors' centroid (mm per frame) or rotation (deg per
+                              # frame) above max_jump_ratio x the median step of its neighbours
+                              # [ours: not in the paper; a teleport is rigid on both sides of it]
+  max_jump_ratio: 8.0         # [ours: the twin's clean candidates at 640x480 reach 4.8 (40 of them, pose
+                              # gate off), teleports of 6-9 cm 119 and 501]
+  jump_window: 4              # steps on either side whose median is the usual step [ours: 0.4 s at 10 fps]
+  jump_floor_mm: 5.0          # the usual step is at least this, mm per frame [ours: a still object]
+  jump_floor_deg: 1.0         # ... and this, deg per frame [ours: a still object]
   overlay_scale: 0.5          # overlay videos (verify's overlays/<name>.mp4) at this fraction of the
                               # candidate's size, in (0, 1] [ours: output only; at 0.5 drawing and
                               # encoding cost about a third of full size (bench/verify_bench)]
@@ -486,6 +495,11 @@ videogen:                     # the generated-video stand-in in the twin (sim/vi
     scale: 1.0                # object image grows / shrinks inconsistently with its motion
     shake: 1.0                # global image jitter
     wrong_semantics: 1.0      # the object moves the wrong way (reversed or mirrored)
+    teleport: 0.0             # the object jumps up to 12 cm at once mid-video [ours: 0 until a rate is measured]
+    through_table: 0.0        # the object sinks up to 10 cm into the table [ours: 0 until a rate is measured]
+    vanish: 0.0               # the object is missing for a run of frames [ours: 0 until a rate is measured]
+    duplicate: 0.0            # a second copy of the object appears [ours: 0 until a rate is measured]
+    identity: 0.0             # the object changes colour mid-video, a semantic failure [ours: 0 until a rate is measured]
   imperfections:              # what a real image-to-video model's output carries even when it is right
                               # (sim/videogen/imperfections.hpp; px for a 640 px wide video, scaled with
                               # the width). Off by default: at the strengths of

@@ -8,6 +8,7 @@
 #include "core/common/subset.hpp"
 #include "core/common/text_format.hpp"
 #include "core/verify/candidate_statistics.hpp"
+#include "core/verify/motion_jump.hpp"
 #include "core/verify/pnp_solver.hpp"
 #include "core/verify/pose_ambiguity.hpp"
 #include "core/verify/pose_uncertainty.hpp"
@@ -265,8 +266,12 @@ CandidateResult verify_candidate(const std::string& name, const AnchorSet& ancho
   result.score = candidate_score(stats, result.smoothness, params);
   if (params.filter) {
     result.reject_reason = acceptance_failure(stats, params);
-    if (const auto start = start_failure(result.frames, verifier.anchor_points(), params))
-      result.reject_reason = result.reject_reason ? *result.reject_reason + "; " + *start : *start;
+    for (const auto& failure :
+         {start_failure(result.frames, verifier.anchor_points(), params),
+          motion_jump_failure(result.frames, verifier.anchor_points(), params)})
+      if (failure)
+        result.reject_reason =
+            result.reject_reason ? *result.reject_reason + "; " + *failure : *failure;
     if (stopped) result.reject_reason = *stopped + ": " + result.reject_reason.value_or("");
   } else if (stats.valid_frames < 2) {
     result.reject_reason = "fewer than 2 valid frames: no motion to transfer";

@@ -44,6 +44,11 @@ VerifyParams read_verify_section(const Config& config) {
   p.motion_tolerance_mm = config.get<double>("verify.motion_tolerance_mm");
   p.support_check = config.get<bool>("verify.support_check");
   p.max_support_penetration_mm = config.get<double>("verify.max_support_penetration_mm");
+  p.jump_check = config.get<bool>("verify.jump_check");
+  p.max_jump_ratio = config.get<double>("verify.max_jump_ratio");
+  p.jump_window = config.get<int>("verify.jump_window");
+  p.jump_floor_mm = config.get<double>("verify.jump_floor_mm");
+  p.jump_floor_deg = config.get<double>("verify.jump_floor_deg");
   p.overlay_scale = config.get<double>("verify.overlay_scale");
   p.continuity_ratio = config.get<double>("verify.continuity_ratio");
   p.smooth_window = config.get<int>("verify.smooth_window");
@@ -81,6 +86,10 @@ void require_valid(const VerifyParams& p) {
   require_input(p.max_rotation_std_deg > 0, "verify.max_rotation_std_deg: must be positive");
   require_input(p.max_translation_std_mm > 0, "verify.max_translation_std_mm: must be positive");
   require_input(p.ambiguity_chi2 >= 0, "verify.ambiguity_chi2: must not be negative");
+  require_input(p.max_jump_ratio > 1, "verify.max_jump_ratio: must be > 1");
+  require_input(p.jump_window >= 1, "verify.jump_window: must be >= 1");
+  require_input(p.jump_floor_mm > 0 && p.jump_floor_deg > 0,
+                "verify.jump_floor_mm/_deg: must be positive");
   require_input(p.motion_tolerance_deg > 0 && p.motion_tolerance_mm > 0,
                 "verify.motion_tolerance_deg/_mm: must be positive");
   require_input(p.max_support_penetration_mm > 0,

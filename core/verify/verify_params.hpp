@@ -60,6 +60,14 @@ struct VerifyParams {
   /// max_support_penetration_mm (support_check.hpp; an addition to the paper).
   bool support_check = true;
   double max_support_penetration_mm = 20.0;
+  /// Reject a candidate whose recovered motion jumps between two valid frames
+  /// (motion_jump.hpp; an addition to the paper): a step more than max_jump_ratio times the
+  /// median step of the jump_window steps on either side, or than that ratio times the floor.
+  bool jump_check = true;
+  double max_jump_ratio = 8.0;
+  int jump_window = 4;
+  double jump_floor_mm = 5.0;   ///< mm per frame
+  double jump_floor_deg = 1.0;  ///< deg per frame
   /// Overlay videos (verify's overlays/<name>.mp4) are drawn at this fraction of the
   /// candidate's size, in (0, 1].
   double overlay_scale = 0.5;

@@ -16,6 +16,9 @@ constexpr double kNonRigidMaxPx = 30.0;
 constexpr double kScaleMax = 0.35;
 constexpr double kShakeMaxPx = 8.0;
 constexpr double kShakeMaxRad = 0.0105;
+constexpr double kTeleportMaxM = 0.12;
+constexpr double kSinkMaxM = 0.10;
+constexpr double kIdentityHueMinDeg = 60.0, kIdentityHueSpanDeg = 60.0;
 
 /// 0 before the range, rising linearly to 1 at its end (growth over the range).
 double ramp(const Artifact& a, int t) {
@@ -134,12 +137,62 @@ void shake(const Artifact& a, int t, cv::Mat& bgr) {
   bgr = out;
 }
 
+void vanish(const ObjectRegion& region, const cv::Mat& background, cv::Mat& bgr) {
+  if (region.box.empty() || background.empty()) return;
+  cv::Mat around;
+  cv::dilate(region.mask, around, cv::Mat(), cv::Point(-1, -1), 2);
+  background.copyTo(bgr, around);
+}
+
+void duplicate(const Artifact& a, const ObjectRegion& region, cv::Mat& bgr) {
+  if (region.box.empty()) return;
+  const auto d = draws(a, 1);
+  const double angle = 2 * M_PI * d[0];
+  const double offset = (0.6 + 0.4 * a.severity) * std::max(region.box.width, region.box.height);
+  const cv::Mat shift =
+      (cv::Mat_<double>(2, 3) << 1, 0, offset * std::cos(angle), 0, 1, offset * std::sin(angle));
+  cv::Mat copy, mask;
+  cv::warpAffine(bgr, copy, shift, bgr.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::warpAffine(region.mask, mask, shift, bgr.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+  copy.copyTo(bgr, mask);
+}
+
+void identity(const Artifact& a, const ObjectRegion& region, cv::Mat& bgr) {
+  if (region.box.empty()) return;
+  cv::Mat hsv;
+  cv::cvtColor(bgr(region.box), hsv, cv::COLOR_BGR2HSV);  // hue 0..180 = 0..360 deg
+  const int turn =
+      static_cast<int>(std::lround((kIdentityHueMinDeg + kIdentityHueSpanDeg * a.severity) / 2.0));
+  for (int v = 0; v < hsv.rows; ++v)
+    for (int u = 0; u < hsv.cols; ++u) {
+      cv::Vec3b& p = hsv.at<cv::Vec3b>(v, u);
+      p[0] = static_cast<uchar>((p[0] + turn) % 180);
+      p[1] = static_cast<uchar>(std::max<int>(p[1], 120));  // a grey part takes colour too
+    }
+  cv::Mat turned;
+  cv::cvtColor(hsv, turned, cv::COLOR_HSV2BGR);
+  turned.copyTo(bgr(region.box), region.mask(region.box));
+}
+
+/// The poses of frames first..last displaced by `offset(t)` (base frame).
+std::vector<core::Pose> displaced(const Artifact& a, const std::vector<core::Pose>& T_base_object,
+                                  const Eigen::Vector3d& full_offset, bool growing) {
+  std::vector<core::Pose> out = T_base_object;
+  for (int t = std::max(1, a.first_frame); t < static_cast<int>(out.size()); ++t) {
+    const double share = growing ? ramp(a, t) : 1.0;
+    out[t].translation() += share * full_offset;
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<ArtifactKind>& artifact_kinds() {
   static const std::vector<ArtifactKind> kinds = {
-      ArtifactKind::kDrift, ArtifactKind::kNonRigid, ArtifactKind::kOcclusion,
-      ArtifactKind::kScale, ArtifactKind::kShake,    ArtifactKind::kWrongSemantics};
+      ArtifactKind::kDrift,     ArtifactKind::kNonRigid,     ArtifactKind::kOcclusion,
+      ArtifactKind::kScale,     ArtifactKind::kShake,        ArtifactKind::kWrongSemantics,
+      ArtifactKind::kTeleport,  ArtifactKind::kThroughTable, ArtifactKind::kVanish,
+      ArtifactKind::kDuplicate, ArtifactKind::kIdentity};
   return kinds;
 }
 
@@ -157,6 +210,16 @@ std::string artifact_kind_name(ArtifactKind kind) {
       return "shake";
     case ArtifactKind::kWrongSemantics:
       return "wrong_semantics";
+    case ArtifactKind::kTeleport:
+      return "teleport";
+    case ArtifactKind::kThroughTable:
+      return "through_table";
+    case ArtifactKind::kVanish:
+      return "vanish";
+    case ArtifactKind::kDuplicate:
+      return "duplicate";
+    case ArtifactKind::kIdentity:
+      return "identity";
   }
   return "?";
 }
@@ -164,8 +227,14 @@ std::string artifact_kind_name(ArtifactKind kind) {
 ArtifactKind parse_artifact_kind(const std::string& text, const std::string& what) {
   for (const ArtifactKind kind : artifact_kinds())
     if (artifact_kind_name(kind) == text) return kind;
-  throw core::InputError(what + ": unknown artifact kind '" + text +
-                         "' (drift, nonrigid, occlusion, scale, shake, wrong_semantics)");
+  std::string known;
+  for (const ArtifactKind kind : artifact_kinds())
+    known += (known.empty() ? "" : ", ") + artifact_kind_name(kind);
+  throw core::InputError(what + ": unknown artifact kind '" + text + "' (" + known + ")");
+}
+
+bool is_semantic_failure(ArtifactKind kind) {
+  return kind == ArtifactKind::kWrongSemantics || kind == ArtifactKind::kIdentity;
 }
 
 nlohmann::json to_json(const Artifact& a) {
@@ -184,7 +253,8 @@ Artifact make_artifact(Artifact a, int frames, core::Random& random) {
   a.seed = static_cast<std::uint64_t>(random.uniform() * 9007199254740992.0);
   if (a.first_frame < 0) {
     switch (a.kind) {
-      case ArtifactKind::kOcclusion: {
+      case ArtifactKind::kOcclusion:
+      case ArtifactKind::kVanish: {
         const int length =
             std::max(2, static_cast<int>(std::lround((0.2 + 0.5 * a.severity) * frames)));
         a.first_frame = 1 + random.index(std::max(1, frames - length));
@@ -194,6 +264,11 @@ Artifact make_artifact(Artifact a, int frames, core::Random& random) {
       case ArtifactKind::kShake:
       case ArtifactKind::kWrongSemantics:
         a.first_frame = 1, a.last_frame = frames - 1;
+        break;
+      case ArtifactKind::kTeleport:
+      case ArtifactKind::kIdentity:  // at once, in the middle third
+        a.first_frame = std::max(1, frames / 3) + random.index(std::max(1, frames / 3));
+        a.last_frame = frames - 1;
         break;
       default:  // onset in the first third, growing until the end
         a.first_frame = 1 + random.index(std::max(1, frames / 3));
@@ -235,7 +310,16 @@ std::vector<Artifact> sample_artifacts(const ArtifactSampling& s, int frames,
 
 std::vector<core::Pose> apply_script_artifact(const Artifact& a,
                                               const std::vector<core::Pose>& T_base_object) {
-  if (a.kind != ArtifactKind::kWrongSemantics || T_base_object.empty()) return T_base_object;
+  if (T_base_object.empty()) return T_base_object;
+  if (a.kind == ArtifactKind::kTeleport) {
+    const double angle = 2 * M_PI * draws(a, 1)[0];
+    const Eigen::Vector3d jump =
+        a.severity * kTeleportMaxM * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+    return displaced(a, T_base_object, jump, false);
+  }
+  if (a.kind == ArtifactKind::kThroughTable)
+    return displaced(a, T_base_object, Eigen::Vector3d(0, 0, -a.severity * kSinkMaxM), true);
+  if (a.kind != ArtifactKind::kWrongSemantics) return T_base_object;
   const double angle = a.variant == "mirrored" ? M_PI / 2 : M_PI;
   core::Pose turn = core::Pose::Identity();
   turn.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -263,7 +347,7 @@ ObjectRegion object_region(const std::vector<core::PartMask>& parts) {
 }
 
 bool needs_background(const Artifact& a, int t) {
-  return a.kind == ArtifactKind::kScale && active(a, t);
+  return (a.kind == ArtifactKind::kScale || a.kind == ArtifactKind::kVanish) && active(a, t);
 }
 
 void apply_image_artifact(const Artifact& a, int t, int /*frames*/, const ObjectRegion& region,
@@ -285,7 +369,18 @@ void apply_image_artifact(const Artifact& a, int t, int /*frames*/, const Object
     case ArtifactKind::kShake:
       shake(a, t, bgr);
       break;
+    case ArtifactKind::kVanish:
+      vanish(region, background, bgr);
+      break;
+    case ArtifactKind::kDuplicate:
+      duplicate(a, region, bgr);
+      break;
+    case ArtifactKind::kIdentity:
+      identity(a, region, bgr);
+      break;
     case ArtifactKind::kWrongSemantics:
+    case ArtifactKind::kTeleport:
+    case ArtifactKind::kThroughTable:
       break;  // script space
   }
 }

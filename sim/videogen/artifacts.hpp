@@ -14,7 +14,17 @@
 //   wrong_semantics  applied to the script: the object moves the wrong way ("reversed": the
 //                    motion turned by 180 deg about the vertical through the object's start,
 //                    "mirrored": by 90 deg); it stays rigid, so only a semantic screen can
-//                    catch it.
+//                    catch it;
+//   teleport         applied to the script: from a frame in the middle third on, the object is
+//                    displaced by up to 12 cm horizontally at once (a physically impossible jump);
+//   through_table    applied to the script: the object sinks into the table, up to 10 cm by the
+//                    end of the range;
+//   vanish           the object is not in the video for the frame range (background shown;
+//                    20%..70% of the video);
+//   duplicate        a second copy of the object appears beside it (offset 0.6..1.0 of its size);
+//   identity         from a frame in the middle third on, the object changes colour (hue turned
+//                    by 60..120 deg): another object, so a semantic screen should catch it.
+// wrong_semantics and identity are semantic failures (is_semantic_failure).
 // Image-space artifacts work on BGR frames (CV_8UC3); frame 0 is never changed.
 
 #include <cstdint>
@@ -33,14 +43,30 @@ namespace gv2r::sim {
 /// the width of the video.
 inline constexpr double kArtifactReferenceWidthPx = 640.0;
 
-enum class ArtifactKind { kDrift, kNonRigid, kOcclusion, kScale, kShake, kWrongSemantics };
+enum class ArtifactKind {
+  kDrift,
+  kNonRigid,
+  kOcclusion,
+  kScale,
+  kShake,
+  kWrongSemantics,
+  kTeleport,
+  kThroughTable,
+  kVanish,
+  kDuplicate,
+  kIdentity
+};
 
 /// Every kind, in the order above.
 const std::vector<ArtifactKind>& artifact_kinds();
-/// "drift", "nonrigid", "occlusion", "scale", "shake", "wrong_semantics".
+/// "drift", "nonrigid", "occlusion", "scale", "shake", "wrong_semantics", "teleport",
+/// "through_table", "vanish", "duplicate", "identity".
 std::string artifact_kind_name(ArtifactKind kind);
 /// Inverse of artifact_kind_name; throws core::InputError naming `what` otherwise.
 ArtifactKind parse_artifact_kind(const std::string& text, const std::string& what);
+/// Whether a candidate with this artifact shows the wrong task or the wrong object (what a
+/// semantic screen is for): wrong_semantics and identity.
+bool is_semantic_failure(ArtifactKind kind);
 
 struct Artifact {
   ArtifactKind kind = ArtifactKind::kDrift;
@@ -59,7 +85,8 @@ struct ArtifactSampling {
   double clean_fraction = 0.3;
   int max_artifacts = 2;
   double severity_min = 0.2, severity_max = 1.0;
-  std::vector<double> weights = std::vector<double>(6, 1.0);  ///< per kind, artifact_kinds() order
+  /// Per kind, artifact_kinds() order: the first six 1, the failure modes added after them 0.
+  std::vector<double> weights = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   bool operator==(const ArtifactSampling&) const = default;
 };
 
@@ -73,8 +100,9 @@ Artifact make_artifact(Artifact request, int frames, core::Random& random);
 std::vector<Artifact> sample_artifacts(const ArtifactSampling& sampling, int frames,
                                        core::Random& random);
 
-/// Script-space wrong semantics: the rigid motion turned about the vertical axis through the
-/// object's start position (base frame). Other kinds return the poses unchanged.
+/// Script-space artifacts: wrong semantics turns the rigid motion about the vertical axis
+/// through the object's start position (base frame); teleport and through_table displace the
+/// poses of their frames. Other kinds return the poses unchanged.
 std::vector<core::Pose> apply_script_artifact(const Artifact& artifact,
                                               const std::vector<core::Pose>& T_base_object);
 
@@ -92,7 +120,7 @@ ObjectRegion object_region(const std::vector<core::PartMask>& parts);
 void apply_image_artifact(const Artifact& artifact, int t, int frames, const ObjectRegion& region,
                           const cv::Mat& background, cv::Mat& bgr);
 
-/// Whether the artifact needs a background render (scale) at frame t.
+/// Whether the artifact needs a background render (scale, vanish) at frame t.
 bool needs_background(const Artifact& artifact, int t);
 
 }  // namespace gv2r::sim

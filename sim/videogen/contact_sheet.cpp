@@ -33,6 +33,16 @@ cv::Scalar kind_colour(ArtifactKind kind) {
       return {230, 180, 40};
     case ArtifactKind::kWrongSemantics:
       return {40, 40, 230};
+    case ArtifactKind::kTeleport:
+      return {255, 255, 255};
+    case ArtifactKind::kThroughTable:
+      return {30, 90, 140};
+    case ArtifactKind::kVanish:
+      return {128, 128, 128};
+    case ArtifactKind::kDuplicate:
+      return {200, 200, 40};
+    case ArtifactKind::kIdentity:
+      return {180, 40, 120};
   }
   return {200, 200, 200};
 }

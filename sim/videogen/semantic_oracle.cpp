@@ -6,6 +6,7 @@
 #include "core/common/error.hpp"
 #include "core/common/random.hpp"
 #include "core/io/json_file.hpp"
+#include "sim/videogen/artifacts.hpp"
 
 namespace gv2r::sim {
 namespace {
@@ -19,7 +20,7 @@ std::optional<std::string> wrong_semantics_variant(const nlohmann::json& gt,
   std::optional<std::string> variant;
   try {
     for (const auto& a : gt.at("artifacts"))
-      if (a.at("kind").get<std::string>() == "wrong_semantics")
+      if (is_semantic_failure(parse_artifact_kind(a.at("kind").get<std::string>(), where)))
         variant = a.value("variant", std::string());
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError(where + ": artifacts: " + e.what());

@@ -199,8 +199,9 @@ VideoGenOptions VideoGenOptions::from_config(const core::Config& config) {
   core::require_input(o.fps > 0, "config videogen.fps: must be positive");
   core::require_input(o.artifacts.clean_fraction >= 0 && o.artifacts.clean_fraction <= 1,
                       "config videogen.clean_fraction: must be in [0, 1]");
-  core::require_input(o.artifacts.max_artifacts >= 1 && o.artifacts.max_artifacts <= 6,
-                      "config videogen.max_artifacts: must be in 1..6");
+  const int kinds = static_cast<int>(artifact_kinds().size());
+  core::require_input(o.artifacts.max_artifacts >= 1 && o.artifacts.max_artifacts <= kinds,
+                      "config videogen.max_artifacts: must be in 1.." + std::to_string(kinds));
   core::require_input(0 <= o.artifacts.severity_min &&
                           o.artifacts.severity_min <= o.artifacts.severity_max &&
                           o.artifacts.severity_max <= 1,
@@ -297,7 +298,7 @@ nlohmann::json SimVideoGenerator::ground_truth(const std::string& name, const Mo
   const core::Intrinsics K = twin.intrinsics();
   const int frames = options_.script.frames;
   bool wrong_semantics = false;
-  for (const Artifact& a : artifacts) wrong_semantics |= a.kind == ArtifactKind::kWrongSemantics;
+  for (const Artifact& a : artifacts) wrong_semantics |= is_semantic_failure(a.kind);
   nlohmann::json artifacts_json = nlohmann::json::array();
   for (const Artifact& a : artifacts) artifacts_json.push_back(to_json(a));
   return {{"name", name},

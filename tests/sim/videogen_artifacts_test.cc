@@ -52,6 +52,11 @@ class VideoGenArtifacts : public ::testing::Test {
     render("shake", {testing::artifact(ArtifactKind::kShake, 1.0, 1, last)});
     render("reversed",
            {testing::artifact(ArtifactKind::kWrongSemantics, 1.0, 1, last, "reversed")});
+    render("teleport", {testing::artifact(ArtifactKind::kTeleport, 1.0, 6, last)});
+    render("through_table", {testing::artifact(ArtifactKind::kThroughTable, 1.0, 1, last)});
+    render("vanish", {testing::artifact(ArtifactKind::kVanish, 1.0, 4, 8)});
+    render("duplicate", {testing::artifact(ArtifactKind::kDuplicate, 1.0, 1, last)});
+    render("identity", {testing::artifact(ArtifactKind::kIdentity, 1.0, 6, last)});
     // The object's mask in the clean video, frame by frame (rendered at the gt pose).
     const auto poses = testing::gt_poses(gt_["clean"]);
     for (const auto& T : poses)
@@ -94,10 +99,13 @@ TEST_F(VideoGenArtifacts, SameMotionAndAnUnchangedFirstFrame) {
   for (const auto& [label, frames] : frames_) {
     ASSERT_EQ(frames.size(), static_cast<size_t>(kFrames)) << label;
     EXPECT_LT(testing::mean_abs_difference(frames[0], frames_["clean"][0]), 0.5) << label;
-    if (label != "reversed") {
+    if (label != "reversed" && label != "teleport" && label != "through_table") {
       EXPECT_EQ(gt_[label].at("motion"), gt_["clean"].at("motion")) << label;
     }
     EXPECT_EQ(gt_[label].at("clean").get<bool>(), label == "clean");
+    EXPECT_EQ(gt_[label].at("wrong_semantics").get<bool>(),
+              label == "reversed" || label == "identity")
+        << label;
   }
 }
 
@@ -193,6 +201,78 @@ TEST_F(VideoGenArtifacts, WrongSemanticsTurnsTheMotionAboutTheVertical) {
   }
   EXPECT_GT((clean.back().translation() - p0).head<2>().norm(), 0.05);
   EXPECT_GT(testing::mean_abs_difference(frames_["reversed"].back(), frames_["clean"].back()), 1.0);
+}
+
+TEST_F(VideoGenArtifacts, ATeleportDisplacesTheObjectAtOnceAndSinkingGrowsIntoTheTable) {
+  const auto clean = testing::gt_poses(gt_["clean"]);
+  const auto teleport = testing::gt_poses(gt_["teleport"]);
+  const auto sinking = testing::gt_poses(gt_["through_table"]);
+  for (int t = 0; t < kFrames; ++t) {
+    const Eigen::Vector3d jump = teleport[t].translation() - clean[t].translation();
+    if (t < 6) {
+      EXPECT_LT(jump.norm(), 1e-12) << "frame " << t;
+    } else {
+      EXPECT_NEAR(jump.head<2>().norm(), 0.12, 1e-9) << "frame " << t;  // severity 1
+      EXPECT_NEAR(jump.z(), 0.0, 1e-12);
+    }
+    EXPECT_NEAR(core::rotation_distance(teleport[t], clean[t]), 0.0, 1e-12);
+    const Eigen::Vector3d sink = sinking[t].translation() - clean[t].translation();
+    EXPECT_NEAR(sink.head<2>().norm(), 0.0, 1e-12);
+    EXPECT_NEAR(sink.z(), t == 0 ? 0.0 : -0.10 * t / (kFrames - 1), 1e-9) << "frame " << t;
+  }
+  // The image shows the jump: the object's image is where the clean one is until frame 5 and
+  // displaced from frame 6 on.
+  const auto centroid = [&](const std::string& label, int t) {
+    const cv::Moments m = cv::moments(testing::changed(frames_[label][t], background_, 40), true);
+    return cv::Point2d(m.m10 / m.m00, m.m01 / m.m00);
+  };
+  EXPECT_LT(cv::norm(centroid("teleport", 5) - centroid("clean", 5)), 1.0);
+  EXPECT_GT(cv::norm(centroid("teleport", 6) - centroid("clean", 6)), 10.0);
+}
+
+TEST_F(VideoGenArtifacts, VanishShowsTheBackgroundInItsFramesOnly) {
+  for (int t = 1; t < kFrames; ++t) {
+    // Of the object's pixels in the clean video, how many still differ from the empty scene.
+    const cv::Mat shown = testing::changed(frames_["vanish"][t], background_, 40) & masks_[t];
+    const double gone =
+        1.0 - static_cast<double>(cv::countNonZero(shown)) / cv::countNonZero(masks_[t]);
+    const cv::Mat change = changed("vanish", t);
+    const double object_changed =
+        static_cast<double>(cv::countNonZero(change & masks_[t])) / cv::countNonZero(masks_[t]);
+    if (t >= 4 && t <= 8) {
+      EXPECT_GT(gone, 0.95) << "frame " << t;  // the frame shows the empty scene there
+    } else {
+      EXPECT_LT(object_changed, 0.02) << "frame " << t;
+    }
+  }
+}
+
+TEST_F(VideoGenArtifacts, DuplicateAddsASecondObjectBesideIt) {
+  const int t = kFrames - 1;
+  const cv::Mat change = changed("duplicate", t);
+  const int outside = changed_outside(change, t, 2);
+  const int object = cv::countNonZero(masks_[t]);
+  std::cout << "[duplicate] " << outside << " pixels changed outside the object (object " << object
+            << ")\n";
+  EXPECT_GT(outside, 0.5 * object);
+  EXPECT_LT(outside, 1.5 * object);
+  // The object itself is where it was.
+  EXPECT_LT(static_cast<double>(cv::countNonZero(change & masks_[t])) / object, 0.3);
+}
+
+TEST_F(VideoGenArtifacts, IdentityTurnsTheObjectsColourFromItsFrameOn) {
+  for (int t = 1; t < kFrames; ++t) {
+    cv::Mat inner;
+    cv::erode(masks_[t], inner, cv::Mat(), cv::Point(-1, -1), 1);
+    const double diff =
+        cv::norm(cv::mean(frames_["identity"][t], inner) - cv::mean(frames_["clean"][t], inner));
+    if (t >= 6) {
+      EXPECT_GT(diff, 30.0) << "frame " << t;
+    } else {
+      EXPECT_LT(diff, 3.0) << "frame " << t;
+    }
+    EXPECT_LE(changed_outside(changed("identity", t), t, 3), 5) << "frame " << t;
+  }
 }
 
 }  // namespace

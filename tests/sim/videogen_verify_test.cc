@@ -107,5 +107,42 @@ TEST(VideoGenVerify, ACleanCandidateIsSelectedOverAScaleArtifactOfTheSameMotion)
   }
 }
 
+// A teleport: the lid jumps 8.6 cm sideways between two frames and is rigid on both sides, so
+// every frame's PnP fits (the frame of the jump itself may be lost). The motion-continuity
+// rule refuses it (the step is over 100x its neighbours'); without that rule the gate accepts
+// it.
+TEST(VideoGenVerify, ATeleportIsRejectedByTheContinuityRuleAndAcceptedWithoutIt) {
+  core::Config config;
+  config.set("videogen.frames=40");
+  auto twin =
+      std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
+  const fs::path out = testing::fresh_output_dir("videogen_verify_teleport");
+  VideoGenOptions options = VideoGenOptions::from_config(config);
+  options.forced_artifacts =
+      std::vector<Artifact>{testing::artifact(ArtifactKind::kTeleport, 0.72, 26, 39)};
+  SimVideoGenerator generator(twin, options, out / "teleport");
+  const fs::path candidates = out / "candidates";
+  fs::create_directories(candidates);
+  fs::copy_file(generator.draw(1).front().video, candidates / "teleport.mp4");
+  core::VerifyRunOptions run_options;
+  run_options.write_overlays = false;
+  const core::VerifyRun run =
+      core::run_verify(twin->observation(), candidates, config, run_options);
+  const auto& teleport = find(run.result, "teleport");
+  std::cout << "[videogen verify] teleport: " << teleport.reject_reason.value_or("accepted")
+            << "\n";
+  EXPECT_FALSE(teleport.accepted);
+  EXPECT_NE(teleport.reject_reason.value_or("").find("the motion jumps between frames 25 and 2"),
+            std::string::npos)
+      << teleport.reject_reason.value_or("accepted");
+
+  core::Config without = config;
+  without.set("verify.jump_check=false");
+  const core::VerifyRun off =
+      core::run_verify(twin->observation(), candidates, without, run_options);
+  EXPECT_TRUE(find(off.result, "teleport").accepted)
+      << find(off.result, "teleport").reject_reason.value_or("");
+}
+
 }  // namespace
 }  // namespace gv2r::sim

@@ -66,6 +66,20 @@ TEST(OracleSemanticScreen, ImplementsTheScreenAndIsTheExactOracleAtRatesZero) {
   }
 }
 
+TEST(OracleSemanticScreen, AnIdentityChangeIsASemanticFailureAndATeleportIsNot) {
+  const fs::path dir = testing::fresh_output_dir("oracle_identity");
+  for (const std::string kind : {"identity", "teleport", "duplicate"})
+    core::write_json_file(
+        dir / (kind + ".json"),
+        {{"name", kind},
+         {"artifacts",
+          nlohmann::json::array({{{"kind", kind}, {"severity", 1.0}, {"variant", ""}}})}});
+  OracleSemanticScreen oracle(dir, rates(0.0, 0.0));
+  EXPECT_FALSE(oracle.screen({"identity", "unused.mp4", {}}, "lift the lid").pass);
+  EXPECT_TRUE(oracle.screen({"teleport", "unused.mp4", {}}, "lift the lid").pass);
+  EXPECT_TRUE(oracle.screen({"duplicate", "unused.mp4", {}}, "lift the lid").pass);
+}
+
 TEST(OracleSemanticScreen, TheDefaultsAreAnImperfectScreenItsDescriptionNames) {
   const OracleScreenOptions defaults;
   EXPECT_EQ(defaults.false_accept_rate, 0.1);
