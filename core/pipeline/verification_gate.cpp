@@ -7,6 +7,7 @@
 #include "core/common/text_format.hpp"
 #include "core/io/json_file.hpp"
 #include "core/verify/candidate_statistics.hpp"
+#include "core/verify/motion_jump.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -33,6 +34,10 @@ const CandidateResult& selected_candidate(const VerificationResult& result,
     require_input(!failure, what + ": selected candidate '" + name +
                                 "' does not pass the acceptance gate with its frames: " +
                                 failure.value_or(""));
+    std::vector<Eigen::Vector3d> anchor_points;
+    for (const auto& a : result.anchors) anchor_points.push_back(a.p_camera);
+    const auto jump = motion_jump_failure(candidate->frames, anchor_points, params);
+    require_input(!jump, what + ": selected candidate '" + name + "': " + jump.value_or(""));
   } else {
     require_input(stats.valid_frames >= 2,
                   what + ": selected candidate '" + name + "' has fewer than 2 valid frames");

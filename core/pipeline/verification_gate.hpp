@@ -14,7 +14,8 @@ namespace gv2r::core {
 /// Throws InputError "<what>: ..." (one line) unless a result that selects a candidate is one
 /// the gate accepts:
 ///   - "selected" names a candidate of the result, marked accepted, whose frames pass the
-///     acceptance rule (acceptance_failure; with verify.filter off: at least 2 valid frames);
+///     acceptance rule (acceptance_failure; with verify.filter off: at least 2 valid frames)
+///     and, with the filter on, whose recovered motion does not jump (motion_jump_failure);
 ///   - the candidate's frames and the motion have t >= 0, strictly increasing, every motion t
 ///     is one of the candidate's frames, and no motion frame marked verified is an invalid
 ///     frame of the candidate;

@@ -147,6 +147,14 @@ TEST_F(PlanCli, AResultTheGateDoesNotAcceptIsRefused) {
          j["selected"] = "c1";
        },
        "does not pass the acceptance gate with its frames: no valid frame"},
+      {"teleported",
+       [](auto& j) {
+         j["anchors"] = nlohmann::json::array(
+             {{{"id", 0}, {"part", "body"}, {"p_camera", {0.0, 0.0, 0.6}}, {"uv", {320, 240}}},
+              {{"id", 1}, {"part", "body"}, {"p_camera", {0.05, 0.0, 0.6}}, {"uv", {370, 240}}}});
+         for (int t = 15; t < 30; ++t) j["candidates"][0]["frames"][t]["dT_camera"][3] = 0.1;
+       },
+       "selected candidate 'c0': the motion jumps between frames 14 and 15: 100 mm per frame"},
       {"unverified",
        [](auto& j) {
          for (auto& m : j["motion"]) m["verified"] = false;
