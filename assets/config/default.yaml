@@ -141,6 +141,12 @@ verify:
                               # accepted frame is within it at 2 sigma. Measured on 84 box-top
                               # cases (10 nearly coplanar anchors, 0.6 px noise): at 1.5 deg /
                               # 7.5 mm 1 of 20 accepted was >2 deg off]
+  split_check: true           # with pose_gate: a frame whose two halves of inliers (split along their
+                              # longest axis) move apart by more than the motion tolerance and by
+                              # more than split_sigma of their combined 1-sigma is non-rigid
+                              # [ours: not in the paper; a smooth wobble biases one pose with small
+                              # residuals and a small spread]
+  split_sigma: 3.0            # [ours: 3 sigma]
   ambiguity_chi2: 9.0         # a second pose fitting within this chi^2 gap (3 sigma) is ambiguous
                               # [ours: not in the paper; a 3-sigma gap (9 = 3^2)]
   motion_tolerance_deg: 2.0   # two poses closer than this and motion_tolerance_mm are the same

@@ -28,9 +28,9 @@ CandidateStatistics compute_statistics(const std::vector<FrameEstimate>& frames)
 }
 
 std::string invalid_frame_summary(const std::vector<FrameEstimate>& frames) {
-  constexpr FrameFault kOrder[] = {FrameFault::lost_anchors, FrameFault::degenerate,
-                                   FrameFault::reprojection, FrameFault::ambiguous,
-                                   FrameFault::ill_conditioned};
+  constexpr FrameFault kOrder[] = {FrameFault::lost_anchors,    FrameFault::degenerate,
+                                   FrameFault::reprojection,    FrameFault::ambiguous,
+                                   FrameFault::ill_conditioned, FrameFault::nonrigid};
   std::string summary;
   for (FrameFault fault : kOrder) {
     const auto n = std::count_if(frames.begin(), frames.end(), [fault](const FrameEstimate& f) {

@@ -12,6 +12,7 @@
 #include "core/verify/pnp_solver.hpp"
 #include "core/verify/pose_ambiguity.hpp"
 #include "core/verify/pose_uncertainty.hpp"
+#include "core/verify/split_consistency.hpp"
 
 namespace gv2r::core {
 namespace {
@@ -164,12 +165,30 @@ class FrameVerifier {
 
   bool check_conditioning(FrameEstimate& frame) {
     if (!params_.pose_gate) return true;
-    if (uncertainty_.rotation_std_deg <= params_.max_rotation_std_deg &&
-        uncertainty_.translation_std_mm <= params_.max_translation_std_mm)
-      return true;
-    invalidate(frame, FrameFault::ill_conditioned,
-               format_numbers("ill-conditioned: pose 1-sigma %.2f deg / %.1f mm",
-                              uncertainty_.rotation_std_deg, uncertainty_.translation_std_mm));
+    if (uncertainty_.rotation_std_deg > params_.max_rotation_std_deg ||
+        uncertainty_.translation_std_mm > params_.max_translation_std_mm) {
+      invalidate(frame, FrameFault::ill_conditioned,
+                 format_numbers("ill-conditioned: pose 1-sigma %.2f deg / %.1f mm",
+                                uncertainty_.rotation_std_deg, uncertainty_.translation_std_mm));
+      return false;
+    }
+    return !params_.split_check || check_split(frame);
+  }
+
+  // The two halves of the inliers must move as one body (split_consistency.hpp).
+  bool check_split(FrameEstimate& frame) {
+    const SplitConsistency split =
+        split_consistency(K_, frame.dT_camera, inlier_points_, inlier_pixels_,
+                          params_.pose_noise_floor_px, inlier_spreads_);
+    const bool apart = split.rotation_deg > params_.motion_tolerance_deg ||
+                       split.translation_mm > params_.motion_tolerance_mm;
+    const bool significant =
+        split.rotation_z > params_.split_sigma || split.translation_z > params_.split_sigma;
+    if (!split.tested || !apart || !significant) return true;
+    invalidate(frame, FrameFault::nonrigid,
+               format_numbers("non-rigid: the two halves of the anchors move %.1f deg / %.0f mm "
+                              "apart",
+                              split.rotation_deg, split.translation_mm));
     return false;
   }
 

@@ -16,6 +16,7 @@ constexpr std::pair<FrameFault, const char*> kFaultNames[] = {
     {FrameFault::reprojection, "reprojection"},
     {FrameFault::ambiguous, "ambiguous"},
     {FrameFault::ill_conditioned, "ill_conditioned"},
+    {FrameFault::nonrigid, "nonrigid"},
 };
 
 // A finite number as itself, anything else (not measured, unbounded) as null.

@@ -22,6 +22,7 @@ enum class FrameFault {
   reprojection,     ///< no pose explains enough anchors within the RANSAC threshold
   ambiguous,        ///< a second pose explains the anchors as well and continuity cannot choose
   ill_conditioned,  ///< the pose is determined too loosely by the anchors (PoseUncertainty)
+  nonrigid,         ///< the two halves of the anchors move apart (SplitConsistency)
 };
 const char* to_string(FrameFault fault);
 /// Inverse of to_string; throws InputError naming `what` for an unknown name.

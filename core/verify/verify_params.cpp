@@ -39,6 +39,8 @@ VerifyParams read_verify_section(const Config& config) {
   p.pose_gate = config.get<bool>("verify.pose_gate");
   p.max_rotation_std_deg = config.get<double>("verify.max_rotation_std_deg");
   p.max_translation_std_mm = config.get<double>("verify.max_translation_std_mm");
+  p.split_check = config.get<bool>("verify.split_check");
+  p.split_sigma = config.get<double>("verify.split_sigma");
   p.ambiguity_chi2 = config.get<double>("verify.ambiguity_chi2");
   p.motion_tolerance_deg = config.get<double>("verify.motion_tolerance_deg");
   p.motion_tolerance_mm = config.get<double>("verify.motion_tolerance_mm");
@@ -87,6 +89,7 @@ void require_valid(const VerifyParams& p) {
   require_input(p.max_translation_std_mm > 0, "verify.max_translation_std_mm: must be positive");
   require_input(p.ambiguity_chi2 >= 0, "verify.ambiguity_chi2: must not be negative");
   require_input(p.max_jump_ratio > 1, "verify.max_jump_ratio: must be > 1");
+  require_input(p.split_sigma > 0, "verify.split_sigma: must be positive");
   require_input(p.jump_window >= 1, "verify.jump_window: must be >= 1");
   require_input(p.jump_floor_mm > 0 && p.jump_floor_deg > 0,
                 "verify.jump_floor_mm/_deg: must be positive");

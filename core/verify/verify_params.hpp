@@ -44,6 +44,11 @@ struct VerifyParams {
   bool pose_gate = true;
   double max_rotation_std_deg = 1.0;    ///< frames whose pose is less determined are invalid
   double max_translation_std_mm = 5.0;  ///< ... (the anchors' centroid, one sigma)
+  /// With pose_gate: a frame whose two halves of inliers (split_consistency.hpp) move apart by
+  /// more than the motion tolerance and by more than split_sigma of their combined spread is
+  /// non-rigid, hence invalid.
+  bool split_check = true;
+  double split_sigma = 3.0;
   double ambiguity_chi2 = 9.0;  ///< an alternative pose within this chi^2 gap is indistinguishable
   double motion_tolerance_deg = 2.0;  ///< poses closer than both tolerances are one motion
   double motion_tolerance_mm = 10.0;

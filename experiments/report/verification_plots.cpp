@@ -103,6 +103,7 @@ std::string fault_colour(const std::string& fault) {
   if (fault == "reprojection") return "#ff7f0e";
   if (fault == "ambiguous") return "#e377c2";
   if (fault == "ill_conditioned") return "#7f7f7f";
+  if (fault == "nonrigid") return "#9467bd";
   return "#17becf";
 }
 

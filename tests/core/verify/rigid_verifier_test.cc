@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "core/common/error.hpp"
@@ -194,6 +195,67 @@ TEST(RigidVerifier, NonRigidPartMotionIsRejected) {
   const auto result = verify_candidate("nonrigid", anchors, tracks, camera(), defaults());
   EXPECT_FALSE(result.accepted);
   EXPECT_LT(result.r_valid, 0.8);
+}
+
+// A smooth bend: the anchors on either side of the object's middle turn apart by up to
+// `bend_deg` (about the vertical axis through the object centre) on top of a rigid motion. Every
+// anchor stays within the RANSAC threshold, so one pose fits all of them with small residuals
+// and, on a large object, a small pose spread: only the split rule sees that it bends.
+Tracks bent_tracks(const AnchorSet& anchors, const std::vector<Pose>& rigid, double bend_deg) {
+  const auto K = camera();
+  const Eigen::Vector3d pivot(0, 0, 0.8);
+  Tracks tracks(static_cast<int>(rigid.size()), static_cast<int>(anchors.size()));
+  for (int t = 0; t < tracks.frames; ++t) {
+    const double s = static_cast<double>(t) / (tracks.frames - 1);
+    for (int k = 0; k < tracks.anchors; ++k) {
+      const Eigen::Vector3d& p = anchors[static_cast<size_t>(k)].p_camera;
+      const double side = p.x() < 0 ? -1.0 : 1.0;
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(side * s * bend_deg * M_PI / 180.0, Eigen::Vector3d::UnitY())
+              .toRotationMatrix();
+      tracks.at(t, k) = K.project(rigid[static_cast<size_t>(t)] * (pivot + R * (p - pivot)));
+      tracks.alpha(t, k) = 1.0;
+    }
+  }
+  return tracks;
+}
+
+// 60 anchors over a 20 cm object 0.8 m away: a pose well determined even with small residuals.
+AnchorSet large_object_anchors(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  AnchorSet anchors;
+  for (int i = 0; i < 60; ++i) {
+    Anchor a;
+    a.id = i;
+    a.part = "body";
+    a.p_camera = {u(rng), u(rng), 0.8 + 0.5 * u(rng)};
+    a.uv = camera().project(a.p_camera);
+    anchors.push_back(a);
+  }
+  return anchors;
+}
+
+TEST(RigidVerifier, ASmoothBendThatOnePoseFitsIsNonRigidToTheSplitRule) {
+  const auto anchors = large_object_anchors(11);
+  const auto truth = trajectory(40, 0.3, {0.04, 0.0, 0.02});
+  const Tracks tracks = bent_tracks(anchors, truth, 5.0);
+  VerifyParams without = gated();
+  without.split_check = false;
+  const auto loose = verify_candidate("bent", anchors, tracks, camera(), without);
+  const auto& last = loose.frames.back();
+  std::cout << "[bend] without the split rule: " << (loose.accepted ? "accepted" : "rejected")
+            << ", e_mean " << loose.e_mean << " px, last frame "
+            << rotation_distance(last.dT_camera, truth.back()) * 180 / M_PI << " deg / "
+            << centroid_error_m(anchors, last.dT_camera, truth.back()) * 1000 << " mm off\n";
+  ASSERT_TRUE(loose.accepted) << loose.reject_reason.value_or("");
+  const auto result = verify_candidate("bent", anchors, tracks, camera(), gated());
+  EXPECT_FALSE(result.accepted);
+  EXPECT_NE(invalid_frame_summary(result.frames).find("nonrigid"), std::string::npos)
+      << invalid_frame_summary(result.frames);
+  // The same rigid motion without the bend passes the split rule.
+  const auto rigid = verify_candidate("rigid", anchors, project(anchors, truth), camera(), gated());
+  EXPECT_TRUE(rigid.accepted) << rigid.reject_reason.value_or("");
 }
 
 TEST(RigidVerifier, LongOcclusionIsRejectedByLInvalid) {
