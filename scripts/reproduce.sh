@@ -13,6 +13,9 @@
 # quick check of the whole script; not for results).
 # A killed reproduction continues where it stopped when started again (each definition whose
 # folder has a trials.csv is resumed; a finished one costs only its tables).
+# It writes <results>/manifest.json after every definition: the commit and date of the run, the
+# setting, the machine (CPU model, core count) and, per definition, its wall time, exit status
+# and the trials in its trials.csv.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${GV2R_BUILD_DIR:-$root/build}/bin/genvid2robot"
@@ -39,6 +42,36 @@ unset DISPLAY  # the twin renders headless through OSMesa
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { s = b - a; printf "%dh %02dm %02ds", s / 3600, (s % 3600) / 60, s % 60 }'; }
 
+commit="$(git -C "$root" describe --always --dirty --abbrev=12 2>/dev/null || echo unknown)"
+started="$(date -u +%Y-%m-%dT%H:%M:%SZ)"
+cpu="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2>/dev/null | head -n 1)"
+entries=()
+
+trials_in() {  # trials.csv -> its number of trial rows
+  [[ -f "$1" ]] && echo $(($(wc -l <"$1") - 1)) || echo 0
+}
+
+json_text() {  # a string as a JSON string literal (backslashes and quotes escaped)
+  local text="${1//\\/\\\\}"
+  printf '"%s"' "${text//\"/\\\"}"
+}
+
+write_manifest() {  # total wall seconds so far
+  local body="" entry
+  for entry in "${entries[@]}"; do body+="${body:+,}"$'\n'"    $entry"; done
+  {
+    printf '{\n  "commit": %s,\n  "started_utc": %s,\n' "$(json_text "$commit")" "$(json_text "$started")"
+    printf '  "setting": %s,\n  "cpu": %s,\n  "cores": %s,\n' "$(json_text "${setting[*]:-paper}")" \
+      "$(json_text "$cpu")" "$(nproc)"
+    printf '  "wall_s": %s,\n  "definitions": [%s\n  ]\n}\n' "$1" "$body"
+  } >"$results/manifest.json"
+}
+
+record() {  # name source wall_s exit
+  entries+=("{\"name\": $(json_text "$1"), \"source\": $(json_text "$2"), \"wall_s\": $3, \"exit\": $4, \"trials\": $(trials_in "$results/$1/trials.csv")}")
+  write_manifest "$(awk -v a="$start" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')"
+}
+
 run_definition() {  # name jobs [--reuse DIR ...]
   local name="$1" j="$2" out="$results/$1" resume=()
   shift 2
@@ -50,6 +83,7 @@ run_definition() {  # name jobs [--reuse DIR ...]
   "$bin" experiment "$defs/$name.yaml" --out "$out" -j "$j" --progress lines \
     "${resume[@]}" "$@" "${setting[@]}" "${extra[@]}" || status=$?
   echo "== $name: $(elapsed "$t0" "$(now)") (exit $status)"
+  record "$name" run "$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')" "$status"
   # Exit 1 = some trials raised an internal error (recorded; --resume --retry-errors reruns
   # them): the other tables are still made. Anything else stops the reproduction.
   if [[ $status -eq 1 ]]; then failed+=("$name"); elif [[ $status -ne 0 ]]; then exit "$status"; fi
@@ -66,10 +100,12 @@ tabulate_from() {  # name source
   mkdir -p "$out/config"
   cp "$source/config/genvid2robot.yaml" "$out/config/genvid2robot.yaml"
   "$bin" tables "$out"
+  record "$name" "tables from $2" 0 0
 }
 
 failed=()
 start="$(now)"
+mkdir -p "$results"
 run_definition main_comparison "$jobs"
 tabulate_from candidate_filtering main_comparison
 tabulate_from failure_analysis main_comparison
