@@ -38,11 +38,6 @@ std::vector<double> draws(const Artifact& a, int count) {
   return out;
 }
 
-cv::Rect grown(const cv::Rect& box, int margin, const cv::Size& size) {
-  return cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
-         cv::Rect(0, 0, size.width, size.height);
-}
-
 void drift(const Artifact& a, int t, const ObjectRegion& region, cv::Mat& bgr) {
   // The largest visible part slides: its pixels show the image shifted by offset(t).
   const core::PartMask* part = nullptr;
@@ -64,7 +59,7 @@ void drift(const Artifact& a, int t, const ObjectRegion& region, cv::Mat& bgr) {
 
 void nonrigid(const Artifact& a, int t, const ObjectRegion& region, cv::Mat& bgr) {
   if (region.box.empty()) return;
-  const cv::Rect roi = grown(region.box, std::max(3, bgr.cols / 50), bgr.size());
+  const cv::Rect roi = grown_box(region.box, std::max(3, bgr.cols / 50), bgr.size());
   const auto d = draws(a, 3);
   const double amplitude = a.severity * kNonRigidMaxPx * ramp(a, t) * bgr.cols / kReferenceWidthPx;
   const double wavelength = 0.5 * std::max(roi.width, roi.height);
@@ -330,6 +325,11 @@ std::vector<core::Pose> apply_script_artifact(const Artifact& a,
   for (const auto& T : T_base_object)
     out.push_back(turn * (T * T0_inverse) * turn.inverse() * T_base_object.front());
   return out;
+}
+
+cv::Rect grown_box(const cv::Rect& box, int margin, const cv::Size& size) {
+  return cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+         cv::Rect(0, 0, size.width, size.height);
 }
 
 ObjectRegion object_region(const std::vector<core::PartMask>& parts) {

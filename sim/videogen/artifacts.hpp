@@ -115,6 +115,9 @@ struct ObjectRegion {
 };
 ObjectRegion object_region(const std::vector<core::PartMask>& parts);
 
+/// `box` grown by `margin` px on every side, clipped to an image of `size`.
+cv::Rect grown_box(const cv::Rect& box, int margin, const cv::Size& size);
+
 /// Applies an image-space artifact to frame `t` of `frames` in place. `background` is the
 /// frame rendered without the object (needed by `scale`; may be empty for the others).
 void apply_image_artifact(const Artifact& artifact, int t, int frames, const ObjectRegion& region,

@@ -20,11 +20,6 @@ constexpr double kBoilCyclesMin = 3.0, kBoilCyclesMax = 5.0;
 // Correlation of the camera jitter from one frame to the next.
 constexpr double kJitterCorrelation = 0.8;
 
-cv::Rect grown(const cv::Rect& box, int margin, const cv::Size& size) {
-  return cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
-         cv::Rect(0, 0, size.width, size.height);
-}
-
 /// 1 inside `mask` (within roi), falling linearly to 0 at `margin` px outside it.
 cv::Mat outside_weight(const cv::Mat& mask, double margin) {
   cv::Mat outside, dist;
@@ -177,7 +172,7 @@ void CandidateImperfections::apply_to_object(int t, const ObjectRegion& region,
   const double flicker = 1.0 + quality_ * options_.flicker * flicker_.at(t);
   if (wobble <= 0 && boil <= 0 && flicker == 1.0) return;
   const double margin = std::max(3.0, 2 * wobble + 2);
-  const cv::Rect roi = grown(region.box, static_cast<int>(std::ceil(margin)) + 1, bgr.size());
+  const cv::Rect roi = grown_box(region.box, static_cast<int>(std::ceil(margin)) + 1, bgr.size());
   const cv::Mat mask = region.mask(roi);
   const cv::Mat outside = outside_weight(mask, margin), inside = inside_weight(mask, 3.0);
   const WaveField boiling = boiling_field(t);
@@ -207,7 +202,7 @@ void CandidateImperfections::blur_motion(const ObjectRegion& region, cv::Mat& bg
   const double length = quality_ * options_.blur_shutter * speed;
   if (length < 1.0) return;
   const int reach = static_cast<int>(std::ceil(length)) + 2;
-  const cv::Rect roi = grown(region.box, reach, bgr.size());
+  const cv::Rect roi = grown_box(region.box, reach, bgr.size());
   cv::Mat blurred, near;
   cv::filter2D(bgr(roi), blurred, -1, line_kernel(length, v / speed));
   cv::dilate(region.mask(roi), near, cv::Mat(), cv::Point(-1, -1), reach);
