@@ -11,6 +11,7 @@
 #include "core/io/json_file.hpp"
 #include "core/io/video_source.hpp"
 #include "sim/videogen/artifacts.hpp"
+#include "sim/videogen/imperfections.hpp"
 
 namespace gv2r::sim {
 namespace {
@@ -99,12 +100,7 @@ cv::Mat timeline_row(const nlohmann::json& artifact, int frames, int width,
 /// "imperfections"), else nothing.
 std::string imperfections_label(const nlohmann::json& ground_truth) {
   const auto found = ground_truth.find("imperfections");
-  if (found == ground_truth.end()) return "";
-  bool any = found->value("jpeg_quality", 0) > 0;
-  for (const char* key :
-       {"wobble_px", "boil_px", "flicker", "exposure_drift", "blur_shutter", "jitter_px"})
-    any |= found->value(key, 0.0) > 0;
-  if (!any) return "";
+  if (found == ground_truth.end() || !carries_imperfections(*found)) return "";
   char text[64];
   std::snprintf(text, sizeof(text), ", imperfections at quality %.2f",
                 found->value("quality", 1.0));

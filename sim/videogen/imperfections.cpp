@@ -20,6 +20,20 @@ constexpr double kBoilCyclesMin = 3.0, kBoilCyclesMax = 5.0;
 // Correlation of the camera jitter from one frame to the next.
 constexpr double kJitterCorrelation = 0.8;
 
+// The strengths the candidate's quality factor scales, by their key in the config and in the
+// ground truth.
+struct ScaledStrength {
+  const char* key;
+  double ImperfectionOptions::*field;
+};
+constexpr ScaledStrength kScaledStrengths[] = {
+    {"wobble_px", &ImperfectionOptions::wobble_px},
+    {"boil_px", &ImperfectionOptions::boil_px},
+    {"flicker", &ImperfectionOptions::flicker},
+    {"exposure_drift", &ImperfectionOptions::exposure_drift},
+    {"blur_shutter", &ImperfectionOptions::blur_shutter},
+    {"jitter_px", &ImperfectionOptions::jitter_px}};
+
 /// 1 inside `mask` (within roi), falling linearly to 0 at `margin` px outside it.
 cv::Mat outside_weight(const cv::Mat& mask, double margin) {
   cv::Mat outside, dist;
@@ -51,24 +65,15 @@ cv::Mat line_kernel(double length, const cv::Point2d& direction) {
 ImperfectionOptions ImperfectionOptions::from_config(const core::Config& config) {
   const std::string s = "videogen.imperfections.";
   ImperfectionOptions o;
-  o.wobble_px = config.get<double>(s + "wobble_px");
+  for (const ScaledStrength& strength : kScaledStrengths) {
+    o.*strength.field = config.get<double>(s + strength.key);
+    core::require_input(o.*strength.field >= 0, "config " + s + strength.key + ": must be >= 0");
+  }
   o.wobble_period_frames = config.get<double>(s + "wobble_period_frames");
-  o.boil_px = config.get<double>(s + "boil_px");
-  o.flicker = config.get<double>(s + "flicker");
-  o.exposure_drift = config.get<double>(s + "exposure_drift");
-  o.blur_shutter = config.get<double>(s + "blur_shutter");
   o.native_fps = config.get<double>(s + "native_fps");
-  o.jitter_px = config.get<double>(s + "jitter_px");
   o.jpeg_quality = config.get<int>(s + "jpeg_quality");
   o.quality_min = config.get<double>(s + "quality_min");
   o.quality_max = config.get<double>(s + "quality_max");
-  for (const auto& [key, value] : {std::pair{"wobble_px", o.wobble_px},
-                                   {"boil_px", o.boil_px},
-                                   {"flicker", o.flicker},
-                                   {"exposure_drift", o.exposure_drift},
-                                   {"blur_shutter", o.blur_shutter},
-                                   {"jitter_px", o.jitter_px}})
-    core::require_input(value >= 0, "config " + s + key + ": must be >= 0");
   core::require_input(o.wobble_period_frames > 0,
                       "config " + s + "wobble_period_frames: must be positive");
   core::require_input(o.native_fps > 0, "config " + s + "native_fps: must be positive");
@@ -81,7 +86,7 @@ ImperfectionOptions ImperfectionOptions::from_config(const core::Config& config)
 
 ImperfectionOptions ImperfectionOptions::none() {
   ImperfectionOptions o;
-  o.wobble_px = o.boil_px = o.flicker = o.exposure_drift = o.blur_shutter = o.jitter_px = 0.0;
+  for (const ScaledStrength& strength : kScaledStrengths) o.*strength.field = 0.0;
   o.native_fps = 1e9;
   o.jpeg_quality = 0;
   return o;
@@ -128,8 +133,8 @@ CandidateImperfections::CandidateImperfections(const ImperfectionOptions& option
   }
 }
 
-double CandidateImperfections::scaled(double strength, const cv::Mat& bgr) const {
-  return strength * quality_ * bgr.cols / kArtifactReferenceWidthPx;
+double CandidateImperfections::scaled(double strength, int width) const {
+  return strength * quality_ * width / kArtifactReferenceWidthPx;
 }
 
 double CandidateImperfections::gain(int t, int c) const {
@@ -152,11 +157,10 @@ WaveField CandidateImperfections::boiling_field(int t) const {
 std::pair<cv::Point2d, cv::Point2d> CandidateImperfections::displacements(
     int t, const ObjectRegion& region, const cv::Point2d& p, int width,
     const WaveField& boiling) const {
-  const double scale = quality_ * width / kArtifactReferenceWidthPx;
   const double length = std::max(region.box.width, region.box.height);
   const double phase = 2 * M_PI * t / options_.wobble_period_frames;
-  return {wobble_.at(p, region.centroid, length, options_.wobble_px * scale, phase),
-          boiling.at(p, region.centroid, length, options_.boil_px * scale, 0.0)};
+  return {wobble_.at(p, region.centroid, length, scaled(options_.wobble_px, width), phase),
+          boiling.at(p, region.centroid, length, scaled(options_.boil_px, width), 0.0)};
 }
 
 cv::Point2d CandidateImperfections::object_displacement(int t, const ObjectRegion& region,
@@ -168,7 +172,8 @@ cv::Point2d CandidateImperfections::object_displacement(int t, const ObjectRegio
 void CandidateImperfections::apply_to_object(int t, const ObjectRegion& region,
                                              cv::Mat& bgr) const {
   if (t < 1 || region.box.empty()) return;
-  const double wobble = scaled(options_.wobble_px, bgr), boil = scaled(options_.boil_px, bgr);
+  const double wobble = scaled(options_.wobble_px, bgr.cols);
+  const double boil = scaled(options_.boil_px, bgr.cols);
   const double flicker = 1.0 + quality_ * options_.flicker * flicker_.at(t);
   if (wobble <= 0 && boil <= 0 && flicker == 1.0) return;
   const double margin = std::max(3.0, 2 * wobble + 2);
@@ -225,7 +230,7 @@ void CandidateImperfections::apply_to_image(int t, const ObjectRegion& region, c
   }
   if (options_.exposure_drift > 0)
     cv::multiply(bgr, cv::Scalar(gain(t, 0), gain(t, 1), gain(t, 2)), bgr);
-  const cv::Point2d o = jitter(t) * scaled(options_.jitter_px, bgr);
+  const cv::Point2d o = jitter(t) * scaled(options_.jitter_px, bgr.cols);
   if (o.x != 0 || o.y != 0) {
     const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, o.x, 0, 1, o.y);
     cv::warpAffine(bgr, bgr, shift, bgr.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
@@ -238,7 +243,7 @@ void CandidateImperfections::apply_to_image(int t, const ObjectRegion& region, c
 }
 
 nlohmann::json CandidateImperfections::frame_record(int t, int width) const {
-  const double px = options_.jitter_px * quality_ * width / kArtifactReferenceWidthPx;
+  const double px = scaled(options_.jitter_px, width);
   return {{"jitter_px", {jitter(t).x * px, jitter(t).y * px}},
           {"gain_bgr", {gain(t, 0), gain(t, 1), gain(t, 2)}},
           {"ghost_weight", ghost_weight(t)}};
@@ -246,18 +251,22 @@ nlohmann::json CandidateImperfections::frame_record(int t, int width) const {
 
 nlohmann::json CandidateImperfections::to_json() const {
   const ImperfectionOptions& o = options_;
-  return {{"seed", seed_},
-          {"quality", quality_},
-          {"wobble_px", o.wobble_px * quality_},
-          {"wobble_period_frames", o.wobble_period_frames},
-          {"boil_px", o.boil_px * quality_},
-          {"flicker", o.flicker * quality_},
-          {"exposure_drift", o.exposure_drift * quality_},
-          {"blur_shutter", o.blur_shutter * quality_},
-          {"native_fps", o.native_fps},
-          {"jitter_px", o.jitter_px * quality_},
-          {"jpeg_quality", o.jpeg_quality},
-          {"pixel_sizes_for_width_px", kArtifactReferenceWidthPx}};
+  nlohmann::json record = {{"seed", seed_},
+                           {"quality", quality_},
+                           {"wobble_period_frames", o.wobble_period_frames},
+                           {"native_fps", o.native_fps},
+                           {"jpeg_quality", o.jpeg_quality},
+                           {"pixel_sizes_for_width_px", kArtifactReferenceWidthPx}};
+  for (const ScaledStrength& strength : kScaledStrengths)
+    record[strength.key] = o.*strength.field * quality_;
+  return record;
+}
+
+bool carries_imperfections(const nlohmann::json& record) {
+  bool any = record.value("jpeg_quality", 0) > 0;
+  for (const ScaledStrength& strength : kScaledStrengths)
+    any |= record.value(strength.key, 0.0) > 0;
+  return any;
 }
 
 }  // namespace gv2r::sim

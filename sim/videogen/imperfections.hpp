@@ -101,7 +101,9 @@ class CandidateImperfections {
                                   int width) const;
 
  private:
-  double scaled(double strength, const cv::Mat& bgr) const;
+  /// A strength in px for a kArtifactReferenceWidthPx wide video, for this candidate (quality
+  /// factor) in a video `width` px wide.
+  double scaled(double strength, int width) const;
   /// Smears the object along its image motion since the previous frame.
   void blur_motion(const ObjectRegion& region, cv::Mat& bgr) const;
   WaveField boiling_field(int t) const;
@@ -122,5 +124,9 @@ class CandidateImperfections {
   cv::Mat previous_;
   cv::Point2d previous_centroid_{-1, -1};
 };
+
+/// Whether a candidate's ground-truth record (CandidateImperfections::to_json) carries any
+/// imperfection (a strength above 0 or compression).
+bool carries_imperfections(const nlohmann::json& record);
 
 }  // namespace gv2r::sim

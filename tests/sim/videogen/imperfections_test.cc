@@ -244,6 +244,17 @@ TEST(Imperfections, TheQualityFactorScalesEveryStrengthAndNoneLeavesFramesUnchan
   }
 }
 
+TEST(Imperfections, TheGroundTruthRecordSaysWhetherACandidateCarriesAny) {
+  EXPECT_FALSE(carries_imperfections(
+      CandidateImperfections(ImperfectionOptions::none(), 1, 5, 10.0).to_json()));
+  EXPECT_TRUE(carries_imperfections(
+      CandidateImperfections(only([](ImperfectionOptions& o) { o.boil_px = 0.5; }), 1, 5, 10.0)
+          .to_json()));
+  EXPECT_TRUE(carries_imperfections(
+      CandidateImperfections(only([](ImperfectionOptions& o) { o.jpeg_quality = 70; }), 1, 5, 10.0)
+          .to_json()));
+}
+
 TEST(Imperfections, BadStrengthsAreInputErrorsNamingTheKey) {
   for (const auto& [key, value] : {std::pair{"wobble_px", "-1"},
                                    {"jpeg_quality", "101"},
