@@ -86,7 +86,7 @@ struct TrialRecord {
   // The semantic screen against the twin stand-in's ground truth (evaluation only), counts over
   // the candidates drawn; NaN = not measured (real candidate videos, rows from before them).
   double screen_rejected = kNotMeasured;       // candidates the screen failed
-  double semantically_wrong = kNotMeasured;    // candidates with a wrong_semantics artifact
+  double semantically_wrong = kNotMeasured;    // candidates with a semantic failure
   double screen_false_accepts = kNotMeasured;  // wrong ones the screen passed
   double screen_false_rejects = kNotMeasured;  // right ones the screen failed
   // The selected candidate was semantically wrong; nullopt when none was selected or unknown.

@@ -22,7 +22,7 @@ ScreenErrors screen_errors(const hw::TrialResult& result,
   const std::optional<std::string>& selected = result.verification.selected;
   for (const hw::ScreenRecord& s : result.screened) {
     const bool wrong =
-        has_wrong_semantics(read_ground_truth(ground_truth_dir, s.name), s.name + ".json");
+        has_semantic_failure(read_ground_truth(ground_truth_dir, s.name), s.name + ".json");
     ++e.screened;
     e.rejected += s.pass ? 0 : 1;
     e.semantically_wrong += wrong ? 1 : 0;

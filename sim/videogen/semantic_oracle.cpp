@@ -13,19 +13,23 @@ namespace {
 
 bool is_rate(double r) { return r >= 0 && r <= 1; }
 
-// The variant of the candidate's wrong_semantics artifact ("reversed", "mirrored"); nullopt for
-// none.
-std::optional<std::string> wrong_semantics_variant(const nlohmann::json& gt,
-                                                   const std::string& where) {
-  std::optional<std::string> variant;
+// What makes the candidate semantically wrong (its last artifact that is a semantic failure,
+// is_semantic_failure), as the screen's reason; nullopt when nothing does.
+std::optional<std::string> semantic_failure(const nlohmann::json& gt, const std::string& where) {
+  std::optional<std::string> reason;
   try {
-    for (const auto& a : gt.at("artifacts"))
-      if (is_semantic_failure(parse_artifact_kind(a.at("kind").get<std::string>(), where)))
-        variant = a.value("variant", std::string());
+    for (const auto& a : gt.at("artifacts")) {
+      const ArtifactKind kind = parse_artifact_kind(a.at("kind").get<std::string>(), where);
+      if (!is_semantic_failure(kind)) continue;
+      reason = kind == ArtifactKind::kIdentity
+                   ? "wrong object: it changes identity mid-video"
+                   : "wrong semantics: the object moves the wrong way (" +
+                         a.value("variant", std::string()) + ")";
+    }
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError(where + ": artifacts: " + e.what());
   }
-  return variant;
+  return reason;
 }
 
 }  // namespace
@@ -44,8 +48,8 @@ void OracleScreenOptions::validate(const std::string& where) const {
   core::require_input(is_rate(false_reject_rate), where + ": false_reject_rate must be in [0, 1]");
 }
 
-bool has_wrong_semantics(const nlohmann::json& ground_truth, const std::string& where) {
-  return wrong_semantics_variant(ground_truth, where).has_value();
+bool has_semantic_failure(const nlohmann::json& ground_truth, const std::string& where) {
+  return semantic_failure(ground_truth, where).has_value();
 }
 
 OracleSemanticScreen::OracleSemanticScreen(std::filesystem::path ground_truth_dir,
@@ -57,17 +61,16 @@ OracleSemanticScreen::OracleSemanticScreen(std::filesystem::path ground_truth_di
 core::ScreenVerdict OracleSemanticScreen::screen(const core::CandidateVideo& candidate,
                                                  const std::string& /*instruction*/) {
   const std::filesystem::path path = ground_truth_dir_ / (candidate.name + ".json");
-  const std::optional<std::string> variant =
-      wrong_semantics_variant(core::read_json_file(path), path.string());
-  const bool wrong = variant.has_value();
+  const std::optional<std::string> failure =
+      semantic_failure(core::read_json_file(path), path.string());
+  const bool wrong = failure.has_value();
   core::Random random(core::Random::derive(options_.seed, core::Random::label(candidate.name)));
   const bool errs =
       random.uniform() < (wrong ? options_.false_accept_rate : options_.false_reject_rate);
   core::ScreenVerdict verdict;
   verdict.pass = wrong == errs;  // a wrong one passes only by error, a right one fails only so
   if (!verdict.pass)
-    verdict.reason = errs ? "oracle false reject (a semantically correct video failed)"
-                          : "wrong semantics: the object moves the wrong way (" + *variant + ")";
+    verdict.reason = errs ? "oracle false reject (a semantically correct video failed)" : *failure;
   return verdict;
 }
 

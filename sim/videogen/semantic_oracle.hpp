@@ -1,7 +1,8 @@
 #pragma once
 // An ORACLE semantic screen for the twin's generated-video stand-in: it reads the ground
 // truth written by SimVideoGenerator (<ground_truth_dir>/<name>.json) -- which a real VLM
-// never has -- and fails candidates that carry a wrong_semantics artifact. To model an
+// never has -- and fails candidates that carry a semantic failure (a wrong_semantics or identity
+// artifact, is_semantic_failure). To model an
 // imperfect VLM it errs both ways: a semantically wrong candidate passes with probability
 // false_accept_rate, a semantically right one fails with probability false_reject_rate, decided
 // per candidate name from the seed (the same candidate always gets the same verdict). At both
@@ -29,10 +30,10 @@ struct OracleScreenOptions {
   bool operator==(const OracleScreenOptions&) const = default;
 };
 
-/// Whether a candidate's ground truth (SimVideoGenerator's <name>.json) carries a
-/// wrong_semantics artifact: what the oracle screens for and what the evaluation counts its
+/// Whether a candidate's ground truth (SimVideoGenerator's <name>.json) carries a semantic
+/// failure (is_semantic_failure): what the oracle screens for and what the evaluation counts its
 /// errors against. Throws core::InputError for a malformed artifact list.
-bool has_wrong_semantics(const nlohmann::json& ground_truth, const std::string& where);
+bool has_semantic_failure(const nlohmann::json& ground_truth, const std::string& where);
 
 class OracleSemanticScreen : public core::SemanticScreen {
  public:

@@ -75,7 +75,10 @@ TEST(OracleSemanticScreen, AnIdentityChangeIsASemanticFailureAndATeleportIsNot) 
          {"artifacts",
           nlohmann::json::array({{{"kind", kind}, {"severity", 1.0}, {"variant", ""}}})}});
   OracleSemanticScreen oracle(dir, rates(0.0, 0.0));
-  EXPECT_FALSE(oracle.screen({"identity", "unused.mp4", {}}, "lift the lid").pass);
+  const core::ScreenVerdict identity =
+      oracle.screen({"identity", "unused.mp4", {}}, "lift the lid");
+  EXPECT_FALSE(identity.pass);
+  EXPECT_EQ(identity.reason, "wrong object: it changes identity mid-video");
   EXPECT_TRUE(oracle.screen({"teleport", "unused.mp4", {}}, "lift the lid").pass);
   EXPECT_TRUE(oracle.screen({"duplicate", "unused.mp4", {}}, "lift the lid").pass);
 }
