@@ -1,9 +1,9 @@
 #include "core/verify/pose_ambiguity.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
+#include "core/geometry/principal_axes.hpp"
 #include "core/verify/pnp_solver.hpp"
 #include "core/verify/pose_uncertainty.hpp"
 
@@ -22,11 +22,9 @@ double sum_of_squares(const Intrinsics& K, const Pose& T,
 // exactly coplanar points; the refinement afterwards uses the true ones).
 std::vector<Pose> planar_seeds(const Intrinsics& K, const std::vector<Eigen::Vector3d>& points,
                                const std::vector<Eigen::Vector2d>& pixels) {
-  const Eigen::Vector3d mean = centroid_of(points);
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) scatter += (p - mean) * (p - mean).transpose();
-  const Eigen::Vector3d normal =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+  const PrincipalAxes principal = principal_axes(points);
+  const Eigen::Vector3d& mean = principal.mean;
+  const Eigen::Vector3d normal = principal.axes.col(0);
   std::vector<cv::Point3d> object;
   std::vector<cv::Point2d> image;
   for (size_t i = 0; i < points.size(); ++i) {

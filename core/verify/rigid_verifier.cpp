@@ -1,12 +1,12 @@
 #include "core/verify/rigid_verifier.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include "core/common/subset.hpp"
 #include "core/common/text_format.hpp"
+#include "core/geometry/principal_axes.hpp"
 #include "core/verify/candidate_statistics.hpp"
 #include "core/verify/motion_jump.hpp"
 #include "core/verify/pnp_solver.hpp"
@@ -239,14 +239,8 @@ std::optional<std::string> start_failure(const std::vector<FrameEstimate>& frame
 
 bool nearly_collinear(const std::vector<Eigen::Vector3d>& points, double min_sigma_m) {
   if (points.size() < 3) return true;
-  const Eigen::Vector3d mean = centroid_of(points);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) covariance += (p - mean) * (p - mean).transpose();
-  covariance /= static_cast<double>(points.size());
-  const Eigen::Vector3d eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
   // Ascending order: [1] is the second-largest variance.
-  return std::sqrt(std::max(0.0, eigenvalues(1))) < min_sigma_m;
+  return std::sqrt(std::max(0.0, principal_axes(points).variances(1))) < min_sigma_m;
 }
 
 CandidateResult verify_candidate(const std::string& name, const AnchorSet& anchors,

@@ -1,8 +1,8 @@
 #include "core/verify/split_consistency.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "core/geometry/principal_axes.hpp"
 #include "core/verify/pnp_solver.hpp"
 #include "core/verify/pose_uncertainty.hpp"
 
@@ -22,11 +22,9 @@ struct Half {
 std::pair<Half, Half> split(const std::vector<Eigen::Vector3d>& points,
                             const std::vector<Eigen::Vector2d>& pixels,
                             const std::vector<double>& spreads) {
-  const Eigen::Vector3d c = centroid_of(points);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) covariance += (p - c) * (p - c).transpose();
-  const Eigen::Vector3d axis =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(2);
+  const PrincipalAxes principal = principal_axes(points);
+  const Eigen::Vector3d& c = principal.mean;
+  const Eigen::Vector3d axis = principal.axes.col(2);
   std::pair<Half, Half> halves;
   for (size_t i = 0; i < points.size(); ++i) {
     Half& h = (points[i] - c).dot(axis) < 0 ? halves.first : halves.second;
