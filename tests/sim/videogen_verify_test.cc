@@ -24,6 +24,30 @@ const core::CandidateResult& find(const core::VerificationResult& result, const 
   throw std::runtime_error("no candidate " + name);
 }
 
+// Renders one candidate per entry of `artifacts` (name -> its forced artifacts; the same
+// generator seed, so the same motion script) into <out>/candidates/<name>.mp4 and returns that
+// folder.
+fs::path write_candidates(
+    const std::shared_ptr<Twin>& twin, const core::Config& config, const fs::path& out,
+    const std::vector<std::pair<std::string, std::vector<Artifact>>>& artifacts) {
+  const fs::path candidates = out / "candidates";
+  fs::create_directories(candidates);
+  for (const auto& [name, forced] : artifacts) {
+    VideoGenOptions options = VideoGenOptions::from_config(config);
+    options.forced_artifacts = forced;
+    SimVideoGenerator generator(twin, options, out / name);
+    fs::copy_file(generator.draw(1).front().video, candidates / (name + ".mp4"));
+  }
+  return candidates;
+}
+
+core::VerifyRun verify_without_overlays(const core::SceneBundle& observation,
+                                        const fs::path& candidates, const core::Config& config) {
+  core::VerifyRunOptions run_options;
+  run_options.write_overlays = false;
+  return core::run_verify(observation, candidates, config, run_options);
+}
+
 TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccepted) {
   // The defaults at the twin's 640x480. With the paper's rules alone (verify.pose_gate=false)
   // at 320x240, this warp of the lid's 12 anchors is accepted: every visible anchor follows it
@@ -33,24 +57,11 @@ TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccept
   config.set("videogen.frames=24");
   auto twin =
       std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
-  const fs::path out = testing::fresh_output_dir("videogen_verify");
   const core::SceneBundle observation = twin->observation();
-  const VideoGenOptions base = VideoGenOptions::from_config(config);
-  // The same generator seed: the same motion script, with and without the artifact.
-  const fs::path candidates = out / "candidates";
-  fs::create_directories(candidates);
-  for (const bool corrupt : {false, true}) {
-    VideoGenOptions options = base;
-    options.forced_artifacts = std::vector<Artifact>{};
-    if (corrupt)
-      options.forced_artifacts->push_back(testing::artifact(ArtifactKind::kNonRigid, 1.0, 1, 23));
-    SimVideoGenerator generator(twin, options, out / (corrupt ? "nonrigid" : "clean"));
-    fs::copy_file(generator.draw(1).front().video,
-                  candidates / (corrupt ? "nonrigid.mp4" : "clean.mp4"));
-  }
-  core::VerifyRunOptions run_options;
-  run_options.write_overlays = false;
-  const core::VerifyRun run = core::run_verify(observation, candidates, config, run_options);
+  const fs::path candidates = write_candidates(
+      twin, config, testing::fresh_output_dir("videogen_verify"),
+      {{"clean", {}}, {"nonrigid", {testing::artifact(ArtifactKind::kNonRigid, 1.0, 1, 23)}}});
+  const core::VerifyRun run = verify_without_overlays(observation, candidates, config);
   const auto& clean = find(run.result, "clean");
   const auto& nonrigid = find(run.result, "nonrigid");
   std::cout << "[videogen verify] clean: e_mean " << clean.e_mean << " px, e_max " << clean.e_max
@@ -64,7 +75,7 @@ TEST(VideoGenVerify, StrongNonRigidIsRejectedACleanCandidateOfTheSameSceneAccept
 
   core::Config unfiltered = config;
   unfiltered.set("verify.filter=false");
-  const core::VerifyRun off = core::run_verify(observation, candidates, unfiltered, run_options);
+  const core::VerifyRun off = verify_without_overlays(observation, candidates, unfiltered);
   EXPECT_TRUE(find(off.result, "nonrigid").accepted);
 }
 
@@ -78,22 +89,10 @@ TEST(VideoGenVerify, ACleanCandidateIsSelectedOverAScaleArtifactOfTheSameMotion)
   config.set("videogen.frames=40");
   auto twin =
       std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
-  const fs::path out = testing::fresh_output_dir("videogen_verify_scale");
-  const VideoGenOptions base = VideoGenOptions::from_config(config);
-  const fs::path candidates = out / "candidates";
-  fs::create_directories(candidates);
-  for (const std::string name : {"clean", "scaled"}) {
-    VideoGenOptions options = base;
-    options.forced_artifacts = std::vector<Artifact>{};
-    if (name == "scaled")
-      options.forced_artifacts->push_back(testing::artifact(ArtifactKind::kScale, 1.0, 1, 39));
-    SimVideoGenerator generator(twin, options, out / name);
-    fs::copy_file(generator.draw(1).front().video, candidates / (name + ".mp4"));
-  }
-  core::VerifyRunOptions run_options;
-  run_options.write_overlays = false;
-  const core::VerifyRun run =
-      core::run_verify(twin->observation(), candidates, config, run_options);
+  const fs::path candidates = write_candidates(
+      twin, config, testing::fresh_output_dir("videogen_verify_scale"),
+      {{"clean", {}}, {"scaled", {testing::artifact(ArtifactKind::kScale, 1.0, 1, 39)}}});
+  const core::VerifyRun run = verify_without_overlays(twin->observation(), candidates, config);
   const auto& clean = find(run.result, "clean");
   const auto& scaled = find(run.result, "scaled");
   std::cout << "[videogen verify] clean: score " << clean.score << " r_valid " << clean.r_valid
@@ -116,18 +115,10 @@ TEST(VideoGenVerify, ATeleportIsRejectedByTheContinuityRuleAndAcceptedWithoutIt)
   config.set("videogen.frames=40");
   auto twin =
       std::make_shared<Twin>(TwinOptions::from_config(config, "lifting", LayoutLevel::kFixed, 1));
-  const fs::path out = testing::fresh_output_dir("videogen_verify_teleport");
-  VideoGenOptions options = VideoGenOptions::from_config(config);
-  options.forced_artifacts =
-      std::vector<Artifact>{testing::artifact(ArtifactKind::kTeleport, 0.72, 26, 39)};
-  SimVideoGenerator generator(twin, options, out / "teleport");
-  const fs::path candidates = out / "candidates";
-  fs::create_directories(candidates);
-  fs::copy_file(generator.draw(1).front().video, candidates / "teleport.mp4");
-  core::VerifyRunOptions run_options;
-  run_options.write_overlays = false;
-  const core::VerifyRun run =
-      core::run_verify(twin->observation(), candidates, config, run_options);
+  const fs::path candidates =
+      write_candidates(twin, config, testing::fresh_output_dir("videogen_verify_teleport"),
+                       {{"teleport", {testing::artifact(ArtifactKind::kTeleport, 0.72, 26, 39)}}});
+  const core::VerifyRun run = verify_without_overlays(twin->observation(), candidates, config);
   const auto& teleport = find(run.result, "teleport");
   std::cout << "[videogen verify] teleport: " << teleport.reject_reason.value_or("accepted")
             << "\n";
@@ -138,8 +129,7 @@ TEST(VideoGenVerify, ATeleportIsRejectedByTheContinuityRuleAndAcceptedWithoutIt)
 
   core::Config without = config;
   without.set("verify.jump_check=false");
-  const core::VerifyRun off =
-      core::run_verify(twin->observation(), candidates, without, run_options);
+  const core::VerifyRun off = verify_without_overlays(twin->observation(), candidates, without);
   EXPECT_TRUE(find(off.result, "teleport").accepted)
       << find(off.result, "teleport").reject_reason.value_or("");
 }
